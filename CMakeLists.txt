@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.16)
+project(Intrinsic_simplification VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+option(INTRINSIC_SIMPLIFICATION_BUILD_TESTS "Build the tests" ON)
+option(INTRINSIC_SIMPLIFICATION_BUILD_PROGRAMS "Build the tools, examples and benchmarks" ON)
+option(INTRINSIC_SIMPLIFICATION_USE_TBB "Use TBB for Parallel_tag when it is found" ON)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.66 REQUIRED)
+if(INTRINSIC_SIMPLIFICATION_USE_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+endif()
+
+# The package: header only.
+add_library(Intrinsic_simplification INTERFACE)
+add_library(CGAL::Intrinsic_simplification ALIAS Intrinsic_simplification)
+target_include_directories(Intrinsic_simplification INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(Intrinsic_simplification INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_features(Intrinsic_simplification INTERFACE cxx_std_17)
+
+# Warnings for everything built here (not propagated to users).
+add_library(intrinsic_simplification_warnings INTERFACE)
+target_compile_options(intrinsic_simplification_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-declarations>)
+
+# Programs link the package, TBB when present, and the warnings.
+function(intrinsic_simplification_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE Intrinsic_simplification intrinsic_simplification_warnings)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(${name} PRIVATE CGAL::TBB_support)
+  endif()
+endfunction()
+
+# CGAL's data set (Debian: libcgal-demo ships it as a tarball). The few files used are extracted
+# into the build tree at configure time.
+set(INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz"
+    CACHE FILEPATH "CGAL's data set tarball (Debian package libcgal-demo)")
+set(INTRINSIC_SIMPLIFICATION_DATA_DIR "${CMAKE_CURRENT_BINARY_DIR}/cgal_data")
+if(EXISTS "${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${INTRINSIC_SIMPLIFICATION_DATA_DIR}/data/points_3/kitten.xyz")
+  file(ARCHIVE_EXTRACT INPUT "${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}"
+       DESTINATION "${INTRINSIC_SIMPLIFICATION_DATA_DIR}"
+       PATTERNS data/points_3/kitten.xyz data/points_3/building.ply data/points_3/radar.xyz
+                data/points_3/ball.ply data/meshes/armadillo.off data/meshes/bunny00.off)
+endif()
+set(INTRINSIC_SIMPLIFICATION_DATA "${INTRINSIC_SIMPLIFICATION_DATA_DIR}/data")
+
+if(INTRINSIC_SIMPLIFICATION_BUILD_PROGRAMS)
+  add_subdirectory(src)
+  add_subdirectory(examples)
+endif()
+if(INTRINSIC_SIMPLIFICATION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+# Installation: headers and a CMake package config, so that
+#   find_package(Intrinsic_simplification) + target_link_libraries(app CGAL::Intrinsic_simplification)
+# works after `cmake --install`.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Intrinsic_simplification EXPORT Intrinsic_simplificationTargets)
+install(EXPORT Intrinsic_simplificationTargets NAMESPACE CGAL::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Intrinsic_simplification)
+configure_package_config_file(cmake/Intrinsic_simplificationConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_simplificationConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Intrinsic_simplification)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_simplificationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_simplificationConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Intrinsic_simplificationConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Intrinsic_simplification)

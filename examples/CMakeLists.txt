@@ -1,0 +1,1 @@
+intrinsic_simplification_program(geodesic_distances geodesic_distances.cpp)

@@ -1,0 +1,260 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_FAST_MARCHING_3_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_FAST_MARCHING_3_H
+
+#include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
+#include <CGAL/Intrinsic_simplification/errors.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+Order of the upwind finite differences of `Fast_marching_3`.
+*/
+enum class Fmm_order {
+  first, ///< the classical first-order scheme
+  second ///< second-order differences where two upwind nodes are final, first order elsewhere
+};
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Fast Marching solver of the Eikonal equation `|grad T| = F` on a Cartesian domain,
+multi-source and incremental.
+
+Every node holds an arrival time `T` and the label of the source whose front reached it first;
+`T` is the minimum over the sources of each source's own discrete distance, so labels form a
+discrete geodesic Voronoi diagram.
+Sources are seeded with `add_source()` (exact distances around a point) or `seed()`, then
+`propagate()` marches the fronts. Seeding a new source into an existing state propagates it only
+where it arrives earlier than the current `T`: the front stops at nodes of the neighbouring
+cells, so an insertion costs time proportional to the nodes it changes, not to the domain.
+The visitor of `propagate()` is told every node whose time was lowered.
+
+The narrow band lives in a mutable heap of `HeapSelector`, with one handle per node.
+Memory: 20 bytes per node (time, label, handle), plus the narrow band.
+
+\tparam Domain a model of `FastMarchingDomain` (for instance `Offset_band_grid_3`)
+\tparam HeapSelector a heap selector (see `Mutable_heaps.h`) whose heaps model `MutableHeap`
+*/
+template <class Domain, class HeapSelector = Default_heap_selector>
+class Fast_marching_3
+{
+public:
+  /// \name Types
+  /// @{
+  typedef typename Domain::Node Node;
+  typedef typename Domain::Point_3 Point_3;
+  typedef double Time;
+  typedef std::uint32_t Label;
+  /// @}
+
+  static constexpr Label null_label() { return (std::numeric_limits<Label>::max)(); }
+  static constexpr Time infinity() { return std::numeric_limits<Time>::infinity(); }
+
+private:
+  struct Entry
+  {
+    Time t;
+    Node node;
+  };
+  // Strict "a after b": the top is the smallest time, ties broken by node index for reproducibility.
+  struct Later
+  {
+    bool operator()(const Entry& a, const Entry& b) const
+    {
+      return a.t > b.t || (a.t == b.t && a.node > b.node);
+    }
+  };
+  typedef typename HeapSelector::template heap<Entry, Later> Heap;
+  typedef typename Heap::handle_type Handle;
+
+public:
+  /// \name Creation
+  /// @{
+  explicit Fast_marching_3(const Domain& domain, Fmm_order order = Fmm_order::first)
+    : domain_(domain), order_(order), h_(double(domain.spacing())),
+      time_(domain.number_of_nodes(), infinity()),
+      label_(domain.number_of_nodes(), null_label()),
+      handle_(domain.number_of_nodes())
+  {}
+  /// @}
+
+  /// Sets every time to infinity and every label to `null_label()`.
+  void reset()
+  {
+    heap_.clear();
+    std::fill(time_.begin(), time_.end(), infinity());
+    std::fill(label_.begin(), label_.end(), null_label());
+    std::fill(handle_.begin(), handle_.end(), Handle());
+  }
+
+  /// \name Sources
+  /// @{
+
+  /*!
+  Lowers the time of `node` to `t` with label `label` if `t` is smaller than its current time,
+  and puts it in the narrow band. Returns whether the time was lowered.
+  */
+  bool seed(Node node, Time t, Label label)
+  {
+    if (!(t < time_[node])) return false;
+    time_[node] = t;
+    label_[node] = label;
+    push_or_decrease(node, t);
+    return true;
+  }
+
+  /*!
+  Seeds a source at `p`: every node within `radius` of `p` gets the time `F * |node - p|`
+  (exact distance, scaled by the node's speed) where this is smaller than its time.
+  `radius` defaults to `domain.source_radius()`; it must reach at least one node. A larger
+  initialisation ball lowers the first-order error of the point-source singularity.
+  Returns the number of seeded nodes.
+  \throws Invalid_input when no node lies within `radius` of `p`.
+  */
+  std::size_t add_source(const Point_3& p, Label label, double radius = 0)
+  {
+    if (radius <= 0) radius = double(domain_.source_radius());
+    scratch_.clear();
+    domain_.nodes_around(p, radius, std::back_inserter(scratch_));
+    if (scratch_.empty())
+      throw Invalid_input("Fast_marching_3::add_source(): no domain node within " + std::to_string(radius) +
+                          " of the source; the source must lie inside the domain.");
+    std::size_t seeded = 0;
+    for (const auto& nd : scratch_)
+      seeded += seed(nd.first, Time(nd.second) * Time(domain_.speed(nd.first)), label);
+    return seeded;
+  }
+  /// @}
+
+  /*!
+  Marches the narrow band until it is empty. `on_lowered(node)` is called each time a node
+  leaves the narrow band with a lowered time (once per node in the first-order scheme).
+  Returns the number of nodes that left the narrow band.
+  */
+  template <class Visitor>
+  std::size_t propagate(Visitor&& on_lowered)
+  {
+    std::size_t accepted = 0;
+    while (!heap_.empty()) {
+      const Entry top = heap_.top();
+      heap_.pop();
+      handle_[top.node] = Handle();
+      ++accepted;
+      on_lowered(top.node);
+      const Label l = label_[top.node];
+      for (int d = 0; d < 6; ++d) {
+        const Node m = domain_.neighbor(top.node, d);
+        if (m == Domain::null_node() || time_[m] <= top.t) continue;
+        const Time t = solve(m, l);
+        if (t < time_[m]) {
+          time_[m] = t;
+          label_[m] = l;
+          push_or_decrease(m, t);
+        }
+      }
+    }
+    updates_ += accepted;
+    return accepted;
+  }
+
+  /// Same as `propagate(visitor)` with a visitor that does nothing.
+  std::size_t propagate() { return propagate([](Node) {}); }
+
+  /// \name Access
+  /// @{
+  Time time(Node n) const { return time_[n]; }
+  Label label(Node n) const { return label_[n]; }
+  const std::vector<Time>& times() const { return time_; }
+  const std::vector<Label>& labels() const { return label_; }
+  const Domain& domain() const { return domain_; }
+  Fmm_order order() const { return order_; }
+  /// Total number of nodes that left the narrow band since construction.
+  std::size_t number_of_accepted_nodes() const { return updates_; }
+  /// Bytes held per node by the solver state (the narrow band not included).
+  static constexpr std::size_t bytes_per_node() { return sizeof(Time) + sizeof(Label) + sizeof(Handle); }
+  /// @}
+
+private:
+  void push_or_decrease(Node n, Time t)
+  {
+    if (handle_[n] == Handle())
+      handle_[n] = heap_.push(Entry{t, n});
+    else
+      heap_.increase(handle_[n], Entry{t, n}); // "increase" toward the top: the time went down
+  }
+
+  bool is_final(Node n) const { return handle_[n] == Handle(); }
+
+  // Upwind solution of sum_axes alpha_k (t - b_k)^2 = (F h)^2 at node m for the front of label l:
+  // only neighbours reached by that front count, so that T is the minimum over the sources of each
+  // source's own distance, and a new source changes nothing outside its Voronoi cell.
+  Time solve(Node m, Label l) const
+  {
+    struct Axis { Time a, alpha, b; };
+    Axis axes[3];
+    int count = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const Node lo = domain_.neighbor(m, 2 * axis), hi = domain_.neighbor(m, 2 * axis + 1);
+      const Time tlo = (lo == Domain::null_node() || label_[lo] != l) ? infinity() : time_[lo];
+      const Time thi = (hi == Domain::null_node() || label_[hi] != l) ? infinity() : time_[hi];
+      const bool use_lo = tlo <= thi;
+      const Node up = use_lo ? lo : hi;
+      const Time a = use_lo ? tlo : thi;
+      if (a == infinity()) continue;
+      Axis ax{a, 1, a};
+      if (order_ == Fmm_order::second && is_final(up)) {
+        const Node up2 = domain_.neighbor(up, use_lo ? 2 * axis : 2 * axis + 1);
+        if (up2 != Domain::null_node() && label_[up2] == l && is_final(up2) && time_[up2] <= a)
+          ax = Axis{a, Time(2.25), (4 * a - time_[up2]) / 3};
+      }
+      axes[count++] = ax;
+    }
+    if (count == 0) return infinity();
+    // Sort the (at most three) axes by upwind time.
+    if (count > 1 && axes[1].a < axes[0].a) std::swap(axes[0], axes[1]);
+    if (count > 2) {
+      if (axes[2].a < axes[1].a) std::swap(axes[1], axes[2]);
+      if (axes[1].a < axes[0].a) std::swap(axes[0], axes[1]);
+    }
+    const Time fh = Time(domain_.speed(m)) * h_;
+    Time A = 0, B = 0, C = -fh * fh, t = infinity();
+    for (int k = 0; k < count; ++k) {
+      A += axes[k].alpha;
+      B += axes[k].alpha * axes[k].b;
+      C += axes[k].alpha * axes[k].b * axes[k].b;
+      const Time disc = B * B - A * C;
+      if (disc < 0) break; // keep the solution over the previous axes
+      t = (B + std::sqrt(disc)) / A;
+      if (k + 1 == count || t <= axes[k + 1].a) break;
+    }
+    return t;
+  }
+
+  const Domain& domain_;
+  Fmm_order order_;
+  double h_;
+  std::vector<Time> time_;
+  std::vector<Label> label_;
+  std::vector<Handle> handle_;
+  Heap heap_;
+  std::vector<std::pair<Node, typename Domain::FT> > scratch_;
+  std::size_t updates_ = 0;
+};
+
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_FAST_MARCHING_3_H

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs what the package needs on Debian 12 (bookworm): compiler, CMake, CGAL (and its data set,
+# shipped by libcgal-demo), Eigen, Boost (Heap, Test), TBB.
+set -euo pipefail
+packages=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-test-dev libtbb-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+echo "installing: ${missing[*]}" >&2
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

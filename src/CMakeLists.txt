@@ -1,0 +1,7 @@
+intrinsic_simplification_program(intrinsic_geodesics intrinsic_geodesics.cpp)
+target_compile_definitions(intrinsic_geodesics PRIVATE
+  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
+
+intrinsic_simplification_program(benchmark_geodesic_engine benchmark_geodesic_engine.cpp)
+target_compile_definitions(benchmark_geodesic_engine PRIVATE
+  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")

@@ -1,0 +1,288 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Fast Marching in the offset band against surfaces with known geodesics (plane, sphere,
+// cylinder), against itself (incremental vs multi-source), and against the Eikonal equation's
+// scaling with the speed.
+
+#define BOOST_TEST_MODULE fast_marching
+#include <boost/test/included/unit_test.hpp>
+
+#include "analytic_surfaces.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
+#include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+namespace IS = CGAL::Intrinsic_simplification;
+typedef IS::Offset_band_grid_3<K> Band;
+typedef IS::Fast_marching_3<Band> Fmm;
+
+namespace {
+
+// Arrival time at an arbitrary point of the band: trilinear interpolation of the node times.
+double time_at(const Band& band, const Fmm& fmm, const Point& p)
+{
+  std::vector<std::pair<Band::Node, double> > w;
+  band.interpolation_weights(p, std::back_inserter(w));
+  double t = 0;
+  for (const auto& nw : w) t += nw.second * fmm.time(nw.first);
+  return t;
+}
+
+struct Errors
+{
+  double max_relative = 0, mean_relative = 0, mean_absolute = 0;
+  std::size_t count = 0;
+};
+
+// Errors of T from `source` against `geodesic` at the points whose geodesic distance is at least `min_distance`.
+Errors measure(const Band& band, IS::Fmm_order order, const std::vector<Point>& pts, std::size_t source,
+               const std::function<double(const Point&, const Point&)>& geodesic, double min_distance,
+               double max_distance = std::numeric_limits<double>::infinity())
+{
+  Fmm fmm(band, order);
+  fmm.add_source(pts[source], 0);
+  fmm.propagate();
+  Errors e;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double g = geodesic(pts[source], pts[i]);
+    if (g < min_distance || g > max_distance) continue;
+    const double err = std::abs(time_at(band, fmm, pts[i]) - g);
+    e.max_relative = std::max(e.max_relative, err / g);
+    e.mean_relative += err / g;
+    e.mean_absolute += err;
+    ++e.count;
+  }
+  e.mean_relative /= double(e.count);
+  e.mean_absolute /= double(e.count);
+  return e;
+}
+
+double euclidean(const Point& a, const Point& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
+
+// A rotation to a generic orientation, so that a planar band is not aligned with the grid.
+Point tilt(const Point& p)
+{
+  const double a = 0.5, b = 0.3; // about x, then about y
+  const double y = std::cos(a) * p.y() - std::sin(a) * p.z(), z1 = std::sin(a) * p.y() + std::cos(a) * p.z();
+  return Point(std::cos(b) * p.x() + std::sin(b) * z1, y, -std::sin(b) * p.x() + std::cos(b) * z1);
+}
+
+std::vector<Point> tilted_plane(std::size_t n)
+{
+  std::vector<Point> pts;
+  for (const Point& p : analytic::plane<Point>(n, 1.0)) pts.push_back(tilt(p));
+  return pts;
+}
+
+std::size_t closest_to(const std::vector<Point>& pts, const Point& q)
+{
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (CGAL::squared_distance(pts[i], q) < CGAL::squared_distance(pts[best], q)) best = i;
+  return best;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(plane_error_bound_and_convergence)
+{
+  const std::vector<Point> pts = tilted_plane(60000);
+  // Source near the middle of the patch; distances up to 0.35 stay inside it.
+  const std::size_t centre = closest_to(pts, tilt(Point(0.5, 0.5, 0)));
+  const IS::Offset_band_parameters coarse = IS::default_offset_band_parameters(pts);
+  // Convergence: halve h at the same radius (the band gets twice as many nodes thick). Halving both
+  // does not converge: Memoli and Sapiro's bound needs h/r -> 0.
+  IS::Offset_band_parameters fine = coarse;
+  fine.spacing /= 2;
+  const Band band_coarse(pts, coarse), band_fine(pts, fine);
+  const auto geodesic = [](const Point& a, const Point& b) { return euclidean(a, b); };
+  for (IS::Fmm_order order : {IS::Fmm_order::first, IS::Fmm_order::second}) {
+    const Errors ec = measure(band_coarse, order, pts, centre, geodesic, 0.1, 0.35);
+    const Errors ef = measure(band_fine, order, pts, centre, geodesic, 0.1, 0.35);
+    BOOST_TEST_MESSAGE("plane order " << int(order) + 1 << ": h=" << coarse.spacing << " max " << ec.max_relative
+                       << " mean " << ec.mean_relative << " | h=" << fine.spacing << " max " << ef.max_relative
+                       << " mean " << ef.mean_relative);
+    // Measured: first order 4.1% max, 2.1% mean at >= 29 h from the source; second order 0.7%, 0.26%.
+    BOOST_TEST(ec.max_relative < (order == IS::Fmm_order::first ? 0.05 : 0.01));
+    BOOST_TEST(ef.mean_absolute < 0.75 * ec.mean_absolute);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(sphere_great_circle_distances)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(200000, 1.0);
+  const IS::Offset_band_parameters prm = IS::default_offset_band_parameters(pts);
+  const Band band(pts, prm);
+  const auto geodesic = [](const Point& a, const Point& b) { return analytic::sphere_geodesic(a, b, 1.0); };
+  const Errors e1 = measure(band, IS::Fmm_order::first, pts, 0, geodesic, 0.2);
+  const Errors e2 = measure(band, IS::Fmm_order::second, pts, 0, geodesic, 0.2);
+  BOOST_TEST_MESSAGE("sphere h=" << prm.spacing << " r=" << prm.radius << " nodes=" << band.number_of_nodes()
+                     << ": first order max " << e1.max_relative << " mean " << e1.mean_relative
+                     << "; second order max " << e2.max_relative << " mean " << e2.mean_relative);
+  BOOST_TEST(e1.count > 150000u);
+  BOOST_TEST(e1.max_relative <= 0.03);
+  BOOST_TEST(e1.mean_relative <= 0.015);
+  BOOST_TEST(e2.max_relative <= 0.6 * e1.max_relative);
+  BOOST_TEST(e2.mean_relative <= 0.015);
+}
+
+BOOST_AUTO_TEST_CASE(cylinder_geodesics_unroll_to_straight_lines)
+{
+  const double R = 1.0, H = 3.0;
+  const std::vector<Point> pts = analytic::cylinder<Point>(150000, R, H);
+  const std::size_t source = closest_to(pts, Point(R, 0, H / 2));
+  const Band band(pts, IS::default_offset_band_parameters(pts));
+  const auto geodesic = [R](const Point& a, const Point& b) { return analytic::cylinder_geodesic(a, b, R); };
+  // Up to 1.4: the geodesics stay on the open cylinder (away from its ends at z = 0 and z = H).
+  const Errors e1 = measure(band, IS::Fmm_order::first, pts, source, geodesic, 0.3, 1.4);
+  const Errors e2 = measure(band, IS::Fmm_order::second, pts, source, geodesic, 0.3, 1.4);
+  BOOST_TEST_MESSAGE("cylinder: first order max " << e1.max_relative << " mean " << e1.mean_relative
+                     << "; second order max " << e2.max_relative << " mean " << e2.mean_relative);
+  BOOST_TEST(e1.max_relative <= 0.03);
+  BOOST_TEST(e2.max_relative <= 0.02);
+}
+
+BOOST_AUTO_TEST_CASE(no_leak_between_sheets_farther_apart_than_the_band)
+{
+  std::vector<Point> pts = analytic::plane<Point>(20000, 1.0, 0.0, 11);
+  const std::size_t bottom = pts.size();
+  const std::vector<Point> top = analytic::plane<Point>(20000, 1.0, 0.25, 12);
+  pts.insert(pts.end(), top.begin(), top.end());
+  IS::Offset_band_parameters prm;
+  prm.spacing = 0.02;
+  prm.radius = 0.08;
+  const Band band(pts, prm);
+  Fmm fmm(band);
+  fmm.add_source(pts[0], 0);
+  fmm.propagate();
+  std::size_t reached_top = 0, unreached_bottom = 0;
+  for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
+    const bool on_top = band.nearest_point(n) >= bottom;
+    if (on_top && fmm.time(n) != Fmm::infinity()) ++reached_top;
+    if (!on_top && fmm.time(n) == Fmm::infinity()) ++unreached_bottom;
+  }
+  BOOST_TEST(reached_top == 0u);
+  BOOST_TEST(unreached_bottom == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(incremental_insertion_equals_multi_source_run)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
+  const Band band(pts, IS::default_offset_band_parameters(pts));
+  const std::vector<std::size_t> sources = {0, 5000, 10000, 15000, 20000, 25000, 29999, 123, 4567};
+  for (IS::Fmm_order order : {IS::Fmm_order::first, IS::Fmm_order::second}) {
+    Fmm batch(band, order), incremental(band, order);
+    for (std::size_t k = 0; k < sources.size(); ++k) batch.add_source(pts[sources[k]], Fmm::Label(k));
+    batch.propagate();
+    std::size_t changed_total = 0;
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      incremental.add_source(pts[sources[k]], Fmm::Label(k));
+      std::size_t changed = 0;
+      incremental.propagate([&](Band::Node) { ++changed; });
+      // A new source changes exactly its own Voronoi cell.
+      std::size_t cell = 0;
+      for (Band::Node n = 0; n < band.number_of_nodes(); ++n) cell += incremental.label(n) == Fmm::Label(k);
+      BOOST_TEST(changed == cell);
+      changed_total += changed;
+    }
+    // Tolerance. A front only uses nodes of its own label, so a node next to a bisector may keep a
+    // time computed while a neighbour still had its label: times agree within one spacing (mean
+    // 0.5% of it), labels everywhere but at ties: nodes equidistant, within one spacing, from the two
+    // sources, by the single-source distances.
+    std::vector<std::vector<double> > single;
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      Fmm one(band, order);
+      one.add_source(pts[sources[k]], 0);
+      one.propagate();
+      single.push_back(one.times());
+    }
+    double max_diff = 0, sum_diff = 0;
+    std::size_t label_diff = 0, label_diff_off_bisector = 0;
+    for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
+      const double diff = std::abs(batch.time(n) - incremental.time(n));
+      max_diff = std::max(max_diff, diff);
+      sum_diff += diff;
+      if (batch.label(n) == incremental.label(n)) continue;
+      ++label_diff;
+      // A tie: the node is (within one spacing) as far from the incremental label's source as from the batch one's.
+      const bool on_bisector =
+          std::abs(single[incremental.label(n)][n] - single[batch.label(n)][n]) <= band.spacing();
+      label_diff_off_bisector += !on_bisector;
+    }
+    BOOST_TEST_MESSAGE("order " << int(order) + 1 << ": max |T_incremental - T_batch| = " << max_diff
+                       << " (h = " << band.spacing() << "), mean " << sum_diff / double(band.number_of_nodes())
+                       << ", label differences " << label_diff << " of " << band.number_of_nodes()
+                       << ", nodes changed in all " << changed_total);
+    BOOST_TEST(max_diff <= band.spacing());
+    BOOST_TEST(sum_diff / double(band.number_of_nodes()) <= 5e-3 * band.spacing());
+    BOOST_TEST(label_diff <= band.number_of_nodes() / 100);
+    BOOST_TEST(label_diff_off_bisector == 0u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(speed_scales_arrival_times)
+{
+  const std::vector<Point> pts = analytic::plane<Point>(40000, 1.0, 0.5);
+  IS::Offset_band_parameters prm;
+  prm.spacing = 0.01;
+  prm.radius = 0.04;
+  Band band(pts, prm);
+  const std::size_t source = closest_to(pts, Point(0.2, 0.5, 0.5));
+  Fmm unit(band);
+  unit.add_source(pts[source], 0);
+  unit.propagate();
+  // F = 2 everywhere doubles T.
+  band.set_point_speeds(std::vector<float>(pts.size(), 2.0f));
+  Fmm doubled(band);
+  doubled.add_source(pts[source], 0);
+  doubled.propagate();
+  double worst = 0;
+  for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
+    worst = std::max(worst, std::abs(doubled.time(n) - 2 * unit.time(n)) / std::max(1e-12, unit.time(n)));
+  BOOST_TEST(worst < 1e-9);
+  // A slow half (F = 2 for x > 0.5): along the line y = 0.5, T = 0.3 + 2 (x - 0.5) beyond the interface.
+  std::vector<float> speed(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) speed[i] = pts[i].x() > 0.5 ? 2.0f : 1.0f;
+  band.set_point_speeds(speed);
+  Fmm slow(band);
+  slow.add_source(pts[source], 0);
+  slow.propagate();
+  std::size_t checked = 0, bad = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const Point& p = pts[i];
+    if (std::abs(p.y() - 0.5) > 0.01 || p.x() < 0.6 || p.x() > 0.95) continue;
+    const double predicted = 0.3 + 2 * (p.x() - 0.5), t = time_at(band, slow, p);
+    ++checked;
+    if (std::abs(t - predicted) > 0.03 * predicted + 4 * prm.spacing) ++bad;
+    BOOST_TEST(t > euclidean(p, pts[source]) + 0.5 * (p.x() - 0.5)); // clearly slower than the unit speed
+  }
+  BOOST_TEST(checked > 100u);
+  BOOST_TEST(bad == 0u);
+  BOOST_CHECK_THROW(band.set_point_speeds(std::vector<float>(pts.size(), 0.0f)), IS::Invalid_input);
+  BOOST_CHECK_THROW(band.set_point_speeds(std::vector<float>(3, 1.0f)), IS::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(all_heaps_give_the_same_times)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(10000, 1.0);
+  const Band band(pts, IS::default_offset_band_parameters(pts));
+  auto run = [&](auto fmm) {
+    fmm.add_source(pts[0], 0);
+    fmm.add_source(pts[777], 1);
+    fmm.propagate();
+    return fmm.times();
+  };
+  const std::vector<double> ref = run(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<4> >(band));
+  BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Pairing_heap_selector>(band)) == ref));
+  BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Fibonacci_heap_selector>(band)) == ref));
+  BOOST_TEST((run(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<2> >(band)) == ref));
+}
