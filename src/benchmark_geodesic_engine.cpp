@@ -183,7 +183,12 @@ std::size_t parse_size(const std::string& tok)
 {
   if (tok.empty()) throw std::invalid_argument("empty size in --sizes");
   std::size_t pos = 0;
-  const double v = std::stod(tok, &pos);
+  double v = 0;
+  try {
+    v = std::stod(tok, &pos);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("cannot read size '" + tok + "' in --sizes (use e.g. 1000000 or 1M)");
+  }
   double mult = 1;
   const std::string rest = tok.substr(pos);
   if (rest == "k" || rest == "K") mult = 1e3;
@@ -403,6 +408,10 @@ void armadillo(const Mesh& mesh, std::size_t N, bool heaps)
   Band band(points, prm, Point_map(), Fast_tag());
   const double t_build = seconds_since(t0);
   const double rss_after = rss_mib(), hwm_build = hwm_mib();
+#ifdef __GLIBC__
+  malloc_trim(0); // the build's freed temporaries, still held by malloc, are not the band
+#endif
+  const double rss_after_trim = rss_mib();
   const std::size_t nodes = band.number_of_nodes();
   std::printf("  band build (%s): %.3f s\n", fast_tag_name, t_build);
   std::printf("    (of which the sequential size estimate, re-timed alone: %.3f s; estimate %s nodes = %.2fx actual)\n",
@@ -415,8 +424,10 @@ void armadillo(const Mesh& mesh, std::size_t N, bool heaps)
               " = %.1f MiB\n",
               IS::Fast_marching_3<Band>::bytes_per_node(),
               mib(double(IS::Fast_marching_3<Band>::bytes_per_node()) * double(nodes)));
-  std::printf("    VmRSS increase caused by the band: %.1f MiB (%.2f bytes/node); peak above pre-build VmRSS during"
-              " the build: %s\n",
+  std::printf("    VmRSS increase caused by the band: %.1f MiB (%.2f bytes/node) after malloc_trim(0), %.1f MiB"
+              " (%.2f bytes/node) straight after the build;\n"
+              "      peak above pre-build VmRSS during the build: %s\n",
+              rss_after_trim - rss_before, (rss_after_trim - rss_before) * 1048576.0 / double(nodes),
               rss_after - rss_before, (rss_after - rss_before) * 1048576.0 / double(nodes),
               peak_resettable ? (std::to_string(int(std::lround(hwm_build - rss_before))) + " MiB (" +
                                  std::to_string(int(std::lround((hwm_build - rss_before) * 1048576.0 / double(nodes)))) +
@@ -626,11 +637,13 @@ int main(int argc, char** argv)
                 (std::max)(lifetime_peak_mib, hwm_mib()));
     return EXIT_SUCCESS;
   } catch (const std::exception& e) {
+    std::printf("ERROR: %s\n", e.what());
     std::fflush(stdout);
     std::fprintf(stderr, "benchmark_geodesic_engine: error: %s\n", e.what());
   } catch (...) {
+    std::printf("ERROR: unknown exception\n");
     std::fflush(stdout);
-    std::fprintf(stderr, "benchmark_geodesic_engine: unknown error\n");
+    std::fprintf(stderr, "benchmark_geodesic_engine: error: unknown exception\n");
   }
   return EXIT_FAILURE;
 }

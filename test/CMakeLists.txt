@@ -9,3 +9,4 @@ endfunction()
 
 intrinsic_simplification_test(test_offset_band)
 intrinsic_simplification_test(test_fast_marching)
+intrinsic_simplification_test(test_simplify)

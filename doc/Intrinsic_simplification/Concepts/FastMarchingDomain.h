@@ -1,0 +1,134 @@
+/*!
+\ingroup PkgIntrinsicSimplificationConcepts
+\cgalConcept
+
+\brief The discretised domain on which `CGAL::Intrinsic_simplification::Fast_marching_3`
+solves the Eikonal equation `|grad T| = F`: nodes of a Cartesian grid of spacing `h`, each with
+at most six axis neighbours, a speed `F` per node, and a query for the nodes around a point.
+
+The required members below are exactly those that `Fast_marching_3` uses; nothing else is called.
+
+<b>Geometry the solver assumes.</b> The finite differences of `Fast_marching_3` treat
+`neighbor(n, d)` as the grid node at distance `spacing()` from `n` along the axis `d / 2`, on the
+negative side for even `d` and the positive side for odd `d` (see `Grid_direction`), with the same
+spacing on the three axes. In the second-order scheme the solver also reads
+`neighbor(neighbor(n, d), d)`, the node two steps away. The relation must be symmetric:
+`neighbor(neighbor(n, d), d ^ 1) == n` whenever `neighbor(n, d) != null_node()`. The solver does
+not check any of this. A domain that is not a Cartesian grid (a k-NN graph, a mesh) needs another
+update rule, not only another model.
+
+<b>Numbers.</b> The values returned by `spacing()`, `source_radius()` and `speed()` and the
+distances written by `nodes_around()` are converted with `double(x)`, and `nodes_around()` is
+called with a `double` radius: `FT` must be explicitly convertible to `double` and constructible
+from `double`. The solver computes in `double` whatever `FT` is. (With
+`Offset_band_grid_3<CGAL::Epick>` `FT` is `double`; with `CGAL::Epeck` the solver does not compile.)
+
+<b>Lifetime.</b> `Fast_marching_3` keeps a reference to the domain and sizes its per-node arrays
+with `number_of_nodes()` at construction: the domain must outlive the solver and keep its nodes.
+`speed()` is read during `add_source()` and `propagate()`.
+
+\cgalHasModel `CGAL::Intrinsic_simplification::Offset_band_grid_3`
+*/
+class FastMarchingDomain
+{
+public:
+  /// \name Types
+  /// @{
+
+  /// Node handle: an integral type. The nodes are `0, 1, ..., number_of_nodes() - 1`;
+  /// the solver uses them as indices into `std::vector`s and compares them with `<` to break
+  /// ties between equal arrival times. (`Offset_band_grid_3`: `std::uint32_t`.)
+  typedef unspecified_type Node;
+
+  /// The point type of the sources; `Fast_marching_3::add_source()` only passes it on to
+  /// `nodes_around()`.
+  typedef unspecified_type Point_3;
+
+  /// Number type, explicitly convertible to `double` and constructible from `double`.
+  typedef unspecified_type FT;
+
+  /// @}
+
+  /// \name Nodes
+  /// @{
+
+  /// A value that is not a node, returned by `neighbor()` where there is no neighbour (the
+  /// domain boundary). Static: the solver calls `FastMarchingDomain::null_node()`, and compares
+  /// nodes with it using `==`.
+  static Node null_node();
+
+  /// The number of nodes.
+  std::size_t number_of_nodes() const;
+
+  /// The neighbour of `n` along `direction`, in `0 .. 5` with the convention of
+  /// `CGAL::Intrinsic_simplification::Grid_direction`: `2 * axis` is the negative and
+  /// `2 * axis + 1` the positive direction of `axis` (0: x, 1: y, 2: z); `null_node()` when
+  /// that grid node is not in the domain.
+  Node neighbor(Node n, int direction) const;
+
+  /// @}
+
+  /// \name Metric and speed
+  /// @{
+
+  /// The grid spacing `h` (> 0), the distance between a node and each of its neighbours.
+  FT spacing() const;
+
+  /// The speed `F` at `n`, the right-hand side of `|grad T| = F`: finite and > 0. `F = 1`
+  /// everywhere gives distances; a larger `F` gives a later arrival.
+  FT speed(Node n) const;
+
+  /// @}
+
+  /// \name Source initialisation
+  /// @{
+
+  /// The default radius of `Fast_marching_3::add_source()` (> 0): the radius around a source
+  /// within which the straight-line distance to a node is its distance in the domain, so that
+  /// the seeded times are exact. For `Offset_band_grid_3` it is the smallest ball radius, valid
+  /// for sources at input points (the segment lies inside that point's ball).
+  FT source_radius() const;
+
+  /*!
+  Writes, for every node `n` within distance `radius` of `p`, a value convertible to
+  `std::pair<Node, FT>`: the node and its Euclidean distance to `p`. The order is free.
+  `Fast_marching_3::add_source()` collects them with a `std::back_inserter` into a
+  `std::vector<std::pair<Node, FT> >`, seeds each node with time `distance * speed(node)`, and
+  throws `Invalid_input` when nothing was written. The returned iterator is not used.
+  */
+  template <class OutputIterator>
+  OutputIterator nodes_around(const Point_3& p, FT radius, OutputIterator out) const;
+
+  /// @}
+
+  /*!
+  \name Optional members
+
+  Not required: `Fast_marching_3` never calls them. `Offset_band_grid_3` provides them, and a
+  class of the package that needs one of them says so in the documentation of its `Domain`
+  parameter. A new model that offers them should keep these names and meanings.
+  */
+  /// @{
+
+  /// The position of node `n` in space.
+  Point_3 position(Node n) const;
+
+  /// Whether some axis neighbour of `n` is `null_node()`. Derivable from `neighbor()`; on the
+  /// band boundary two fronts already make a Voronoi vertex (paper section 3.1).
+  bool is_on_boundary(Node n) const;
+
+  /// The index, in input order, of the input point nearest to `n` among those whose ball
+  /// contains `n`: how a node is mapped back to an input point.
+  std::size_t nearest_point(Node n) const;
+
+  /// The number of input points the domain was built from.
+  std::size_t number_of_input_points() const;
+
+  /// The node nearest to input point `i`.
+  Node home_node(std::size_t i) const;
+
+  /// The ball radius of input point `i`.
+  FT radius(std::size_t i) const;
+
+  /// @}
+};

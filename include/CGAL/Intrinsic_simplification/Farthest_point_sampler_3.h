@@ -1,0 +1,236 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_FARTHEST_POINT_SAMPLER_3_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_FARTHEST_POINT_SAMPLER_3_H
+
+#include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
+#include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
+#include <CGAL/Intrinsic_simplification/errors.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Progressive geodesic farthest point sampling of the input points of a domain (paper
+section 3.1), on an incremental geodesic Voronoi diagram.
+
+Every node of the domain holds the arrival time `T` of the nearest sample and that sample's label
+(`Fast_marching_3`). Inserting a sample propagates its front only where it arrives earlier, so
+the work is proportional to its new Voronoi cell. The distance of an input point to the samples
+is `T` at its home node (the grid node nearest to it). The home nodes sit in a mutable max-heap
+of `HeapSelector` (handles in a vector indexed by home node), updated for the nodes of the new
+cell only: its top is the input point farthest from the samples, the next sample. (The paper
+keeps the Voronoi vertices in that heap; they are the local maxima of this function, so the top
+is the same.)
+
+Each connected component of the domain receives samples: while one has none, it is infinitely
+far, and the next sample is a random point (from `seed`) of the largest such component.
+
+\tparam Domain a model of `FastMarchingDomain` with `home_node(i)`, `number_of_input_points()`
+        and `position(n)` (for instance `Offset_band_grid_3`)
+\tparam HeapSelector a heap selector (see `Mutable_heaps.h`)
+*/
+template <class Domain, class HeapSelector = Default_heap_selector>
+class Farthest_point_sampler_3
+{
+public:
+  typedef typename Domain::Node Node;
+  typedef typename Domain::Point_3 Point_3;
+  typedef Fast_marching_3<Domain, HeapSelector> Solver;
+  typedef typename Solver::Time Time;
+
+  /// One sample, in insertion order.
+  struct Sample
+  {
+    std::size_t point;     ///< index of the input point
+    Time insertion_radius; ///< its distance to the previous samples when inserted (infinity for the first of a component)
+  };
+
+private:
+  struct Entry { Time t; std::uint32_t home; };
+  // Strict "a below b" for a max-heap of times; ties: the smaller home index on top.
+  struct Lower
+  {
+    bool operator()(const Entry& a, const Entry& b) const
+    {
+      return a.t < b.t || (a.t == b.t && a.home > b.home);
+    }
+  };
+  typedef typename HeapSelector::template heap<Entry, Lower> Heap;
+  typedef typename Heap::handle_type Handle;
+
+public:
+  /*!
+  Prepares the sampling of the input points of `domain`, whose positions are `point(i)` for
+  `i` in `[0, domain.number_of_input_points())`.
+  */
+  template <class PointAccess>
+  Farthest_point_sampler_3(const Domain& domain, PointAccess point, unsigned int seed,
+                           Fmm_order order = Fmm_order::first)
+    : domain_(domain), fmm_(domain, order), random_(seed)
+  {
+    const std::size_t n = domain.number_of_input_points();
+    points_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) points_.push_back(point(i));
+    is_sample_.assign(n, 0);
+    find_components();
+    find_home_nodes();
+  }
+
+  /// Number of connected components of the domain.
+  std::size_t number_of_components() const { return component_size_.size(); }
+  const std::vector<Sample>& samples() const { return samples_; }
+  const Solver& solver() const { return fmm_; }
+
+  /// The largest distance from an input point to the samples (infinity while a component has none).
+  Time farthest_distance() const
+  {
+    if (sampled_components_ < component_size_.size()) return Solver::infinity();
+    return farthest_.empty() ? Time(0) : farthest_.top().t;
+  }
+
+  /*!
+  Inserts the next farthest sample and returns a pointer to it, or returns `nullptr` when the
+  farthest input point is a sample already: the grid resolves no denser sampling (use a smaller
+  grid spacing). Work: the nodes of the new Voronoi cell.
+  */
+  const Sample* insert_next()
+  {
+    Sample s;
+    if (sampled_components_ < component_size_.size()) {
+      std::size_t best = component_size_.size(); // the largest component without a sample
+      for (std::size_t c = 0; c < component_size_.size(); ++c)
+        if (!component_sampled_[c] && (best == component_size_.size() || component_size_[c] > component_size_[best]))
+          best = c;
+      const std::size_t first = component_points_begin_[best], count = component_points_begin_[best + 1] - first;
+      s.point = component_points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random_)];
+      s.insertion_radius = Solver::infinity();
+      component_sampled_[best] = 1;
+      ++sampled_components_;
+    } else {
+      if (farthest_.empty()) return nullptr;
+      const Entry top = farthest_.top();
+      s.point = home_point_[top.home];
+      s.insertion_radius = top.t;
+      if (is_sample_[s.point]) return nullptr;
+    }
+    insert(s);
+    return &samples_.back();
+  }
+
+  /// Bytes held by the sampler: the solver state per node, and per input point.
+  std::size_t memory_bytes() const
+  {
+    return Solver::bytes_per_node() * domain_.number_of_nodes() + points_.capacity() * sizeof(Point_3) +
+           is_sample_.capacity() + component_points_.capacity() * sizeof(std::uint32_t) +
+           home_nodes_.capacity() * (sizeof(Node) + sizeof(Handle) + sizeof(std::uint32_t)) +
+           farthest_.size() * 48; // heap node, as allocated by Boost.Heap
+  }
+  /// Total number of node updates (nodes whose time was lowered) over all insertions.
+  std::size_t number_of_node_updates() const { return fmm_.number_of_accepted_nodes(); }
+  std::size_t number_of_home_nodes() const { return home_nodes_.size(); }
+
+private:
+  void insert(const Sample& s)
+  {
+    is_sample_[s.point] = 1;
+    samples_.push_back(s);
+    fmm_.add_source(points_[s.point], typename Solver::Label(samples_.size() - 1));
+    fmm_.propagate([&](Node n) {
+      const std::size_t k = home_rank(n);
+      if (k == home_nodes_.size()) return;
+      const Entry e{fmm_.time(n), std::uint32_t(k)};
+      if (handle_[k] == Handle()) handle_[k] = farthest_.push(e);
+      else farthest_.decrease(handle_[k], e); // the time went down: away from the top
+    });
+  }
+
+  // Index of n among the home nodes, or their count when n is not one.
+  std::size_t home_rank(Node n) const
+  {
+    auto it = std::lower_bound(home_nodes_.begin(), home_nodes_.end(), n);
+    return (it == home_nodes_.end() || *it != n) ? home_nodes_.size() : std::size_t(it - home_nodes_.begin());
+  }
+
+  // The home nodes, sorted, each with the input point nearest to it.
+  void find_home_nodes()
+  {
+    const std::size_t np = domain_.number_of_input_points();
+    home_nodes_.reserve(np);
+    for (std::size_t i = 0; i < np; ++i) home_nodes_.push_back(domain_.home_node(i));
+    std::sort(home_nodes_.begin(), home_nodes_.end());
+    home_nodes_.erase(std::unique(home_nodes_.begin(), home_nodes_.end()), home_nodes_.end());
+    home_nodes_.shrink_to_fit();
+    home_point_.assign(home_nodes_.size(), 0);
+    std::vector<double> best(home_nodes_.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < np; ++i) {
+      const std::size_t k = home_rank(domain_.home_node(i));
+      const double d = CGAL::to_double(CGAL::squared_distance(points_[i], domain_.position(home_nodes_[k])));
+      if (d < best[k]) { best[k] = d; home_point_[k] = std::uint32_t(i); }
+    }
+    handle_.assign(home_nodes_.size(), Handle());
+  }
+
+  // Connected components of the domain by breadth-first search; the input points of each.
+  void find_components()
+  {
+    const std::size_t n = domain_.number_of_nodes();
+    const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
+    std::vector<std::uint32_t> component(n, none);
+    std::vector<Node> queue;
+    for (Node s = 0; s < n; ++s) {
+      if (component[s] != none) continue;
+      const std::uint32_t c = std::uint32_t(component_size_.size());
+      component[s] = c;
+      queue.assign(1, s);
+      for (std::size_t q = 0; q < queue.size(); ++q)
+        for (int d = 0; d < 6; ++d) {
+          const Node m = domain_.neighbor(queue[q], d);
+          if (m != Domain::null_node() && component[m] == none) {
+            component[m] = c;
+            queue.push_back(m);
+          }
+        }
+      component_size_.push_back(queue.size());
+    }
+    // Input points grouped by component (counting sort).
+    const std::size_t np = domain_.number_of_input_points();
+    component_points_begin_.assign(component_size_.size() + 1, 0);
+    for (std::size_t i = 0; i < np; ++i) ++component_points_begin_[component[domain_.home_node(i)] + 1];
+    for (std::size_t c = 0; c < component_size_.size(); ++c) component_points_begin_[c + 1] += component_points_begin_[c];
+    component_points_.resize(np);
+    std::vector<std::size_t> fill(component_points_begin_.begin(), component_points_begin_.end() - 1);
+    for (std::size_t i = 0; i < np; ++i) component_points_[fill[component[domain_.home_node(i)]]++] = std::uint32_t(i);
+    component_sampled_.assign(component_size_.size(), 0);
+  }
+
+  const Domain& domain_;
+  Solver fmm_;
+  std::mt19937 random_;
+  std::vector<Point_3> points_;
+  std::vector<Sample> samples_;
+  std::vector<char> is_sample_;
+  Heap farthest_;                          // home nodes by time, largest on top
+  std::vector<Handle> handle_;             // per home node
+  std::vector<Node> home_nodes_;           // sorted
+  std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it
+  std::vector<std::size_t> component_size_, component_points_begin_;
+  std::vector<std::uint32_t> component_points_;
+  std::vector<char> component_sampled_;
+  std::size_t sampled_components_ = 0;
+};
+
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_FARTHEST_POINT_SAMPLER_3_H

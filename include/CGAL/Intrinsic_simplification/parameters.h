@@ -1,0 +1,90 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETERS_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <functional>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+namespace internal_np {
+// Tags of the package's own named parameters (kept out of CGAL::parameters, where a later CGAL
+// may add the same names).
+enum density_bound_t { density_bound };
+enum grid_spacing_t { grid_spacing };
+enum offset_radius_t { offset_radius };
+enum max_band_nodes_t { max_band_nodes };
+enum fmm_order_t { fmm_order };
+enum insertion_radii_t { insertion_radii };
+enum voronoi_cells_t { voronoi_cells };
+enum density_report_t { density_report };
+} // namespace internal_np
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+The package's named parameters. In CGAL 5.5 a package parameter cannot be chained after a
+built-in one (`CGAL::parameters::point_map(pm).density_bound(r)` does not compile), but it can
+start a chain (`parameters::density_bound(r).point_map(pm)`), and `combine(a, b)` joins two packs:
+`combine(parameters::density_bound(r), parameters::insertion_radii(std::ref(radii)),
+CGAL::parameters::point_map(pm).callback(cb))`. Package parameters do not chain with each other
+either: join them with `combine()`.
+*/
+namespace parameters {
+
+#define CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(NAME)                                                     \
+  template <class T>                                                                                      \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)                          \
+  {                                                                                                       \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                              \
+  }
+
+/// Density bound rho > 0: sampling stops once the farthest distance is below it.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_bound)
+/// Grid spacing h of the offset band.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(grid_spacing)
+/// Radius r of the offset balls.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(offset_radius)
+/// Refuse bands of more nodes (default 10^8).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_band_nodes)
+/// `Fmm_order::first` (default) or `Fmm_order::second`.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fmm_order)
+/// Output: `std::vector<double>&` receiving the insertion radius of every sample, in output order.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(insertion_radii)
+/// Output: `std::vector<std::size_t>&` receiving, per input point (input order), the output rank of the sample whose Voronoi cell holds it.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(voronoi_cells)
+/// Output: `Density_report&` receiving the independent check of the result.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
+
+#undef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER
+
+/// Joins two named-parameter packs into one (the parameters of `a` first).
+template <class T, class Tag, class NP>
+CGAL::Named_function_parameters<T, Tag, NP>
+combine(const CGAL::Named_function_parameters<T, Tag, CGAL::internal_np::No_property>& a, const NP& b)
+{
+  return CGAL::Named_function_parameters<T, Tag, NP>(a.v, b);
+}
+
+template <class T, class Tag, class Base, class NP>
+auto combine(const CGAL::Named_function_parameters<T, Tag, Base>& a, const NP& b)
+{
+  auto rest = combine(static_cast<const Base&>(a), b);
+  return CGAL::Named_function_parameters<T, Tag, decltype(rest)>(a.v, rest);
+}
+
+/// Joins three or more packs.
+template <class A, class B, class C, class... More>
+auto combine(const A& a, const B& b, const C& c, const More&... more)
+{
+  return combine(a, combine(b, c, more...));
+}
+
+} // namespace parameters
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_PARAMETERS_H

@@ -1,0 +1,213 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFY_POINT_SET_H
+#define CGAL_INTRINSIC_SIMPLIFY_POINT_SET_H
+
+#include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
+#include <CGAL/Intrinsic_simplification/Farthest_point_sampler_3.h>
+#include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
+#include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iterator>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+namespace internal {
+
+template <class T> struct is_named_parameters : std::false_type {};
+template <class T, class Tag, class Base>
+struct is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base> > : std::true_type {};
+
+template <class NP, class Tag, class T>
+void assign_output(const NP& np, Tag tag, const T& value)
+{
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  if constexpr (!std::is_same<decltype(get_parameter(np, tag)), CGAL::internal_np::Param_not_found>::value)
+    get_parameter(np, tag).get() = value;
+}
+
+/// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
+template <class ConcurrencyTag, class PointRange, class NamedParameters>
+std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Const_point_map PointMap;
+  typedef typename NP_helper::Geom_traits Kernel;
+  typedef Offset_band_grid_3<Kernel> Band;
+  namespace ip = Intrinsic_simplification::internal_np;
+
+  const PointMap point_map = NP_helper::get_const_point_map(points, np);
+  const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
+  if (n == 0) throw Invalid_input("intrinsic_simplify_point_set(): the point range is empty.");
+
+  // How many samples: number_of_output_points, else select_percentage (default 10%), capped by n.
+  const bool has_size = !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_output_points_t>::value;
+  const bool has_percentage = !is_default_parameter<NamedParameters, CGAL::internal_np::select_percentage_t>::value;
+  const bool has_rho = !is_default_parameter<NamedParameters, ip::density_bound_t>::value;
+  const double rho = choose_parameter(get_parameter(np, ip::density_bound), 0.0);
+  if (has_rho && !(rho > 0 && std::isfinite(rho)))
+    throw Invalid_input("intrinsic_simplify_point_set(): density_bound is " + std::to_string(rho) +
+                        "; it must be finite and > 0.");
+  std::size_t target = n;
+  if (has_size) {
+    const double m = double(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_output_points), 0));
+    if (!(m >= 1)) throw Invalid_input("intrinsic_simplify_point_set(): number_of_output_points must be >= 1.");
+    target = std::size_t((std::min)(m, double(n)));
+  } else if (has_percentage || !has_rho) {
+    const double pct = choose_parameter(get_parameter(np, CGAL::internal_np::select_percentage), 10.0);
+    if (!(pct > 0 && pct <= 100))
+      throw Invalid_input("intrinsic_simplify_point_set(): select_percentage is " + std::to_string(pct) +
+                          "; it must be in (0, 100].");
+    target = (std::max)(std::size_t(1), std::size_t(std::llround(double(n) * pct / 100.0)));
+  }
+  const std::function<bool(double)> callback =
+      choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
+  const Fmm_order order = choose_parameter(get_parameter(np, ip::fmm_order), Fmm_order::first);
+
+  // The band: the grid resolves the output, not the input: spacing an eighth of the expected
+  // output spacing (from the average input spacing s and the size ratio, or from rho), radius
+  // four spacings but at least 2 s so that the balls overlap.
+  Offset_band_parameters prm = default_offset_band_parameters<ConcurrencyTag>(points, point_map, 1.0, 4.0, 0);
+  const double s = prm.spacing;
+  if (!is_default_parameter<NamedParameters, ip::grid_spacing_t>::value)
+    prm.spacing = choose_parameter(get_parameter(np, ip::grid_spacing), 0.0);
+  else {
+    double output_spacing = s * std::sqrt(double(n) / double(target));
+    if (has_rho) output_spacing = (std::min)(output_spacing, rho);
+    prm.spacing = output_spacing / 8;
+  }
+  prm.radius = !is_default_parameter<NamedParameters, ip::offset_radius_t>::value
+                   ? double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0))
+                   : (std::max)(4 * prm.spacing, 2 * s);
+  prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
+  const Band band(points, prm, point_map, ConcurrencyTag());
+
+  std::vector<typename Kernel::Point_3> coordinates;
+  coordinates.reserve(n);
+  for (const auto& item : points) coordinates.push_back(get(point_map, item));
+  Farthest_point_sampler_3<Band> sampler(band, [&](std::size_t i) { return coordinates[i]; }, seed, order);
+
+  while (sampler.samples().size() < target) {
+    if (callback && !callback(double(sampler.samples().size()) / double(target))) break;
+    if (has_rho && sampler.farthest_distance() < rho) break;
+    if (sampler.insert_next() == nullptr) break; // the grid resolves no denser sampling
+  }
+  if (callback) callback(1.0);
+
+  std::vector<std::size_t> indices;
+  std::vector<double> radii;
+  for (const auto& s : sampler.samples()) {
+    indices.push_back(s.point);
+    radii.push_back(double(s.insertion_radius));
+  }
+  assign_output(np, ip::insertion_radii, radii);
+  if constexpr (!std::is_same<decltype(get_parameter(np, ip::voronoi_cells)), CGAL::internal_np::Param_not_found>::value) {
+    std::vector<std::size_t> cells(n);
+    for (std::size_t i = 0; i < n; ++i) cells[i] = sampler.solver().label(band.home_node(i));
+    get_parameter(np, ip::voronoi_cells).get() = cells;
+  }
+  if constexpr (!std::is_same<decltype(get_parameter(np, ip::density_report)), CGAL::internal_np::Param_not_found>::value) {
+    std::vector<typename Kernel::Point_3> sample_points;
+    for (std::size_t i : indices) sample_points.push_back(coordinates[i]);
+    get_parameter(np, ip::density_report).get() =
+        Fast_marching_density_checker<Band>(band, [&](std::size_t i) { return coordinates[i]; }, order)(
+            sample_points, double(sampler.farthest_distance()));
+  }
+  return indices;
+}
+
+} // namespace internal
+} // namespace Intrinsic_simplification
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Simplifies a point set intrinsically, by geodesic farthest point sampling, in place.
+
+Reorders `points` so that the kept points come first, in progressive order (every prefix is a
+coarser farthest-point sampling), the others after them in their original order, and returns an
+iterator to the first removed point (erase-remove idiom, as `grid_simplify_point_set()`). All
+properties of the kept points are kept. On an exception the range is left untouched.
+
+With `rho` the final farthest distance (the largest geodesic distance from the surface to the
+kept points), the result satisfies, up to a few grid spacings (see `Fast_marching_density_checker`):
+kept points are at least `rho` apart, every point is within `rho` of a kept point, and
+neighbouring kept points are at most `2 rho` apart.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (band construction)
+\tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`, for instance
+        `std::vector<Point_3>` or `CGAL::Point_set_3`
+
+\param points the input points
+\param np an optional sequence of named parameters among:
+\cgalNamedParamsBegin
+  \cgalParamNBegin{point_map} a readable property map from the range's value type to `Point_3` \cgalParamNEnd
+  \cgalParamNBegin{geom_traits} a model of `Kernel` \cgalParamNEnd
+  \cgalParamNBegin{number_of_output_points} how many points to keep (at most the input size) \cgalParamNEnd
+  \cgalParamNBegin{select_percentage} the percentage to keep, in (0, 100]; default 10 when neither a size nor a density bound is given \cgalParamNEnd
+  \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
+  \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes, fmm_order} the offset band and the solver (defaults: derived from the data and the output size) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters.
+\throws Intrinsic_simplification::Band_size_exceeded when the offset band would be too large.
+*/
+template <class ConcurrencyTag, class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters,
+          class = std::enable_if_t<Intrinsic_simplification::internal::is_named_parameters<NamedParameters>::value> >
+typename PointRange::iterator intrinsic_simplify_point_set(PointRange& points,
+                                                           const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const std::vector<std::size_t> kept =
+      Intrinsic_simplification::internal::intrinsic_sample<ConcurrencyTag>(points, np);
+  typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Item;
+  std::vector<Item> items(points.begin(), points.end());
+  std::vector<char> is_kept(items.size(), 0);
+  for (std::size_t i : kept) is_kept[i] = 1;
+  auto out = points.begin();
+  for (std::size_t i : kept) *out++ = items[i];
+  auto first_removed = out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (!is_kept[i]) *out++ = items[i];
+  return first_removed;
+}
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+Same as the in-place version, but copies the kept items (the range's value type), in progressive
+order, to `out` and leaves `points` unchanged.
+*/
+template <class ConcurrencyTag, class PointRange, class OutputIterator, class NamedParameters = CGAL::parameters::Default_named_parameters,
+          class = std::enable_if_t<!Intrinsic_simplification::internal::is_named_parameters<OutputIterator>::value> >
+OutputIterator intrinsic_simplify_point_set(const PointRange& points, OutputIterator out,
+                                            const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const std::vector<std::size_t> kept =
+      Intrinsic_simplification::internal::intrinsic_sample<ConcurrencyTag>(points, np);
+  auto begin = points.begin();
+  for (std::size_t i : kept) *out++ = *std::next(begin, std::ptrdiff_t(i));
+  return out;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFY_POINT_SET_H

@@ -1,0 +1,210 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// intrinsic_simplify_point_set() and the farthest point sampler: against a brute-force
+// farthest point sampling, the density guarantee on real scans, progressive and reproducible
+// output, Point_set_3 properties, several components, and bad input.
+
+#define BOOST_TEST_MODULE simplify
+#include <boost/test/included/unit_test.hpp>
+
+#include "analytic_surfaces.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+#include <CGAL/intrinsic_simplify_point_set.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::Point_set_3<Point> Point_set;
+namespace IS = CGAL::Intrinsic_simplification;
+namespace ISP = CGAL::Intrinsic_simplification::parameters;
+typedef IS::Offset_band_grid_3<K> Band;
+
+namespace {
+
+std::vector<Point> read_xyz(const std::string& name)
+{
+  std::vector<Point> pts;
+  BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/" + name, std::back_inserter(pts)));
+  return pts;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(matches_brute_force_farthest_point_sampling)
+{
+  // After every insertion, a fresh multi-source Fast Marching from all samples so far: the largest
+  // time at a home node is the next insertion radius. The heap and the incremental update must
+  // lose nothing (within the incremental/batch tolerance of one spacing, see test_fast_marching).
+  const std::vector<Point> pts = analytic::sphere<Point>(4000, 1.0);
+  IS::Offset_band_parameters prm;
+  prm.spacing = 0.04;
+  prm.radius = 0.16;
+  const Band band(pts, prm);
+  IS::Farthest_point_sampler_3<Band> sampler(band, [&](std::size_t i) { return pts[i]; }, 7);
+  std::vector<Point> samples;
+  std::size_t compared = 0, worse = 0;
+  for (int k = 0; k < 60; ++k) {
+    const auto* s = sampler.insert_next();
+    BOOST_REQUIRE(s != nullptr);
+    samples.push_back(pts[s->point]);
+    IS::Fast_marching_3<Band> batch(band);
+    for (std::size_t j = 0; j < samples.size(); ++j) batch.add_source(samples[j], IS::Fast_marching_3<Band>::Label(j));
+    batch.propagate();
+    double brute = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) brute = std::max(brute, batch.time(band.home_node(i)));
+    const double incremental = sampler.farthest_distance();
+    ++compared;
+    if (std::abs(brute - incremental) > prm.spacing) ++worse;
+  }
+  BOOST_TEST(compared == 60u);
+  BOOST_TEST(worse == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
+{
+  struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
+  std::vector<Case> cases;
+  cases.push_back({"kitten 500", read_xyz("points_3/kitten.xyz"), 500});
+  cases.push_back({"kitten 100", read_xyz("points_3/kitten.xyz"), 100});
+  cases.push_back({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
+  for (const Case& c : cases) {
+    std::vector<double> radii;
+    IS::Density_report report;
+    std::vector<Point> out;
+    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+        c.pts, std::back_inserter(out),
+        ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)),
+                     CGAL::parameters::number_of_output_points(c.size)));
+    BOOST_TEST_MESSAGE(c.name << ": " << report.to_json());
+    BOOST_TEST(out.size() == c.size);
+    BOOST_TEST(radii.size() == c.size);
+    BOOST_TEST(report.ok(), c.name << " fails " << report.failed_clauses());
+    BOOST_TEST(report.min_separation > 0.5 * report.rho);
+    // Insertion radii never increase.
+    std::size_t increases = 0;
+    for (std::size_t i = 1; i < radii.size(); ++i) increases += radii[i] > radii[i - 1];
+    BOOST_TEST(increases == 0u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(progressive_reproducible_and_interruptible)
+{
+  const std::vector<Point> pts = read_xyz("points_3/kitten.xyz");
+  auto run = [&](unsigned seed, std::size_t size) {
+    std::vector<Point> out;
+    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+        pts, std::back_inserter(out), CGAL::parameters::number_of_output_points(size).random_seed(seed));
+    return out;
+  };
+  const std::vector<Point> a = run(3, 300), b = run(3, 300), c = run(4, 300);
+  BOOST_TEST(a.size() == 300u);
+  BOOST_TEST((a == b));
+  BOOST_TEST(!(a == c));
+  // Interruption: the callback stops the run; what came out is a prefix of the full run.
+  std::size_t calls = 0;
+  std::vector<Point> part;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      pts, std::back_inserter(part),
+      CGAL::parameters::number_of_output_points(300).random_seed(3).callback([&](double) { return ++calls <= 120; }));
+  BOOST_TEST(part.size() == 120u);
+  BOOST_TEST(std::equal(part.begin(), part.end(), a.begin()));
+  // A density bound stops at the first sample closer than it; with a size too, whichever comes first.
+  std::vector<double> radii;
+  std::vector<Point> dense;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      pts, std::back_inserter(dense),
+      ISP::combine(ISP::density_bound(0.1), ISP::insertion_radii(std::ref(radii)), CGAL::parameters::random_seed(3)));
+  BOOST_REQUIRE(!radii.empty());
+  BOOST_TEST(radii.back() >= 0.1);
+  BOOST_TEST(dense.size() < pts.size());
+}
+
+BOOST_AUTO_TEST_CASE(in_place_on_point_set_3_keeps_properties)
+{
+  Point_set ps;
+  BOOST_REQUIRE(CGAL::IO::read_point_set(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply", ps));
+  BOOST_REQUIRE(ps.has_normal_map());
+  auto segment = ps.property_map<int>("segment_index");
+  BOOST_REQUIRE(segment.second);
+  // Remember every point's attributes by its coordinates.
+  std::map<std::array<double, 3>, std::pair<K::Vector_3, int> > original;
+  for (auto i : ps) original[{ps.point(i).x(), ps.point(i).y(), ps.point(i).z()}] = {ps.normal(i), segment.first[i]};
+  const std::size_t n = ps.size();
+  auto first_removed = CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      ps, CGAL::parameters::point_map(ps.point_map()).number_of_output_points(1000));
+  BOOST_TEST(std::size_t(std::distance(ps.begin(), first_removed)) == 1000u);
+  ps.remove(first_removed, ps.end());
+  ps.collect_garbage();
+  BOOST_TEST(ps.size() == 1000u);
+  std::size_t mismatched = 0;
+  for (auto i : ps) {
+    auto it = original.find({ps.point(i).x(), ps.point(i).y(), ps.point(i).z()});
+    if (it == original.end() || it->second.first != ps.normal(i) || it->second.second != segment.first[i]) ++mismatched;
+  }
+  BOOST_TEST(mismatched == 0u);
+  BOOST_TEST(n == 100000u);
+}
+
+BOOST_AUTO_TEST_CASE(every_component_is_sampled)
+{
+  std::vector<Point> pts = analytic::sphere<Point>(8000, 1.0, 1);
+  for (const Point& p : analytic::sphere<Point>(2000, 0.5, 2)) pts.emplace_back(p.x() + 5, p.y(), p.z());
+  std::vector<double> radii;
+  std::vector<std::size_t> cells;
+  std::vector<Point> out;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      pts, std::back_inserter(out),
+      ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::voronoi_cells(std::ref(cells)),
+                   CGAL::parameters::number_of_output_points(50)));
+  std::size_t on_small = 0;
+  for (const Point& p : out) on_small += p.x() > 3;
+  BOOST_TEST(on_small > 0u);
+  BOOST_TEST(on_small < 25u); // the smaller sphere has a quarter of the area
+  BOOST_TEST(std::isinf(radii[0]));
+  BOOST_TEST(std::isinf(radii[1]));
+  BOOST_TEST(std::isfinite(radii[2]));
+  // Every input point belongs to the cell of a sample on its own sphere.
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) wrong += (pts[i].x() > 3) != (out[cells[i]].x() > 3);
+  BOOST_TEST(wrong == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_left_intact)
+{
+  std::vector<Point> pts = analytic::sphere<Point>(2000, 1.0);
+  const std::vector<Point> copy = pts;
+  std::vector<Point> out;
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(std::vector<Point>(), std::back_inserter(out)),
+                    IS::Invalid_input);
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::density_bound(0.0)), IS::Invalid_input);
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::density_bound(-1.0)), IS::Invalid_input);
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, CGAL::parameters::select_percentage(0.0)),
+                    IS::Invalid_input);
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, CGAL::parameters::select_percentage(150.0)),
+                    IS::Invalid_input);
+  BOOST_TEST((pts == copy));
+  pts[5] = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  const std::vector<Point> with_nan = pts;
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, CGAL::parameters::number_of_output_points(10)),
+                    IS::Invalid_input);
+  BOOST_TEST(std::equal(pts.begin(), pts.end(), with_nan.begin(), [](const Point& a, const Point& b) {
+    return (a == b) || (std::isnan(a.x()) && std::isnan(b.x()));
+  }));
+  // More points asked than given: all of them, in progressive order (documented); duplicates are kept once.
+  std::vector<Point> few = analytic::sphere<Point>(300, 1.0);
+  few.insert(few.end(), few.begin(), few.begin() + 20); // 20 duplicates
+  out.clear();
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(few, std::back_inserter(out),
+                                                           CGAL::parameters::number_of_output_points(1000));
+  BOOST_TEST(out.size() <= few.size());
+  BOOST_TEST(out.size() >= 100u);
+}
