@@ -36,6 +36,8 @@
 #ifdef __GLIBC__
 #include <malloc.h> // malloc_trim
 #endif
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -116,6 +118,40 @@ bool reset_peak()
   return (std::fclose(f) == 0) && ok;
 }
 
+// CPU used by other processes (the machine is shared): busy time of /proc/stat minus our own.
+struct Cpu_snapshot
+{
+  double busy_s = -1, self_s = 0;
+  Clock::time_point t = Clock::now();
+};
+
+Cpu_snapshot cpu_snapshot()
+{
+  Cpu_snapshot c;
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  unsigned long long v[8] = {0, 0, 0, 0, 0, 0, 0, 0}; // user nice system idle iowait irq softirq steal
+  if (in >> cpu && cpu == "cpu") {
+    for (auto& x : v) in >> x;
+    if (in) c.busy_s = double(v[0] + v[1] + v[2] + v[5] + v[6] + v[7]) / double(sysconf(_SC_CLK_TCK));
+  }
+  rusage ru;
+  if (getrusage(RUSAGE_SELF, &ru) == 0)
+    c.self_s = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  return c;
+}
+
+// Average number of cores busy with other processes since `from` (-1 when unknown).
+double other_cores_since(const Cpu_snapshot& from)
+{
+  const Cpu_snapshot now = cpu_snapshot();
+  const double wall = std::chrono::duration<double>(now.t - from.t).count();
+  if (from.busy_s < 0 || now.busy_s < 0 || wall <= 0) return -1;
+  return (std::max)(0.0, ((now.busy_s - from.busy_s) - (now.self_s - from.self_s)) / wall);
+}
+
+Cpu_snapshot stage_cpu, run_cpu;
+
 bool peak_resettable = false;
 double lifetime_peak_mib = 0; // max of VmHWM over all readings (VmHWM is reset per stage)
 
@@ -130,12 +166,17 @@ void begin_stage()
   const double h = hwm_mib();
   lifetime_peak_mib = (std::max)(lifetime_peak_mib, h);
   if (peak_resettable) reset_peak();
+  stage_cpu = cpu_snapshot();
 }
 
 void print_memory(const char* stage)
 {
   const double h = hwm_mib(), r = rss_mib();
   lifetime_peak_mib = (std::max)(lifetime_peak_mib, h);
+  const double others = other_cores_since(stage_cpu);
+  if (others >= 0)
+    std::printf("    other processes used %.2f of %u cores on average during this stage%s\n", others,
+                std::thread::hardware_concurrency(), others > 0.25 ? " (timings of this stage are perturbed)" : "");
   if (peak_resettable)
     std::printf("    memory after %-28s VmRSS %9.1f MiB | VmHWM (peak during stage) %9.1f MiB | process peak %9.1f MiB\n",
                 stage, r, h, lifetime_peak_mib);
@@ -619,6 +660,7 @@ int main(int argc, char** argv)
                 peak_resettable ? ", VmHWM reset at each stage (/proc/self/clear_refs)" : " (VmHWM not resettable)");
     std::printf("kernel: Exact_predicates_inexact_constructions_kernel; FMM heap for the main sweep: Default_heap_selector\n");
     const auto t_all = Clock::now();
+    run_cpu = cpu_snapshot();
 
     if (!opt.accuracy_only) {
       const std::string file = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/meshes/armadillo.off";
@@ -633,8 +675,9 @@ int main(int argc, char** argv)
     }
     accuracy();
     rule('=');
-    std::printf("total run time: %.1f s; process peak memory: %.1f MiB\n", seconds_since(t_all),
-                (std::max)(lifetime_peak_mib, hwm_mib()));
+    std::printf("total run time: %.1f s; process peak memory: %.1f MiB; other processes used %.2f cores on average"
+                " during the run\n",
+                seconds_since(t_all), (std::max)(lifetime_peak_mib, hwm_mib()), other_cores_since(run_cpu));
     return EXIT_SUCCESS;
   } catch (const std::exception& e) {
     std::printf("ERROR: %s\n", e.what());

@@ -88,7 +88,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   if (!is_default_parameter<NamedParameters, ip::grid_spacing_t>::value)
     prm.spacing = choose_parameter(get_parameter(np, ip::grid_spacing), 0.0);
   else {
-    double output_spacing = s * std::sqrt(double(n) / double(target));
+    const bool has_target = has_size || has_percentage || !has_rho;
+    double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
     if (has_rho) output_spacing = (std::min)(output_spacing, rho);
     prm.spacing = output_spacing / 8;
   }

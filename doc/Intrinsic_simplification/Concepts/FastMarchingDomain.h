@@ -60,9 +60,9 @@ public:
   /// The number of nodes.
   std::size_t number_of_nodes() const;
 
-  /// The neighbour of `n` along `direction`, in `0 .. 5` with the convention of
-  /// `CGAL::Intrinsic_simplification::Grid_direction`: `2 * axis` is the negative and
-  /// `2 * axis + 1` the positive direction of `axis` (0: x, 1: y, 2: z); `null_node()` when
+  /// The neighbour of `n` along `direction`, from 0 to 5 with the convention of
+  /// `CGAL::Intrinsic_simplification::Grid_direction`: `2*axis` is the negative and
+  /// `2*axis+1` the positive direction of `axis` (0: x, 1: y, 2: z); `null_node()` when
   /// that grid node is not in the domain.
   Node neighbor(Node n, int direction) const;
 

@@ -11,8 +11,8 @@ obtained from a <b>heap selector</b>: a class `Selector` with a member alias tem
 template <class Value, class Compare> using heap = ...;   // a model of MutableHeap
 \endcode
 used as `typename Selector::template heap<Value, Compare>`. `Fast_marching_3` takes the selector
-as its `HeapSelector` parameter; the package provides `D_ary_heap_selector<Arity>`,
-`Pairing_heap_selector` and `Fibonacci_heap_selector`, and `Default_heap_selector`.
+as its `HeapSelector` parameter. The package provides `D_ary_heap_selector<Arity>`,
+`Pairing_heap_selector` and `Fibonacci_heap_selector`; `Default_heap_selector` names the default.
 
 <b>Order.</b> `Compare` is a strict weak ordering, default-constructed by the heap;
 `Compare(a, b)` is true when `a` is below `b` (served after `b`). `top()` is an element `t` for

@@ -150,8 +150,11 @@ private:
       const std::size_t k = home_rank(n);
       if (k == home_nodes_.size()) return;
       const Entry e{fmm_.time(n), std::uint32_t(k)};
-      if (handle_[k] == Handle()) handle_[k] = farthest_.push(e);
-      else farthest_.decrease(handle_[k], e); // the time went down: away from the top
+      if (!in_heap_[k]) {
+        handle_[k] = farthest_.push(e);
+        in_heap_[k] = true;
+      } else
+        farthest_.decrease(handle_[k], e); // the time went down: away from the top
     });
   }
 
@@ -179,6 +182,7 @@ private:
       if (d < best[k]) { best[k] = d; home_point_[k] = std::uint32_t(i); }
     }
     handle_.assign(home_nodes_.size(), Handle());
+    in_heap_.assign(home_nodes_.size(), false);
   }
 
   // Connected components of the domain by breadth-first search; the input points of each.
@@ -222,6 +226,7 @@ private:
   std::vector<char> is_sample_;
   Heap farthest_;                          // home nodes by time, largest on top
   std::vector<Handle> handle_;             // per home node
+  std::vector<bool> in_heap_;              // per home node (handles are never compared)
   std::vector<Node> home_nodes_;           // sorted
   std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it
   std::vector<std::size_t> component_size_, component_points_begin_;

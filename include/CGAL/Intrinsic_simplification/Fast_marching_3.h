@@ -34,8 +34,9 @@ enum class Fmm_order {
 multi-source and incremental.
 
 Every node holds an arrival time `T` and the label of the source whose front reached it first;
-`T` is the minimum over the sources of each source's own discrete distance, so labels form a
-discrete geodesic Voronoi diagram.
+a front only uses nodes of its own label, so away from bisectors `T` is the minimum over the
+sources of each source's own discrete distance and labels form a discrete geodesic Voronoi
+diagram (near bisectors a node may arrive up to one spacing later than that minimum).
 Sources are seeded with `add_source()` (exact distances around a point) or `seed()`, then
 `propagate()` marches the fronts. Seeding a new source into an existing state propagates it only
 where it arrives earlier than the current `T`: the front stops at nodes of the neighbouring
@@ -43,7 +44,7 @@ cells, so an insertion costs time proportional to the nodes it changes, not to t
 The visitor of `propagate()` is told every node whose time was lowered.
 
 The narrow band lives in a mutable heap of `HeapSelector`, with one handle per node.
-Memory: 20 bytes per node (time, label, handle), plus the narrow band.
+Memory: 20 bytes and one bit per node (time, label, heap handle, in-heap flag), plus the narrow band.
 
 \tparam Domain a model of `FastMarchingDomain` (for instance `Offset_band_grid_3`)
 \tparam HeapSelector a heap selector (see `Mutable_heaps.h`) whose heaps model `MutableHeap`
@@ -87,7 +88,7 @@ public:
     : domain_(domain), order_(order), h_(double(domain.spacing())),
       time_(domain.number_of_nodes(), infinity()),
       label_(domain.number_of_nodes(), null_label()),
-      handle_(domain.number_of_nodes())
+      handle_(domain.number_of_nodes()), in_heap_(domain.number_of_nodes(), false)
   {}
   /// @}
 
@@ -98,6 +99,7 @@ public:
     std::fill(time_.begin(), time_.end(), infinity());
     std::fill(label_.begin(), label_.end(), null_label());
     std::fill(handle_.begin(), handle_.end(), Handle());
+    in_heap_.assign(in_heap_.size(), false);
   }
 
   /// \name Sources
@@ -151,7 +153,7 @@ public:
     while (!heap_.empty()) {
       const Entry top = heap_.top();
       heap_.pop();
-      handle_[top.node] = Handle();
+      in_heap_[top.node] = false;
       ++accepted;
       on_lowered(top.node);
       const Label l = label_[top.node];
@@ -190,13 +192,15 @@ public:
 private:
   void push_or_decrease(Node n, Time t)
   {
-    if (handle_[n] == Handle())
+    if (!in_heap_[n]) {
       handle_[n] = heap_.push(Entry{t, n});
-    else
+      in_heap_[n] = true;
+    } else
       heap_.increase(handle_[n], Entry{t, n}); // "increase" toward the top: the time went down
   }
 
-  bool is_final(Node n) const { return handle_[n] == Handle(); }
+  // A handle is never compared: a default-constructed one may be a singular iterator (d_ary_heap).
+  bool is_final(Node n) const { return !in_heap_[n]; }
 
   // Upwind solution of sum_axes alpha_k (t - b_k)^2 = (F h)^2 at node m for the front of label l:
   // only neighbours reached by that front count, so that T is the minimum over the sources of each
@@ -249,6 +253,7 @@ private:
   std::vector<Time> time_;
   std::vector<Label> label_;
   std::vector<Handle> handle_;
+  std::vector<bool> in_heap_; // one bit per node
   Heap heap_;
   std::vector<std::pair<Node, typename Domain::FT> > scratch_;
   std::size_t updates_ = 0;

@@ -46,8 +46,9 @@ struct Fibonacci_heap_selector
   using heap = boost::heap::fibonacci_heap<Value, boost::heap::compare<Compare> >;
 };
 
-/// The default, chosen by measurement (see the engine benchmark in `doc/`).
-typedef Pairing_heap_selector Default_heap_selector;
+/// The default, chosen by measurement: the fastest of the five on full-band sweeps
+/// (`benchmark_geodesic_engine --heaps`, figures in `doc/Intrinsic_simplification/benchmarks.md`).
+typedef D_ary_heap_selector<4> Default_heap_selector;
 /// @}
 
 } // namespace Intrinsic_simplification

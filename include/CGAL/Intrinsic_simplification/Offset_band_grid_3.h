@@ -58,7 +58,7 @@ sparsely.
 
 Only band nodes are stored: 28 bytes per node (grid key, nearest input point, the four
 neighbours along x and y; the z neighbours are the adjacent nodes in storage order), plus
-4 bytes per input point. Nodes are numbered `0 .. number_of_nodes()-1`, grouped in grid columns
+4 bytes per input point (its home node), and 4 more each for per-point radii or speeds when given. Nodes are numbered `0 .. number_of_nodes()-1`, grouped in grid columns
 along z, so that the z neighbours of a node are the nodes stored just before and after it.
 
 Building costs one pass over the cells of every ball, parallel with `Parallel_tag`; it never
@@ -102,7 +102,8 @@ public:
   spacing and radii of `parameters`.
 
   \throws Invalid_input on an empty or too large point set, a non-finite coordinate,
-          a non-positive or non-finite spacing or radius, or a radius smaller than the spacing.
+          a non-positive or non-finite spacing or radius, a radius smaller than the spacing or
+          larger than 64 spacings, or more than 2^21 - 2 grid cells along an axis.
   \throws Band_size_exceeded when the band is estimated to exceed `parameters.max_nodes`.
   */
   template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
@@ -279,7 +280,7 @@ public:
   }
 
   /*!
-  An upper estimate of the node count of the band of `n` points with spacing `h` and
+  A quick estimate (a heuristic, not a bound) of the node count of the band of `n` points with spacing `h` and
   radii `r_i`, computed without allocating per-node memory: the number of cells of size
   `r_max` occupied by points, times the band volume `2 r_max^3` per occupied cell, capped by
   the total volume of the balls.
@@ -415,7 +416,8 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     msg << "Offset_band_grid_3: the offset band " << what << ' ' << std::size_t(nodes) << " nodes (about "
         << std::size_t(nodes * 48 / (1 << 20)) << " MiB with the solver state) for " << n
         << " points with grid spacing " << h_ << " and offset radius " << r_max_ << "; the limit is "
-        << prm.max_nodes << " nodes. Increase the spacing, decrease the radius, or raise max_band_nodes.";
+        << prm.max_nodes << " nodes. Increase the spacing, decrease the radius, or raise the limit"
+        << " (Offset_band_parameters::max_nodes, or the named parameter max_band_nodes).";
     throw Band_size_exceeded(msg.str(), std::size_t(nodes), prm.max_nodes);
   };
   if (estimate > double(prm.max_nodes)) refuse(estimate, "is estimated at");
@@ -643,7 +645,8 @@ average spacing `s` of the points (`compute_average_spacing()` over 6 neighbours
 than the bounding-box diagonal divided by `cells_per_diagonal` (0: no limit), since a finer grid
 costs memory without improving geodesics at the scale of the object. The radius is
 `radius_factor` times the spacing. With the defaults (`r = 4h`) the band is eight nodes thick,
-which keeps first-order Fast Marching within 3% of the geodesic distance; a thinner band makes
+which keeps first-order Fast Marching within 3% of the great-circle distance on a 200k-point
+sphere (4% on a tilted plane) beyond 30 spacings from the source; a thinner band makes
 first-order errors grow (see the user manual).
 
 \throws Invalid_input when the set has fewer than 7 points, a non-finite point, or all points coincide.

@@ -25,9 +25,10 @@ public:
 
 /*!
 \ingroup PkgIntrinsicSimplificationRef
-Thrown, before the memory is allocated, when the offset band would hold more grid
-nodes than the caller allows (`max_band_nodes`). The message names the spacing,
-the radius, the estimate and the limit.
+Thrown when the offset band would hold more grid nodes than the caller allows
+(`Offset_band_parameters::max_nodes`, or the named parameter `max_band_nodes`): first on a quick
+estimate, before any per-node memory is allocated, then on the exact count, before the band's
+arrays are allocated. The message names the spacing, the radius, the count and the limit.
 */
 class Band_size_exceeded : public std::length_error
 {
