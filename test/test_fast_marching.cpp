@@ -285,4 +285,5 @@ BOOST_AUTO_TEST_CASE(all_heaps_give_the_same_times)
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Pairing_heap_selector>(band)) == ref));
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Fibonacci_heap_selector>(band)) == ref));
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<2> >(band)) == ref));
+  BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Lazy_d_ary_heap_selector<4> >(band)) == ref));
 }

@@ -66,6 +66,10 @@ public:
   /// that grid node is not in the domain.
   Node neighbor(Node n, int direction) const;
 
+  /// The six neighbours of `n` at once, `out[d] == neighbor(n, d)`: the solver's hot path reads
+  /// them together (the band model fetches its stored x and y neighbours in one load).
+  void neighbors(Node n, Node out[6]) const;
+
   /// @}
 
   /// \name Metric and speed

@@ -66,7 +66,8 @@ private:
       return a.t < b.t || (a.t == b.t && a.home > b.home);
     }
   };
-  typedef typename HeapSelector::template heap<Entry, Lower> Heap;
+  // The home-node heap needs handles whatever the solver's heap is.
+  typedef typename D_ary_heap_selector<4>::template heap<Entry, Lower> Heap;
   typedef typename Heap::handle_type Handle;
 
 public:

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -44,7 +45,7 @@ cells, so an insertion costs time proportional to the nodes it changes, not to t
 The visitor of `propagate()` is told every node whose time was lowered.
 
 The narrow band lives in a mutable heap of `HeapSelector`, with one handle per node.
-Memory: 20 bytes and one bit per node (time, label, heap handle, in-heap flag), plus the narrow band.
+Memory: 16 bytes and one bit per node (time, label, heap handle, in-heap flag), plus the narrow band.
 
 \tparam Domain a model of `FastMarchingDomain` (for instance `Offset_band_grid_3`)
 \tparam HeapSelector a heap selector (see `Mutable_heaps.h`) whose heaps model `MutableHeap`
@@ -57,6 +58,8 @@ public:
   /// @{
   typedef typename Domain::Node Node;
   typedef typename Domain::Point_3 Point_3;
+  /// Times are returned as `double`, stored as `float` (relative precision 6e-8, ample against the
+  /// discretisation error), packed with the label so that an update reads one word per neighbour.
   typedef double Time;
   typedef std::uint32_t Label;
   /// @}
@@ -65,9 +68,15 @@ public:
   static constexpr Time infinity() { return std::numeric_limits<Time>::infinity(); }
 
 private:
+  typedef float Stored_time;
+  struct State
+  {
+    Stored_time t;
+    Label label;
+  };
   struct Entry
   {
-    Time t;
+    Stored_time t;
     Node node;
   };
   // Strict "a after b": the top is the smallest time, ties broken by node index for reproducibility.
@@ -79,16 +88,21 @@ private:
     }
   };
   typedef typename HeapSelector::template heap<Entry, Later> Heap;
-  typedef typename Heap::handle_type Handle;
+  // A mutable heap lowers an entry through its handle; an immutable one gets a second entry,
+  // and the stale one is skipped when it reaches the top (no handles then).
+  static constexpr bool mutable_heap =
+      !std::is_void<decltype(std::declval<Heap&>().push(std::declval<const Entry&>()))>::value;
+  template <class H, bool M> struct Handle_of { typedef typename H::handle_type type; };
+  template <class H> struct Handle_of<H, false> { struct type {}; };
+  typedef typename Handle_of<Heap, mutable_heap>::type Handle;
 
 public:
   /// \name Creation
   /// @{
   explicit Fast_marching_3(const Domain& domain, Fmm_order order = Fmm_order::first)
     : domain_(domain), order_(order), h_(double(domain.spacing())),
-      time_(domain.number_of_nodes(), infinity()),
-      label_(domain.number_of_nodes(), null_label()),
-      handle_(domain.number_of_nodes()), in_heap_(domain.number_of_nodes(), false)
+      state_(domain.number_of_nodes(), State{stored_infinity(), null_label()}),
+      handle_(mutable_heap ? domain.number_of_nodes() : 0), in_heap_(domain.number_of_nodes(), false)
   {}
   /// @}
 
@@ -96,8 +110,7 @@ public:
   void reset()
   {
     heap_.clear();
-    std::fill(time_.begin(), time_.end(), infinity());
-    std::fill(label_.begin(), label_.end(), null_label());
+    std::fill(state_.begin(), state_.end(), State{stored_infinity(), null_label()});
     std::fill(handle_.begin(), handle_.end(), Handle());
     in_heap_.assign(in_heap_.size(), false);
   }
@@ -111,10 +124,10 @@ public:
   */
   bool seed(Node node, Time t, Label label)
   {
-    if (!(t < time_[node])) return false;
-    time_[node] = t;
-    label_[node] = label;
-    push_or_decrease(node, t);
+    const Stored_time ts = Stored_time(t);
+    if (!(ts < state_[node].t)) return false;
+    state_[node] = State{ts, label};
+    push_or_decrease(node, ts);
     return true;
   }
 
@@ -153,17 +166,19 @@ public:
     while (!heap_.empty()) {
       const Entry top = heap_.top();
       heap_.pop();
+      if (!mutable_heap && top.t != state_[top.node].t) continue; // stale duplicate
       in_heap_[top.node] = false;
       ++accepted;
       on_lowered(top.node);
-      const Label l = label_[top.node];
+      const Label l = state_[top.node].label;
+      Node around[6];
+      domain_.neighbors(top.node, around);
       for (int d = 0; d < 6; ++d) {
-        const Node m = domain_.neighbor(top.node, d);
-        if (m == Domain::null_node() || time_[m] <= top.t) continue;
-        const Time t = solve(m, l);
-        if (t < time_[m]) {
-          time_[m] = t;
-          label_[m] = l;
+        const Node m = around[d];
+        if (m == Domain::null_node() || state_[m].t <= top.t) continue;
+        const Stored_time t = Stored_time(solve(m, l));
+        if (t < state_[m].t) {
+          state_[m] = State{t, l};
           push_or_decrease(m, t);
         }
       }
@@ -177,26 +192,36 @@ public:
 
   /// \name Access
   /// @{
-  Time time(Node n) const { return time_[n]; }
-  Label label(Node n) const { return label_[n]; }
-  const std::vector<Time>& times() const { return time_; }
-  const std::vector<Label>& labels() const { return label_; }
+  Time time(Node n) const { return Time(state_[n].t); }
+  Label label(Node n) const { return state_[n].label; }
+  /// A copy of the times of all nodes, in node order.
+  std::vector<Time> times() const
+  {
+    std::vector<Time> t(state_.size());
+    for (std::size_t i = 0; i < state_.size(); ++i) t[i] = Time(state_[i].t);
+    return t;
+  }
   const Domain& domain() const { return domain_; }
   Fmm_order order() const { return order_; }
   /// Total number of nodes that left the narrow band since construction.
   std::size_t number_of_accepted_nodes() const { return updates_; }
   /// Bytes held per node by the solver state (the narrow band not included).
-  static constexpr std::size_t bytes_per_node() { return sizeof(Time) + sizeof(Label) + sizeof(Handle); }
+  static constexpr std::size_t bytes_per_node() { return sizeof(State) + (mutable_heap ? sizeof(Handle) : 0); }
   /// @}
 
 private:
-  void push_or_decrease(Node n, Time t)
+  static constexpr Stored_time stored_infinity() { return std::numeric_limits<Stored_time>::infinity(); }
+
+  void push_or_decrease(Node n, Stored_time t)
   {
-    if (!in_heap_[n]) {
-      handle_[n] = heap_.push(Entry{t, n});
-      in_heap_[n] = true;
+    if constexpr (mutable_heap) {
+      if (!in_heap_[n])
+        handle_[n] = heap_.push(Entry{t, n});
+      else
+        heap_.increase(handle_[n], Entry{t, n}); // "increase" toward the top: the time went down
     } else
-      heap_.increase(handle_[n], Entry{t, n}); // "increase" toward the top: the time went down
+      heap_.push(Entry{t, n});
+    in_heap_[n] = true;
   }
 
   // A handle is never compared: a default-constructed one may be a singular iterator (d_ary_heap).
@@ -210,10 +235,14 @@ private:
     struct Axis { Time a, alpha, b; };
     Axis axes[3];
     int count = 0;
+    Node around[6];
+    domain_.neighbors(m, around);
+    auto time_of = [&](Node k) {
+      return (k == Domain::null_node() || state_[k].label != l) ? infinity() : Time(state_[k].t);
+    };
     for (int axis = 0; axis < 3; ++axis) {
-      const Node lo = domain_.neighbor(m, 2 * axis), hi = domain_.neighbor(m, 2 * axis + 1);
-      const Time tlo = (lo == Domain::null_node() || label_[lo] != l) ? infinity() : time_[lo];
-      const Time thi = (hi == Domain::null_node() || label_[hi] != l) ? infinity() : time_[hi];
+      const Node lo = around[2 * axis], hi = around[2 * axis + 1];
+      const Time tlo = time_of(lo), thi = time_of(hi);
       const bool use_lo = tlo <= thi;
       const Node up = use_lo ? lo : hi;
       const Time a = use_lo ? tlo : thi;
@@ -221,8 +250,8 @@ private:
       Axis ax{a, 1, a};
       if (order_ == Fmm_order::second && is_final(up)) {
         const Node up2 = domain_.neighbor(up, use_lo ? 2 * axis : 2 * axis + 1);
-        if (up2 != Domain::null_node() && label_[up2] == l && is_final(up2) && time_[up2] <= a)
-          ax = Axis{a, Time(2.25), (4 * a - time_[up2]) / 3};
+        const Time t2 = time_of(up2);
+        if (t2 <= a && is_final(up2)) ax = Axis{a, Time(2.25), (4 * a - t2) / 3};
       }
       axes[count++] = ax;
     }
@@ -250,8 +279,7 @@ private:
   const Domain& domain_;
   Fmm_order order_;
   double h_;
-  std::vector<Time> time_;
-  std::vector<Label> label_;
+  std::vector<State> state_;
   std::vector<Handle> handle_;
   std::vector<bool> in_heap_; // one bit per node
   Heap heap_;

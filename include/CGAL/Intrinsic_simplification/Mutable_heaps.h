@@ -32,6 +32,16 @@ struct D_ary_heap_selector
                                        boost::heap::compare<Compare> >;
 };
 
+/// `boost::heap::d_ary_heap` with the given arity, immutable: `Fast_marching_3` then inserts a
+/// second entry instead of lowering one, and skips stale entries at the top. No handles: 8 bytes
+/// per node less.
+template <unsigned Arity = 4>
+struct Lazy_d_ary_heap_selector
+{
+  template <class Value, class Compare>
+  using heap = boost::heap::d_ary_heap<Value, boost::heap::arity<Arity>, boost::heap::compare<Compare> >;
+};
+
 /// `boost::heap::pairing_heap`.
 struct Pairing_heap_selector
 {

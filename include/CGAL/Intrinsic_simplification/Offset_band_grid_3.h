@@ -161,6 +161,18 @@ public:
     }
   }
 
+  /// The six neighbours of `n`, in `Grid_direction` order (`null_node()` outside the band).
+  void neighbors(Node n, Node out[6]) const
+  {
+    const std::array<Node, 4>& xy = xy_neighbors_[n];
+    out[X_MINUS] = xy[X_MINUS];
+    out[X_PLUS] = xy[X_PLUS];
+    out[Y_MINUS] = xy[Y_MINUS];
+    out[Y_PLUS] = xy[Y_PLUS];
+    out[Z_MINUS] = (n > 0 && keys_[n - 1] + 1 == keys_[n]) ? n - 1 : null_node();
+    out[Z_PLUS] = (std::size_t(n) + 1 < keys_.size() && keys_[n + 1] == keys_[n] + 1) ? n + 1 : null_node();
+  }
+
   /// Whether some axis neighbour of `n` is outside the band.
   bool is_on_boundary(Node n) const
   {
