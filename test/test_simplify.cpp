@@ -208,3 +208,105 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_left_intact)
   BOOST_TEST(out.size() <= few.size());
   BOOST_TEST(out.size() >= 100u);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Side by side with CGAL's grid and hierarchy simplification, tuned to the same output size.
+
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/grid_simplify_point_set.h>
+#include <CGAL/hierarchy_simplify_point_set.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+
+namespace {
+
+// Coefficient of variation (std / mean) of the Euclidean nearest-neighbour distance.
+double nearest_neighbour_cv(const std::vector<Point>& pts)
+{
+  typedef CGAL::Search_traits_3<K> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  Search::Tree tree(pts.begin(), pts.end());
+  double sum = 0, sum2 = 0;
+  for (const Point& p : pts) {
+    Search search(tree, p, 2);
+    auto it = search.begin();
+    ++it; // the point itself
+    const double d = std::sqrt(it->second);
+    sum += d;
+    sum2 += d * d;
+  }
+  const double mean = sum / double(pts.size());
+  return std::sqrt(std::max(0.0, sum2 / double(pts.size()) - mean * mean)) / mean;
+}
+
+// Bisection on a scalar parameter (larger: fewer points) until the output size is within 5% of m.
+template <class Run>
+std::vector<Point> tune(double lo, double hi, std::size_t m, Run run)
+{
+  std::vector<Point> best;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    std::vector<Point> out = run(mid);
+    if (best.empty() || std::abs(double(out.size()) - double(m)) < std::abs(double(best.size()) - double(m))) best = out;
+    if (std::abs(double(out.size()) - double(m)) <= 0.05 * double(m)) break;
+    (out.size() > m ? lo : hi) = mid;
+  }
+  return best;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
+{
+  struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
+  std::vector<Case> cases;
+  cases.push_back({"kitten", read_xyz("points_3/kitten.xyz"), 500});
+  {
+    std::vector<Point> building;
+    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply",
+                                        std::back_inserter(building)));
+    cases.push_back({"building", building, 1000});
+  }
+  for (const Case& c : cases) {
+    const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(c.pts, 6);
+    std::vector<Point> ours;
+    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(c.pts, std::back_inserter(ours),
+                                                             CGAL::parameters::number_of_output_points(c.size));
+    const std::vector<Point> grid = tune(s, 1000 * s, c.size, [&](double cell) {
+      std::vector<Point> copy = c.pts;
+      copy.erase(CGAL::grid_simplify_point_set(copy, cell), copy.end());
+      return copy;
+    });
+    const std::vector<Point> hierarchy = tune(1.0, double(c.pts.size()), c.size, [&](double cluster) {
+      std::vector<Point> copy = c.pts;
+      copy.erase(CGAL::hierarchy_simplify_point_set(copy, CGAL::parameters::size(cluster).maximum_variation(0.33)),
+                 copy.end());
+      return copy;
+    });
+    // One band and one checker (the resolution ours uses) measure all three geodesically.
+    IS::Offset_band_parameters prm;
+    prm.spacing = s * std::sqrt(double(c.pts.size()) / double(c.size)) / 8;
+    prm.radius = std::max(4 * prm.spacing, 2 * s);
+    const Band band(c.pts, prm);
+    const IS::Fast_marching_density_checker<Band> checker(band, [&](std::size_t i) { return c.pts[i]; });
+    struct Quality { double ratio, cv; IS::Density_report report; };
+    auto quality = [&](const std::vector<Point>& out) {
+      IS::Density_report r = checker(out, 0);
+      r = checker(out, r.coverage_radius); // judged against its own coverage radius
+      return Quality{r.coverage_radius / r.min_separation, nearest_neighbour_cv(out), r};
+    };
+    const Quality q_ours = quality(ours), q_grid = quality(grid), q_hierarchy = quality(hierarchy);
+    BOOST_TEST_MESSAGE(c.name << " -> " << c.size << " | coverage / min separation (geodesic), NN spacing CV:"
+                              << " ours (" << ours.size() << ") " << q_ours.ratio << ", " << q_ours.cv
+                              << " | grid (" << grid.size() << ") " << q_grid.ratio << ", " << q_grid.cv
+                              << " | hierarchy (" << hierarchy.size() << ") " << q_hierarchy.ratio << ", " << q_hierarchy.cv
+                              << " | ours: " << q_ours.report.to_json());
+    BOOST_TEST(q_ours.report.ok());
+    BOOST_TEST(q_ours.ratio < q_grid.ratio);
+    BOOST_TEST(q_ours.ratio < q_hierarchy.ratio);
+    BOOST_TEST(q_ours.cv < q_grid.cv);
+    BOOST_TEST(q_ours.cv < q_hierarchy.cv);
+    BOOST_TEST(std::abs(double(grid.size()) - double(c.size)) <= 0.05 * double(c.size));
+    BOOST_TEST(std::abs(double(hierarchy.size()) - double(c.size)) <= 0.05 * double(c.size));
+  }
+}
