@@ -9,3 +9,7 @@ target_compile_definitions(benchmark_geodesic_engine PRIVATE
 intrinsic_simplification_program(intrinsic_simplify intrinsic_simplify.cpp)
 target_compile_definitions(intrinsic_simplify PRIVATE
   INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
+
+intrinsic_simplification_program(benchmark_simplification benchmark_simplification.cpp)
+target_compile_definitions(benchmark_simplification PRIVATE
+  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")

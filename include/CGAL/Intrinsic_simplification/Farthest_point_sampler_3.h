@@ -132,7 +132,8 @@ public:
   /// Bytes held by the sampler: the solver state per node, and per input point.
   std::size_t memory_bytes() const
   {
-    return Solver::bytes_per_node() * domain_.number_of_nodes() + points_.capacity() * sizeof(Point_3) +
+    return (Solver::bytes_per_node() + sizeof(std::uint32_t)) * domain_.number_of_nodes() +
+           points_.capacity() * sizeof(Point_3) +
            is_sample_.capacity() + component_points_.capacity() * sizeof(std::uint32_t) +
            home_nodes_.capacity() * (sizeof(Node) + sizeof(Handle) + sizeof(std::uint32_t)) +
            farthest_.size() * 48; // heap node, as allocated by Boost.Heap
@@ -162,9 +163,10 @@ private:
   // Index of n among the home nodes, or their count when n is not one.
   std::size_t home_rank(Node n) const
   {
-    auto it = std::lower_bound(home_nodes_.begin(), home_nodes_.end(), n);
-    return (it == home_nodes_.end() || *it != n) ? home_nodes_.size() : std::size_t(it - home_nodes_.begin());
+    const std::uint32_t k = home_rank_[n];
+    return k == no_rank() ? home_nodes_.size() : std::size_t(k);
   }
+  static constexpr std::uint32_t no_rank() { return (std::numeric_limits<std::uint32_t>::max)(); }
 
   // The home nodes, sorted, each with the input point nearest to it.
   void find_home_nodes()
@@ -175,6 +177,8 @@ private:
     std::sort(home_nodes_.begin(), home_nodes_.end());
     home_nodes_.erase(std::unique(home_nodes_.begin(), home_nodes_.end()), home_nodes_.end());
     home_nodes_.shrink_to_fit();
+    home_rank_.assign(domain_.number_of_nodes(), no_rank());
+    for (std::size_t k = 0; k < home_nodes_.size(); ++k) home_rank_[home_nodes_[k]] = std::uint32_t(k);
     home_point_.assign(home_nodes_.size(), 0);
     std::vector<double> best(home_nodes_.size(), std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < np; ++i) {
@@ -229,6 +233,7 @@ private:
   std::vector<Handle> handle_;             // per home node
   std::vector<bool> in_heap_;              // per home node (handles are never compared)
   std::vector<Node> home_nodes_;           // sorted
+  std::vector<std::uint32_t> home_rank_;   // per node: its index in home_nodes_, or no_rank()
   std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it
   std::vector<std::size_t> component_size_, component_points_begin_;
   std::vector<std::uint32_t> component_points_;
