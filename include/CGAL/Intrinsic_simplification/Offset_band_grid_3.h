@@ -394,8 +394,17 @@ private:
   template <class ConcurrencyTag, class PointRange, class PointMap>
   void build(const PointRange& points, const Offset_band_parameters& prm, PointMap point_map);
 
+  // floor and ceil of grid coordinates, which are positive (all balls lie at least one spacing
+  // inside the grid): a truncation, where std::floor may be a libm call in the hot loop.
+  static std::int64_t floor_positive(double x) { return std::int64_t(x); }
+  static std::int64_t ceil_positive(double x)
+  {
+    const std::int64_t i = std::int64_t(x);
+    return i + (double(i) < x);
+  }
+
   // Grid-unit point with its radius, the input of the block pass.
-  struct Grid_point { double x, y, z, r; };
+  struct Grid_point { double x, y, z; float r; std::uint32_t index; };
 
   double origin_[3] = {0, 0, 0};
   double h_ = 1;
@@ -450,7 +459,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     const auto& p = get(point_map, item);
     const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
     for (int a = 0; a < 3; ++a) { lo[a] = (std::min)(lo[a], c[a]); hi[a] = (std::max)(hi[a], c[a]); }
-    gp.push_back({c[0], c[1], c[2], 0});
+    gp.push_back({c[0], c[1], c[2], 0.f, std::uint32_t(gp.size())});
   }
   for (int a = 0; a < 3; ++a) {
     origin_[a] = lo[a] - r_max_ - h_;
@@ -466,7 +475,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     gp[i].x = (gp[i].x - origin_[0]) / h_;
     gp[i].y = (gp[i].y - origin_[1]) / h_;
     gp[i].z = (gp[i].z - origin_[2]) / h_;
-    gp[i].r = (prm.radii.empty() ? prm.radius : prm.radii[i]) / h_;
+    gp[i].r = float((prm.radii.empty() ? prm.radius : prm.radii[i]) / h_);
   }
 
   // 1. Bucket the points by home block (the block containing them).
@@ -488,6 +497,12 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
       home_begin.push_back(i);
     }
   home_begin.push_back(n);
+  // The points in home-block order, so that the block pass reads them sequentially.
+  {
+    std::vector<Grid_point> sorted(n);
+    internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) { sorted[i] = gp[by_block[i].second]; });
+    gp.swap(sorted);
+  }
 
   // 2. Candidate blocks: every block touched by a ball (a ball spans at most the 27 blocks around its home).
   std::vector<Key> blocks;
@@ -496,7 +511,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
                            std::numeric_limits<std::int64_t>::max()};
     std::int64_t bhi[3] = {-1, -1, -1};
     for (std::size_t i = home_begin[b]; i < home_begin[b + 1]; ++i) {
-      const Grid_point& q = gp[by_block[i].second];
+      const Grid_point& q = gp[i];
       const double c[3] = {q.x, q.y, q.z};
       for (int a = 0; a < 3; ++a) {
         blo[a] = (std::min)(blo[a], block_of(std::ceil(c[a] - q.r)));
@@ -544,23 +559,27 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
             if (hb == home_blocks.end() || *hb != block_key(ix, iy, iz)) continue;
             const std::size_t hbi = std::size_t(hb - home_blocks.begin());
             for (std::size_t j = home_begin[hbi]; j < home_begin[hbi + 1]; ++j) {
-              const std::uint32_t pi = by_block[j].second;
-              const Grid_point& q = gp[pi];
-              const double r2 = q.r * q.r;
-              const std::int64_t xa = (std::max)(x0, std::int64_t(std::ceil(q.x - q.r)));
-              const std::int64_t xb = (std::min)(x0 + B - 1, std::int64_t(std::floor(q.x + q.r)));
+              const Grid_point& q = gp[j];
+              const std::uint32_t pi = q.index;
+              // Most points of the 27 home blocks around do not reach this block: reject on the bounding box.
+              if (q.x + q.r < double(x0) || q.x - q.r > double(x0 + B - 1) || q.y + q.r < double(y0) ||
+                  q.y - q.r > double(y0 + B - 1) || q.z + q.r < double(z0) || q.z - q.r > double(z0 + B - 1))
+                continue;
+              const double r2 = double(q.r) * double(q.r);
+              const std::int64_t xa = (std::max)(x0, ceil_positive(q.x - q.r));
+              const std::int64_t xb = (std::min)(x0 + B - 1, floor_positive(q.x + q.r));
               for (std::int64_t x = xa; x <= xb; ++x) {
                 const double dx = double(x) - q.x, rx2 = r2 - dx * dx;
                 if (rx2 < 0) continue;
                 const double ry = std::sqrt(rx2);
-                const std::int64_t ya = (std::max)(y0, std::int64_t(std::ceil(q.y - ry)));
-                const std::int64_t yb = (std::min)(y0 + B - 1, std::int64_t(std::floor(q.y + ry)));
+                const std::int64_t ya = (std::max)(y0, ceil_positive(q.y - ry));
+                const std::int64_t yb = (std::min)(y0 + B - 1, floor_positive(q.y + ry));
                 for (std::int64_t y = ya; y <= yb; ++y) {
                   const double dy = double(y) - q.y, ry2 = rx2 - dy * dy;
                   if (ry2 < 0) continue;
                   const double rz = std::sqrt(ry2);
-                  const std::int64_t za = (std::max)(z0, std::int64_t(std::ceil(q.z - rz)));
-                  const std::int64_t zb = (std::min)(z0 + B - 1, std::int64_t(std::floor(q.z + rz)));
+                  const std::int64_t za = (std::max)(z0, ceil_positive(q.z - rz));
+                  const std::int64_t zb = (std::min)(z0 + B - 1, floor_positive(q.z + rz));
                   const std::size_t row = std::size_t(((x - x0) * B + (y - y0)) * B - z0);
                   const double dxy2 = dx * dx + dy * dy;
                   for (std::int64_t z = za; z <= zb; ++z) {
@@ -643,9 +662,10 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
 
   // 6. Home node of every point: the grid node nearest to it (within h*sqrt(3)/2 <= r_i, so in the band).
   home_node_.resize(n);
-  internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
-    home_node_[i] = locate({std::int64_t(std::llround(gp[i].x)), std::int64_t(std::llround(gp[i].y)),
-                            std::int64_t(std::llround(gp[i].z))});
+  internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t j) {
+    const Grid_point& q = gp[j];
+    home_node_[q.index] = locate({std::int64_t(std::llround(q.x)), std::int64_t(std::llround(q.y)),
+                                  std::int64_t(std::llround(q.z))});
   });
 }
 
