@@ -35,7 +35,7 @@ are reordered in both directions or removed (the farthest-point heap of paper se
 obsolete entries); the three Boost.Heap models below provide all of them.
 
 \cgalHasModel `boost::heap::d_ary_heap<Value, boost::heap::arity<Arity>, boost::heap::mutable_<true>, boost::heap::compare<Compare> >` (from `D_ary_heap_selector<Arity>`; without `mutable_<true>` a d-ary heap has no handles)
-\cgalHasModel `boost::heap::pairing_heap<Value, boost::heap::compare<Compare> >` (from `Pairing_heap_selector`, the default)
+\cgalHasModel `boost::heap::pairing_heap<Value, boost::heap::compare<Compare> >` (from `Pairing_heap_selector`)
 \cgalHasModel `boost::heap::fibonacci_heap<Value, boost::heap::compare<Compare> >` (from `Fibonacci_heap_selector`)
 
 \note The handle of the mutable d-ary heap wraps a `std::list` iterator, and a default-constructed
