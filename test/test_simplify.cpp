@@ -69,6 +69,33 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_farthest_point_sampling)
   BOOST_TEST(worse == 0u);
 }
 
+BOOST_AUTO_TEST_CASE(work_per_insertion_is_the_new_cell)
+{
+  // The total number of node updates over M insertions grows as band size x log M (each insertion
+  // updates its new cell only, about nodes / k nodes at the k-th), not as band size x M.
+  const std::vector<Point> pts = analytic::sphere<Point>(20000, 1.0);
+  IS::Offset_band_parameters prm;
+  prm.spacing = 0.02;
+  prm.radius = 0.08;
+  const Band band(pts, prm);
+  IS::Farthest_point_sampler_3<Band> sampler(band, [&](std::size_t i) { return pts[i]; }, 1);
+  const std::size_t M = 1000;
+  std::size_t previous = 0, largest_late = 0;
+  for (std::size_t k = 0; k < M; ++k) {
+    BOOST_REQUIRE(sampler.insert_next() != nullptr);
+    const std::size_t updates = sampler.number_of_node_updates() - previous;
+    previous = sampler.number_of_node_updates();
+    if (k >= M / 2) largest_late = std::max(largest_late, updates);
+  }
+  const double nodes = double(band.number_of_nodes());
+  const double ratio = double(sampler.number_of_node_updates()) / (nodes * std::log(double(M)));
+  BOOST_TEST_MESSAGE("band " << nodes << " nodes, " << sampler.number_of_node_updates()
+                             << " node updates for " << M << " samples: " << ratio
+                             << " x nodes x ln M; largest insertion after M/2: " << largest_late << " nodes");
+  BOOST_TEST(ratio < 1.5);
+  BOOST_TEST(double(largest_late) < 20 * nodes / double(M)); // a late cell is about nodes / M
+}
+
 BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
 {
   struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
@@ -76,6 +103,12 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
   cases.push_back({"kitten 500", read_xyz("points_3/kitten.xyz"), 500});
   cases.push_back({"kitten 100", read_xyz("points_3/kitten.xyz"), 100});
   cases.push_back({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
+  {
+    std::vector<Point> building;
+    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply",
+                                        std::back_inserter(building)));
+    cases.push_back({"building 2000", building, 2000});
+  }
   for (const Case& c : cases) {
     std::vector<double> radii;
     IS::Density_report report;
@@ -99,14 +132,20 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
 BOOST_AUTO_TEST_CASE(progressive_reproducible_and_interruptible)
 {
   const std::vector<Point> pts = read_xyz("points_3/kitten.xyz");
+  // The grid follows the requested size by default; fixed here so that runs of different sizes
+  // share it, and a smaller request must then be a prefix of a larger one.
   auto run = [&](unsigned seed, std::size_t size) {
     std::vector<Point> out;
     CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-        pts, std::back_inserter(out), CGAL::parameters::number_of_output_points(size).random_seed(seed));
+        pts, std::back_inserter(out),
+        ISP::combine(ISP::grid_spacing(0.01), ISP::offset_radius(0.04),
+                     CGAL::parameters::number_of_output_points(size).random_seed(seed)));
     return out;
   };
-  const std::vector<Point> a = run(3, 300), b = run(3, 300), c = run(4, 300);
+  const std::vector<Point> a = run(3, 300), b = run(3, 300), c = run(4, 300), shorter = run(3, 100);
   BOOST_TEST(a.size() == 300u);
+  // Progressive: a smaller request is a prefix of a larger one (same seed).
+  BOOST_TEST(std::equal(shorter.begin(), shorter.end(), a.begin()));
   BOOST_TEST((a == b));
   BOOST_TEST(!(a == c));
   // Interruption: the callback stops the run; what came out is a prefix of the full run.
@@ -114,7 +153,10 @@ BOOST_AUTO_TEST_CASE(progressive_reproducible_and_interruptible)
   std::vector<Point> part;
   CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
       pts, std::back_inserter(part),
-      CGAL::parameters::number_of_output_points(300).random_seed(3).callback([&](double) { return ++calls <= 120; }));
+      ISP::combine(ISP::grid_spacing(0.01), ISP::offset_radius(0.04),
+                   CGAL::parameters::number_of_output_points(300).random_seed(3).callback([&](double) {
+                     return ++calls <= 120;
+                   })));
   BOOST_TEST(part.size() == 120u);
   BOOST_TEST(std::equal(part.begin(), part.end(), a.begin()));
   // A density bound stops at the first sample closer than it; with a size too, whichever comes first.

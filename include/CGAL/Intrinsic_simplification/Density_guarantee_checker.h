@@ -27,7 +27,8 @@ What a density-guarantee check measured (paper section 3.4), geodesic distances 
 struct Density_report
 {
   double rho = 0;                     ///< the density bound claimed by the result
-  double tolerance = 0;               ///< discretisation tolerance of the check
+  double tolerance = 0;               ///< discretisation tolerance of the separation and coverage clauses
+  double neighbor_tolerance = 0;      ///< discretisation tolerance of the neighbour clause
   std::size_t number_of_samples = 0;
   std::size_t number_of_neighbor_pairs = 0; ///< pairs of samples whose Voronoi cells touch
   double min_separation = 0;          ///< smallest distance between two samples
@@ -36,7 +37,7 @@ struct Density_report
   double max_neighbor_distance = 0;   ///< largest distance between two neighbouring samples
   bool separation_ok = false;         ///< (a) min_separation >= rho - tolerance
   bool coverage_ok = false;           ///< every input point within rho + tolerance of a sample
-  bool neighbors_ok = false;          ///< (b) max_neighbor_distance <= 2 rho + tolerance
+  bool neighbors_ok = false;          ///< (b) max_neighbor_distance <= 2 rho + neighbor_tolerance
 
   bool ok() const { return separation_ok && coverage_ok && neighbors_ok; }
   /// The clauses that failed, empty when `ok()`.
@@ -57,7 +58,8 @@ struct Density_report
     auto num = [&](double v) -> std::ostream& { return std::isfinite(v) ? (o << v) : (o << "null"); };
     o << "{\"rho\": ";
     num(rho) << ", \"tolerance\": ";
-    num(tolerance) << ", \"number_of_samples\": " << number_of_samples
+    num(tolerance) << ", \"neighbor_tolerance\": ";
+    num(neighbor_tolerance) << ", \"number_of_samples\": " << number_of_samples
                    << ", \"number_of_neighbor_pairs\": " << number_of_neighbor_pairs << ", \"min_separation\": ";
     num(min_separation) << ", \"coverage_radius\": ";
     num(coverage_radius) << ", \"coverage_radius_nodes\": ";
@@ -78,8 +80,8 @@ multi-source Fast Marching from the samples over the domain.
 
 From that single run: the coverage radius is the largest arrival time at an input point (its
 home node); two samples are neighbours when their Voronoi cells share a grid edge `(n, m)` in the
-middle of the band (both nodes within half a ball radius of their nearest input point, so that
-no off-surface shortcut or bridge counts), and their distance is estimated by the smallest
+surface layer of the band (both nodes within `sqrt(3) h` of their nearest input point, so that no
+off-surface shortcut or bridge counts), and their distance is estimated by the smallest
 `T(n) + T(m)` over their shared edges (the path sample - n - m - sample, less the
 edge, whose length is within `h` of it). The closest pair of samples is always a pair of
 neighbours (the midpoint of their geodesic is nearer to them than to any other sample), so the
@@ -87,7 +89,9 @@ smallest neighbour distance is the separation.
 
 The default tolerance is `3h`: one spacing for the edge estimate above, one for the difference
 between an incremental and a batch Fast Marching at bisectors (see `Fast_marching_3`), and one for
-the sample being the input point nearest to the farthest node rather than that node.
+the sample being the input point nearest to the farthest node rather than that node. The
+neighbour clause adds `2 sqrt(3) h`: its two edge nodes may each lie that far off the surface,
+where times exceed the surface's by up to that much.
 
 \cgalModels `DensityGuaranteeChecker`
 
@@ -105,18 +109,20 @@ public:
   Fast_marching_density_checker(const Domain& domain, PointAccess point, Fmm_order order = Fmm_order::first)
     : domain_(domain), order_(order)
   {
-    // Surface nodes: within half its ball radius of the nearest input point (the middle of the band).
+    // Surface nodes: within sqrt(3) h of the nearest input point, a layer thick enough to be
+    // connected along the grid axes.
     surface_.resize(domain.number_of_nodes());
+    const double h = double(domain.spacing()), layer2 = 3 * h * h;
     for (Node n = 0; n < domain.number_of_nodes(); ++n) {
-      const std::size_t i = domain.nearest_point(n);
-      const double d2 = CGAL::to_double(CGAL::squared_distance(domain.position(n), point(i)));
-      const double half = 0.5 * double(domain.radius(i));
-      surface_[n] = d2 <= half * half;
+      const double d2 = CGAL::to_double(CGAL::squared_distance(domain.position(n), point(domain.nearest_point(n))));
+      surface_[n] = d2 <= layer2;
     }
   }
 
   /// The default tolerance: 3 grid spacings.
   double default_tolerance() const { return 3 * double(domain_.spacing()); }
+  /// The tolerance of the neighbour clause: the default one plus twice the depth of the surface layer, 2 sqrt(3) h.
+  double neighbor_tolerance(double tolerance) const { return tolerance + 2 * std::sqrt(3.0) * double(domain_.spacing()); }
 
   /*!
   Checks samples at positions `samples` (points of the domain) against the bound `rho`.
@@ -127,6 +133,7 @@ public:
     Density_report report;
     report.rho = rho;
     report.tolerance = tolerance < 0 ? default_tolerance() : tolerance;
+    report.neighbor_tolerance = neighbor_tolerance(report.tolerance);
     report.number_of_samples = samples.size();
     if (samples.empty()) {
       report.coverage_radius = report.coverage_radius_nodes = std::numeric_limits<double>::infinity();
@@ -178,7 +185,7 @@ public:
     const double tol = report.tolerance;
     report.separation_ok = samples.size() < 2 || report.min_separation >= rho - tol;
     report.coverage_ok = coverage_points <= rho + tol;
-    report.neighbors_ok = report.max_neighbor_distance <= 2 * rho + tol;
+    report.neighbors_ok = report.max_neighbor_distance <= 2 * rho + report.neighbor_tolerance;
     return report;
   }
 
