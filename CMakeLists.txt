@@ -34,10 +34,12 @@ add_library(intrinsic_simplification_warnings INTERFACE)
 target_compile_options(intrinsic_simplification_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-declarations>)
 
-# Programs link the package, TBB when present, and the warnings.
+# Programs link the package, TBB when present, and the warnings; they find CGAL's data set
+# through INTRINSIC_SIMPLIFICATION_DATA.
 function(intrinsic_simplification_program name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE Intrinsic_simplification intrinsic_simplification_warnings)
+  target_compile_definitions(${name} PRIVATE INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
   if(TARGET CGAL::TBB_support)
     target_link_libraries(${name} PRIVATE CGAL::TBB_support)
   endif()

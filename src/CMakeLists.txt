@@ -1,15 +1,4 @@
-intrinsic_simplification_program(intrinsic_geodesics intrinsic_geodesics.cpp)
-target_compile_definitions(intrinsic_geodesics PRIVATE
-  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
-
-intrinsic_simplification_program(benchmark_geodesic_engine benchmark_geodesic_engine.cpp)
-target_compile_definitions(benchmark_geodesic_engine PRIVATE
-  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
-
 intrinsic_simplification_program(intrinsic_simplify intrinsic_simplify.cpp)
-target_compile_definitions(intrinsic_simplify PRIVATE
-  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
-
+intrinsic_simplification_program(intrinsic_geodesics intrinsic_geodesics.cpp)
+intrinsic_simplification_program(benchmark_geodesic_engine benchmark_geodesic_engine.cpp)
 intrinsic_simplification_program(benchmark_simplification benchmark_simplification.cpp)
-target_compile_definitions(benchmark_simplification PRIVATE
-  INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")

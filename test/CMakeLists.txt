@@ -2,8 +2,6 @@
 function(intrinsic_simplification_test name)
   intrinsic_simplification_program(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short)
 endfunction()
 
