@@ -52,6 +52,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -353,7 +354,8 @@ std::vector<Point> sample_armadillo(std::size_t N)
 struct Quality
 {
   bool valid = false;
-  double coverage = 0, min_sep = 0, ratio = 0, max_neighbor = 0, tolerance = 0;
+  double coverage = 0, min_sep = 0, ratio = 0, max_neighbor = 0, tolerance = 0, neighbor_tolerance = 0;
+  std::size_t empty_components = 0, uncovered_points = 0; // band components without a sample, their input points
   std::size_t pairs = 0;
   bool sep_ok = false, neighbors_ok = false;
   double nn_mean = 0, nn_cv = 0, nn_min = 0;
@@ -633,9 +635,54 @@ Method_result run_bruteforce(const std::vector<Point>& points, std::size_t M)
 // Quality
 // ------------------------------------------------------------------------------------------
 
-Quality evaluate(const Checker& checker, const std::vector<Point>& samples)
+// Connected components of the band (breadth-first search along the grid axes), and the input
+// points of each: a sampling that misses a component has an infinite coverage radius.
+struct Components
+{
+  std::vector<std::uint32_t> of_node;
+  std::vector<std::size_t> points; // input points per component
+};
+
+Components band_components(const Band& band)
+{
+  Components c;
+  const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
+  c.of_node.assign(band.number_of_nodes(), none);
+  std::vector<Band::Node> queue;
+  std::size_t count = 0;
+  for (Band::Node s = 0; s < band.number_of_nodes(); ++s) {
+    if (c.of_node[s] != none) continue;
+    c.of_node[s] = std::uint32_t(count);
+    queue.assign(1, s);
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      for (int d = 0; d < 6; ++d) {
+        const Band::Node m = band.neighbor(queue[q], d);
+        if (m != Band::null_node() && c.of_node[m] == none) {
+          c.of_node[m] = std::uint32_t(count);
+          queue.push_back(m);
+        }
+      }
+    ++count;
+  }
+  c.points.assign(count, 0);
+  for (std::size_t i = 0; i < band.number_of_input_points(); ++i) ++c.points[c.of_node[band.home_node(i)]];
+  return c;
+}
+
+Quality evaluate(const Checker& checker, const Band& band, const Components& comp, const std::vector<Point>& samples)
 {
   Quality q;
+  {
+    // The component of a sample: that of a band corner of its grid cell (within sqrt(3) h <= r of it).
+    std::vector<char> hit(comp.points.size(), 0);
+    std::vector<std::pair<Band::Node, double> > corners;
+    for (const Point& p : samples) {
+      corners.clear();
+      if (band.interpolation_weights(p, std::back_inserter(corners)) > 0) hit[comp.of_node[corners.front().first]] = 1;
+    }
+    for (std::size_t k = 0; k < hit.size(); ++k)
+      if (!hit[k]) { ++q.empty_components; q.uncovered_points += comp.points[k]; }
+  }
   const auto t0 = Clock::now();
   // The figures of the report do not depend on rho (only its three flags do): one call, then the
   // flags at rho = the sampling's own coverage radius, with the checker's formulas.
@@ -644,11 +691,12 @@ Quality evaluate(const Checker& checker, const std::vector<Point>& samples)
   q.min_sep = rep.min_separation;
   q.max_neighbor = rep.max_neighbor_distance;
   q.tolerance = rep.tolerance;
+  q.neighbor_tolerance = rep.neighbor_tolerance;
   q.pairs = rep.number_of_neighbor_pairs;
   q.ratio = q.min_sep > 0 ? q.coverage / q.min_sep : std::numeric_limits<double>::infinity();
   const double rho = q.coverage;
   q.sep_ok = samples.size() < 2 || q.min_sep >= rho - q.tolerance;
-  q.neighbors_ok = q.max_neighbor <= 2 * rho + q.tolerance;
+  q.neighbors_ok = q.max_neighbor <= 2 * rho + q.neighbor_tolerance;
   q.eval_s = seconds_since(t0);
 
   // Euclidean nearest-neighbour spacing among the samples (kd-tree, 2 neighbours: itself and the nearest).
@@ -732,12 +780,31 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   t0 = Clock::now();
   const Checker checker(band, [&](std::size_t i) { return points[i]; });
   const double t_checker = seconds_since(t0);
-  std::printf("  quality band: %s nodes (%.2f nodes/input point), built in %.3f s (%s), %.1f MiB; checker setup %.3f s;"
-              " checker tolerance 3h = %.6g\n",
+  std::printf("  quality band: %s nodes (%.2f nodes/input point), built in %.3f s (%s), %.1f MiB; checker setup %.3f s;\n"
+              "    checker tolerance 3h = %.6g, neighbour-clause tolerance %.6g\n",
               with_commas(band.number_of_nodes()).c_str(), double(band.number_of_nodes()) / double(N), t_band,
-              fast_tag_name, double(band.memory_bytes()) / 1048576.0, t_checker, checker.default_tolerance());
+              fast_tag_name, double(band.memory_bytes()) / 1048576.0, t_checker, checker.default_tolerance(),
+              checker.neighbor_tolerance(checker.default_tolerance()));
+  t0 = Clock::now();
+  const Components comp = band_components(band);
+  {
+    std::vector<std::size_t> sizes = comp.points;
+    std::sort(sizes.rbegin(), sizes.rend());
+    std::size_t small = 0, small_points = 0;
+    for (std::size_t v : sizes)
+      if (double(v) < 0.001 * double(N)) { ++small; small_points += v; }
+    std::printf("    band components: %zu (largest holds %.2f %% of the input points; %zu components of < 0.1 %% of the"
+                " points hold %s points together) [%.3f s]\n",
+                sizes.size(), 100.0 * double(sizes.front()) / double(N), small, with_commas(small_points).c_str(),
+                seconds_since(t0));
+  }
+  std::printf("  evaluating:"); std::fflush(stdout);
   for (Method_result& r : results)
-    if (r.has_samples) r.quality = evaluate(checker, r.samples);
+    if (r.has_samples) {
+      r.quality = evaluate(checker, band, comp, r.samples);
+      std::printf(" %s (%.2f s)", r.name.c_str(), r.quality.eval_s); std::fflush(stdout);
+    }
+  std::printf("\n");
   results[1].quality = results[0].quality;
   (void)stage_peak_bytes(st);
 
@@ -762,19 +829,22 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   const double checker_in_call = results[1].time_s - results[0].time_s;
   std::printf("  units: time in s (steady_clock, wall); peak B/pt = (VmHWM at end - VmRSS at start of the run) / N,"
               " bytes per input point;\n"
-              "         coverage radius and minimum separation are geodesic, in model units (same units as s_avg);\n"
+              "         coverage radius and minimum separation are geodesic, in model units (same units as s_avg); coverage inf:\n"
+              "         some band component (a separate piece of the scan) has no output point;\n"
               "         cov/sep = coverage radius / minimum separation; NN CV = std / mean of the Euclidean"
               " nearest-neighbour distance among the output points;\n"
-              "         guar. @own rho: the checker's clauses (separation >= rho - 3h, neighbours <= 2 rho + 3h)"
+              "         guar. @own rho: the checker's clauses (separation >= rho - 3h, neighbours <= 2 rho + 3h + 2 sqrt(3) h)"
               " with rho = that output's coverage radius; eval s = checker sweep + kd-tree.\n");
   std::printf("\n  ours: density_report inside the call costs %.3f s (= %.3f s with - %.3f s without; %.1f %% of the"
               " call); the checker alone on the prebuilt band, outside: %.3f s\n",
               checker_in_call, results[1].time_s, results[0].time_s, 100 * checker_in_call / results[1].time_s,
               results[0].quality.eval_s);
-  std::printf("  ours: own density report: ok() = %s%s%s; rho = %.6g, tolerance = %.6g, coverage = %.6g,"
-              " min separation = %.6g,\n        max neighbour distance = %.6g (2 rho = %.6g), %zu neighbour pairs\n",
+  std::printf("  ours: own density report: ok() = %s%s%s; rho = %.6g, tolerance = %.6g (neighbour clause %.6g),"
+              " coverage = %.6g,\n        min separation = %.6g (rho - tol = %.6g), max neighbour distance = %.6g"
+              " (2 rho + neighbour tol = %.6g), %zu neighbour pairs\n",
               own.ok() ? "true" : "false", own.ok() ? "" : ", failed: ", own.ok() ? "" : own.failed_clauses().c_str(),
-              own.rho, own.tolerance, own.coverage_radius, own.min_separation, own.max_neighbor_distance, 2 * own.rho,
+              own.rho, own.tolerance, own.neighbor_tolerance, own.coverage_radius, own.min_separation,
+              own.rho - own.tolerance, own.max_neighbor_distance, 2 * own.rho + own.neighbor_tolerance,
               own.number_of_neighbor_pairs);
   if (results[0].quality.valid)
     std::printf("  ours: the benchmark's checker on ours' output: coverage %.6g, min separation %.6g, max neighbour %.6g"
@@ -789,10 +859,13 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   }
   for (const Method_result& r : results)
     if (r.quality.valid && &r != &results[1])
-      std::printf("  %-22s NN spacing mean %.5g, min %.5g; max neighbour distance %.5g = %.3f x coverage;"
-                  " %zu neighbour pairs\n",
+      std::printf("  %-22s NN spacing mean %.5g, min %.5g; max neighbour distance %.5g (%s x coverage);"
+                  " %zu neighbour pairs; band components without an output point: %zu (%s input points)\n",
                   r.name.c_str(), r.quality.nn_mean, r.quality.nn_min, r.quality.max_neighbor,
-                  r.quality.max_neighbor / r.quality.coverage, r.quality.pairs);
+                  fmt("%.3f", std::isfinite(r.quality.coverage) ? r.quality.max_neighbor / r.quality.coverage
+                                                                : std::numeric_limits<double>::quiet_NaN())
+                      .c_str(),
+                  r.quality.pairs, r.quality.empty_components, with_commas(r.quality.uncovered_points).c_str());
   for (const Method_result& r : results)
     if (r.other_cores > 0.25)
       std::printf("  NOTE: other processes used %.2f cores on average during the timed run of %s (perturbed)\n",

@@ -8,3 +8,10 @@ endfunction()
 intrinsic_simplification_test(test_offset_band)
 intrinsic_simplification_test(test_fast_marching)
 intrinsic_simplification_test(test_simplify)
+
+# The installed package works from a user's project (find_package + target_link_libraries).
+add_test(NAME install_and_use_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
