@@ -878,12 +878,44 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
 // Scaling (figure 7)
 // ------------------------------------------------------------------------------------------
 
-struct Scaling_row { std::size_t N, M, out; double t, peak, others; };
+struct Scaling_row
+{
+  std::size_t N, M, out;
+  double t, peak, others;
+  double s, t_spacing, h, r, band_nodes;
+};
 
+// One timed run of ours, then (untimed) the band parameters it used and the size of that band
+// (built again, outside the timed run), for the table.
 Scaling_row time_ours(const std::vector<Point>& points, std::size_t M)
 {
   Method_result r = run_ours(points, M, false, nullptr);
-  return {points.size(), M, r.size, r.time_s, r.peak_bytes, r.other_cores};
+  Scaling_row row{points.size(), M, r.size, r.time_s, r.peak_bytes, r.other_cores, 0, 0, 0, 0, 0};
+  const auto t0 = Clock::now();
+  const IS::Offset_band_parameters p0 = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 4.0, 0);
+  row.t_spacing = seconds_since(t0);
+  row.s = p0.spacing;
+  IS::Offset_band_parameters prm;
+  prm.spacing = row.s * std::sqrt(double(row.N) / double(M)) / 8;
+  prm.radius = (std::max)(4 * prm.spacing, 2 * row.s);
+  row.h = prm.spacing;
+  row.r = prm.radius;
+  row.band_nodes = double(Band(points, prm, Point_map(), Fast_tag()).number_of_nodes());
+  return row;
+}
+
+void print_scaling_header()
+{
+  std::printf("  %10s %8s %8s %9s %11s %10s %8s | %8s %6s %12s %9s\n", "N", "M", "output", "time s", "us/output pt",
+              "peak B/pt", "others", "s_avg s", "r/h", "band nodes", "nodes/pt");
+}
+
+void print_scaling_row(const Scaling_row& row)
+{
+  std::printf("  %10s %8s %8s %9.3f %11.1f %10.1f %8.2f | %8.3f %6.2f %12s %9.2f\n", with_commas(row.N).c_str(),
+              with_commas(row.M).c_str(), with_commas(row.out).c_str(), row.t, 1e6 * row.t / double(row.out),
+              row.peak / double(row.N), row.others, row.t_spacing, row.r / row.h,
+              with_commas(std::size_t(row.band_nodes)).c_str(), row.band_nodes / double(row.N));
 }
 
 void scaling()
@@ -894,14 +926,11 @@ void scaling()
   {
     const std::vector<Point> building = read_building();
     std::printf("(a) time against output size, fixed input: building, N = %s\n", with_commas(building.size()).c_str());
-    std::printf("  %10s %10s %10s %12s %16s %10s %8s\n", "N", "M", "output", "time s", "us/output point",
-                "peak B/pt", "others");
+    print_scaling_header();
     std::vector<double> xs, ys;
     for (std::size_t M : {250, 500, 1000, 2000, 4000, 8000}) {
       const Scaling_row row = time_ours(building, M);
-      std::printf("  %10s %10s %10s %12.3f %16.1f %10.1f %8.2f\n", with_commas(row.N).c_str(), with_commas(row.M).c_str(),
-                  with_commas(row.out).c_str(), row.t, 1e6 * row.t / double(row.out), row.peak / double(row.N),
-                  row.others);
+      print_scaling_row(row);
       xs.push_back(double(row.M));
       ys.push_back(row.t);
     }
@@ -914,19 +943,23 @@ void scaling()
       const std::vector<Point> pts = sample_armadillo(N);
       rows.push_back(time_ours(pts, N / 100));
     }
-    std::printf("  %10s %10s %10s %12s %16s %10s %8s\n", "N", "M", "output", "time s", "ns/input point", "peak B/pt",
-                "others");
+    print_scaling_header();
     std::vector<double> xs, ys;
     for (const Scaling_row& row : rows) {
-      std::printf("  %10s %10s %10s %12.3f %16.1f %10.1f %8.2f\n", with_commas(row.N).c_str(), with_commas(row.M).c_str(),
-                  with_commas(row.out).c_str(), row.t, 1e9 * row.t / double(row.N), row.peak / double(row.N), row.others);
+      print_scaling_row(row);
       xs.push_back(double(row.N));
       ys.push_back(row.t);
     }
     std::printf("  log-log slope of time against N: %.3f (time ~ N^slope)\n", loglog_slope(xs, ys));
   }
-  std::printf("  units: time in s (wall); peak B/pt = peak VmRSS increase of the call / N, bytes per input point;\n"
-              "         others = average number of cores used by other processes during the run (the machine is shared)\n");
+  std::printf("  units: time in s (wall), us/output pt = microseconds per output point; peak B/pt = peak VmRSS increase of"
+              " the call / N,\n"
+              "         bytes per input point; others = average number of cores used by other processes during the run\n"
+              "         (the machine is shared). Right of '|', untimed, after the run: s_avg s = time of\n"
+              "         default_offset_band_parameters<%s> (compute_average_spacing, also done inside the call),\n"
+              "         r/h and the node count of the band ours builds (h = s_avg sqrt(N/M) / 8, r = max(4h, 2 s_avg)),\n"
+              "         built again after the run.\n",
+              fast_tag_name);
 }
 
 } // namespace
