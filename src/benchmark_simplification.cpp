@@ -24,6 +24,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -338,10 +339,14 @@ std::vector<Point> sample_armadillo(std::size_t N)
   std::vector<Point> points;
   points.reserve(N);
   const auto t0 = Clock::now();
+  // random_seed(42) only seeds the choice of the triangle: CGAL 5.5's Generic_random_point_generator
+  // places the point in it with CGAL::get_default_random(). Seed that too, for reproducible inputs.
+  CGAL::get_default_random() = CGAL::Random(42);
   CGAL::Polygon_mesh_processing::sample_triangle_mesh(
       mesh, std::back_inserter(points),
       CGAL::parameters::number_of_points_on_faces(N).do_sample_vertices(false).do_sample_edges(false).random_seed(42u));
-  std::printf("input: armadillo sampled with sample_triangle_mesh (random uniform on faces, seed 42): %s points in"
+  std::printf("input: armadillo sampled with sample_triangle_mesh (random uniform on faces, random_seed 42 and"
+              " get_default_random() seeded 42): %s points in"
               " %.3f s [not timed below]\n",
               with_commas(points.size()).c_str(), seconds_since(t0));
   return points;
@@ -744,7 +749,7 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   IS::Offset_band_parameters prm;
   prm.spacing = s * std::sqrt(double(N) / double(M)) / 8;
   prm.radius = (std::max)(4 * prm.spacing, 2 * s);
-  std::printf("  average spacing s_avg = %.6g (model units; compute_average_spacing<%s>, 6 neighbours, %.3f s);\n"
+  std::printf("  average spacing s_avg = %.6g (model units; default_offset_band_parameters<%s>: 6 neighbours, %.3f s);\n"
               "  ideal output spacing s_avg sqrt(N/M) = %.6g; band of ours: h = %.6g, r = %.6g (= %.2f h)\n",
               s, fast_tag_name, t_spacing, s * std::sqrt(double(N) / double(M)), prm.spacing, prm.radius,
               prm.radius / prm.spacing);
@@ -956,7 +961,7 @@ void scaling()
               " the call / N,\n"
               "         bytes per input point; others = average number of cores used by other processes during the run\n"
               "         (the machine is shared). Right of '|', untimed, after the run: s_avg s = time of\n"
-              "         default_offset_band_parameters<%s> (compute_average_spacing, also done inside the call),\n"
+              "         default_offset_band_parameters<%s> (the average spacing, also computed inside the call),\n"
               "         r/h and the node count of the band ours builds (h = s_avg sqrt(N/M) / 8, r = max(4h, 2 s_avg)),\n"
               "         built again after the run.\n",
               fast_tag_name);

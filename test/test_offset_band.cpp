@@ -244,3 +244,14 @@ BOOST_AUTO_TEST_CASE(refuses_bad_parameters_with_clear_messages)
   prm.radii.assign(3, 0.2); // wrong count
   BOOST_CHECK_THROW(Band(pts, prm), IS::Invalid_input);
 }
+
+BOOST_AUTO_TEST_CASE(sampled_average_spacing_matches_cgal)
+{
+  // Above 200,000 points the default parameters average the spacing over 100,000 query points.
+  const std::vector<Point> pts = analytic::sphere<Point>(300000, 1.0, 5);
+  const double full = CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, 6);
+  const double sampled =
+      IS::internal::average_spacing<CGAL::Sequential_tag>(pts, CGAL::Identity_property_map<const Point>(), pts.size());
+  BOOST_TEST_MESSAGE("average spacing: CGAL " << full << ", sampled " << sampled);
+  BOOST_TEST(std::abs(sampled - full) <= 0.01 * full);
+}

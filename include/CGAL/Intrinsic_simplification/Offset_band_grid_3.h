@@ -7,6 +7,8 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
@@ -669,11 +671,50 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   });
 }
 
+namespace internal {
+
+// CGAL's average spacing over 6 neighbours. Above 200,000 points the average is taken over
+// 100,000 query points evenly spread in input order (the kd-tree still holds every point): the
+// same estimator on a sample, where querying every point costs seconds per million.
+template <class ConcurrencyTag, class PointRange, class PointMap>
+double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
+{
+  const std::size_t sample_threshold = 200000, queries = 100000;
+  if (n <= sample_threshold)
+    return CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(
+        points, 6, CGAL::parameters::point_map(point_map)));
+  typedef typename boost::property_traits<PointMap>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  typedef CGAL::Search_traits_3<Kernel> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  std::vector<Point> all;
+  all.reserve(n);
+  for (const auto& item : points) all.push_back(get(point_map, item));
+  typename Search::Tree tree(all.begin(), all.end());
+  tree.build();
+  const std::size_t stride = n / queries;
+  std::vector<double> sums(queries, 0);
+  for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
+    // As CGAL's estimator: the query itself (distance 0) and its 6 neighbours, averaged over the 7.
+    Search search(tree, all[q * stride], 7);
+    double sum = 0;
+    int count = 0;
+    for (auto it = search.begin(); it != search.end(); ++it, ++count) sum += std::sqrt(CGAL::to_double(it->second));
+    sums[q] = count > 0 ? sum / count : 0;
+  });
+  double total = 0;
+  for (double v : sums) total += v;
+  return total / double(queries);
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgIntrinsicSimplificationRef
 
 Band parameters derived from the data. The grid spacing is `spacing_factor` times CGAL's
-average spacing `s` of the points (`compute_average_spacing()` over 6 neighbours), but no finer
+average spacing `s` of the points (`compute_average_spacing()` over 6 neighbours; above 200,000
+points, averaged over 100,000 evenly spread query points), but no finer
 than the bounding-box diagonal divided by `cells_per_diagonal` (0: no limit), since a finer grid
 costs memory without improving geodesics at the scale of the object. The radius is
 `radius_factor` times the spacing. With the defaults (`r = 4h`) the band is eight nodes thick,
@@ -712,8 +753,7 @@ Offset_band_parameters default_offset_band_parameters(const PointRange& points, 
   }
   const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double s = CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(
-      points, 6, CGAL::parameters::point_map(point_map)));
+  const double s = internal::average_spacing<ConcurrencyTag>(points, point_map, n);
   if (!(s > 0) || !std::isfinite(s))
     throw Invalid_input("default_offset_band_parameters(): the average spacing is " + std::to_string(s) +
                         " (all points coincide?); give the spacing and radius explicitly.");
