@@ -18,6 +18,8 @@
 
 #include <cmath>
 #include <limits>
+#include <list>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -351,4 +353,17 @@ BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
     BOOST_TEST(std::abs(double(grid.size()) - double(c.size)) <= 0.05 * double(c.size));
     BOOST_TEST(std::abs(double(hierarchy.size()) - double(c.size)) <= 0.05 * double(c.size));
   }
+}
+
+BOOST_AUTO_TEST_CASE(forward_ranges_give_the_same_result)
+{
+  const std::vector<Point> pts = read_xyz("points_3/kitten.xyz");
+  const std::list<Point> as_list(pts.begin(), pts.end());
+  std::vector<Point> from_vector, from_list;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, std::back_inserter(from_vector),
+                                                           CGAL::parameters::number_of_output_points(50));
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(as_list, std::back_inserter(from_list),
+                                                           CGAL::parameters::number_of_output_points(50));
+  BOOST_TEST(from_vector.size() == 50u);
+  BOOST_TEST((from_vector == from_list));
 }

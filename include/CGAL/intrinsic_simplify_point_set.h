@@ -206,8 +206,10 @@ OutputIterator intrinsic_simplify_point_set(const PointRange& points, OutputIter
 {
   const std::vector<std::size_t> kept =
       Intrinsic_simplification::internal::intrinsic_sample<ConcurrencyTag>(points, np);
-  auto begin = points.begin();
-  for (std::size_t i : kept) *out++ = *std::next(begin, std::ptrdiff_t(i));
+  std::vector<typename PointRange::const_iterator> items; // random access to any forward range
+  items.reserve(std::size_t(std::distance(points.begin(), points.end())));
+  for (auto it = points.begin(); it != points.end(); ++it) items.push_back(it);
+  for (std::size_t i : kept) *out++ = *items[i];
   return out;
 }
 
