@@ -102,35 +102,38 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   std::vector<typename Kernel::Point_3> coordinates;
   coordinates.reserve(n);
   for (const auto& item : points) coordinates.push_back(get(point_map, item));
-  // The lazy (immutable) 4-ary narrow band: 0.8 times the time of the mutable one, no handles.
-  Farthest_point_sampler_3<Band, Lazy_d_ary_heap_selector<4> > sampler(
-      band, [&](std::size_t i) { return coordinates[i]; }, seed, order);
-
-  while (sampler.samples().size() < target) {
-    if (callback && !callback(double(sampler.samples().size()) / double(target))) break;
-    if (has_rho && sampler.farthest_distance() < rho) break;
-    if (sampler.insert_next() == nullptr) break; // the grid resolves no denser sampling
-  }
-  if (callback) callback(1.0);
-
+  // The sampler lives in its own scope: its solver state is freed before the checker allocates its own.
   std::vector<std::size_t> indices;
   std::vector<double> radii;
-  for (const auto& s : sampler.samples()) {
-    indices.push_back(s.point);
-    radii.push_back(double(s.insertion_radius));
+  double farthest = 0;
+  {
+    // The lazy (immutable) 4-ary narrow band: 0.8 times the time of the mutable one, no handles.
+    Farthest_point_sampler_3<Band, Lazy_d_ary_heap_selector<4> > sampler(
+        band, [&](std::size_t i) { return coordinates[i]; }, seed, order);
+    while (sampler.samples().size() < target) {
+      if (callback && !callback(double(sampler.samples().size()) / double(target))) break;
+      if (has_rho && sampler.farthest_distance() < rho) break;
+      if (sampler.insert_next() == nullptr) break; // the grid resolves no denser sampling
+    }
+    if (callback) callback(1.0);
+    for (const auto& s : sampler.samples()) {
+      indices.push_back(s.point);
+      radii.push_back(double(s.insertion_radius));
+    }
+    farthest = double(sampler.farthest_distance());
+    if constexpr (!std::is_same<decltype(get_parameter(np, ip::voronoi_cells)), CGAL::internal_np::Param_not_found>::value) {
+      std::vector<std::size_t> cells(n);
+      for (std::size_t i = 0; i < n; ++i) cells[i] = sampler.solver().label(band.home_node(i));
+      get_parameter(np, ip::voronoi_cells).get() = cells;
+    }
   }
   assign_output(np, ip::insertion_radii, radii);
-  if constexpr (!std::is_same<decltype(get_parameter(np, ip::voronoi_cells)), CGAL::internal_np::Param_not_found>::value) {
-    std::vector<std::size_t> cells(n);
-    for (std::size_t i = 0; i < n; ++i) cells[i] = sampler.solver().label(band.home_node(i));
-    get_parameter(np, ip::voronoi_cells).get() = cells;
-  }
   if constexpr (!std::is_same<decltype(get_parameter(np, ip::density_report)), CGAL::internal_np::Param_not_found>::value) {
     std::vector<typename Kernel::Point_3> sample_points;
     for (std::size_t i : indices) sample_points.push_back(coordinates[i]);
     get_parameter(np, ip::density_report).get() =
         Fast_marching_density_checker<Band>(band, [&](std::size_t i) { return coordinates[i]; }, order)(
-            sample_points, double(sampler.farthest_distance()));
+            sample_points, farthest);
   }
   return indices;
 }
