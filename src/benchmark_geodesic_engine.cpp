@@ -355,6 +355,8 @@ void heap_comparison(const Band& band, const std::vector<Point>& sources, const 
       {"D_ary_heap_selector<8>", &sweep<IS::D_ary_heap_selector<8> >, is_default_heap<IS::D_ary_heap_selector<8> >()},
       {"Pairing_heap_selector", &sweep<IS::Pairing_heap_selector>, is_default_heap<IS::Pairing_heap_selector>()},
       {"Fibonacci_heap_selector", &sweep<IS::Fibonacci_heap_selector>, is_default_heap<IS::Fibonacci_heap_selector>()},
+      {"Lazy_d_ary_heap_selector<4>", &sweep<IS::Lazy_d_ary_heap_selector<4> >, is_default_heap<IS::Lazy_d_ary_heap_selector<4> >()},
+      {"Radix_heap_selector", &sweep<IS::Radix_heap_selector>, is_default_heap<IS::Radix_heap_selector>()},
   };
   const int n_heaps = int(sizeof heaps / sizeof heaps[0]);
   std::printf("\n  [heaps] full first-order sweep, %zu sources, each heap run twice (best of 2 reported);\n"

@@ -17,6 +17,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <queue>
+#include <random>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -286,4 +288,49 @@ BOOST_AUTO_TEST_CASE(all_heaps_give_the_same_times)
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Fibonacci_heap_selector>(band)) == ref));
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<2> >(band)) == ref));
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Lazy_d_ary_heap_selector<4> >(band)) == ref));
+  BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Radix_heap_selector>(band)) == ref));
+
+  // Incremental insertions: every march starts from an empty narrow band again.
+  auto run_incremental = [&](auto fmm) {
+    for (std::size_t k = 0; k < 6; ++k) {
+      fmm.add_source(pts[k * 1601], IS::Fast_marching_3<Band>::Label(k));
+      fmm.propagate();
+    }
+    return fmm.times();
+  };
+  const std::vector<double> ref_incremental = run_incremental(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<4> >(band));
+  BOOST_TEST((run_incremental(IS::Fast_marching_3<Band, IS::Radix_heap_selector>(band)) == ref_incremental));
+}
+
+// The radix heap against std::priority_queue: monotone pushes (never below the last pop)
+// interleaved with pops, duplicates included, and a restart after it runs empty.
+BOOST_AUTO_TEST_CASE(radix_heap_pops_in_key_order)
+{
+  struct Item { std::uint64_t key; };
+  IS::Radix_heap_selector::heap<Item, void> heap;
+  std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<std::uint64_t> > reference;
+  std::mt19937_64 random(7);
+  for (int round = 0; round < 2; ++round) {
+    std::uint64_t last = 0;
+    for (int step = 0; step < 20000; ++step) {
+      if (reference.empty() || random() % 3 != 0) {
+        const std::uint64_t key = last + (random() % 4 == 0 ? 0 : random() >> (24 + random() % 40));
+        heap.push(Item{key});
+        reference.push(key);
+      } else {
+        BOOST_REQUIRE(!heap.empty());
+        BOOST_TEST(heap.top().key == reference.top());
+        last = reference.top();
+        heap.pop();
+        reference.pop();
+      }
+      BOOST_TEST(heap.size() == reference.size());
+    }
+    while (!reference.empty()) {
+      BOOST_TEST(heap.top().key == reference.top());
+      heap.pop();
+      reference.pop();
+    }
+    BOOST_TEST(heap.empty());
+  }
 }

@@ -107,8 +107,9 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   std::vector<double> radii;
   double farthest = 0;
   {
-    // The lazy (immutable) 4-ary narrow band: 0.8 times the time of the mutable one, no handles.
-    Farthest_point_sampler_3<Band, Lazy_d_ary_heap_selector<4> > sampler(
+    // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
+    // (doc/Intrinsic_simplification/benchmarks.md).
+    Farthest_point_sampler_3<Band, Radix_heap_selector> sampler(
         band, [&](std::size_t i) { return coordinates[i]; }, seed, order);
     while (sampler.samples().size() < target) {
       if (callback && !callback(double(sampler.samples().size()) / double(target))) break;

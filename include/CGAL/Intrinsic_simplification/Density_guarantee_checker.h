@@ -141,7 +141,7 @@ public:
       report.separation_ok = report.neighbors_ok = true;
       return report;
     }
-    typedef Fast_marching_3<Domain> Solver;
+    typedef Fast_marching_3<Domain, Radix_heap_selector> Solver;
     Solver fmm(domain_, order_);
     for (std::size_t k = 0; k < samples.size(); ++k) fmm.add_source(samples[k], typename Solver::Label(k));
     fmm.propagate();

@@ -27,11 +27,13 @@ section 3.1), on an incremental geodesic Voronoi diagram.
 Every node of the domain holds the arrival time `T` of the nearest sample and that sample's label
 (`Fast_marching_3`). Inserting a sample propagates its front only where it arrives earlier, so
 the work is proportional to its new Voronoi cell. The distance of an input point to the samples
-is `T` at its home node (the grid node nearest to it). The home nodes sit in a mutable max-heap
-of `HeapSelector` (handles in a vector indexed by home node), updated for the nodes of the new
-cell only: its top is the input point farthest from the samples, the next sample. (The paper
-keeps the Voronoi vertices in that heap; they are the local maxima of this function, so the top
-is the same.)
+is `T` at its home node (the grid node nearest to it). The home nodes, in node order, are grouped
+in tiles of 32; each tile's farthest home node sits in a Boost.Heap mutable max-heap (handles in a
+vector indexed by tile). An insertion marks the tiles of the nodes it changed and re-scans only
+those: the top of the heap is the input point farthest from the samples, the next sample. (The
+paper keeps the Voronoi vertices in that heap; they are the local maxima of this function, so
+the top is the same; tiles of nodes adjacent in memory make the update a short sequential scan
+instead of one heap operation per changed node.)
 
 Each connected component of the domain receives samples: while one has none, it is infinitely
 far, and the next sample is a random point (from `seed`) of the largest such component.
@@ -57,6 +59,7 @@ public:
   };
 
 private:
+  static constexpr std::size_t tile_size = 32; // home nodes per tile
   struct Entry { Time t; std::uint32_t home; };
   // Strict "a below b" for a max-heap of times; ties: the smaller home index on top.
   struct Lower
@@ -66,7 +69,7 @@ private:
       return a.t < b.t || (a.t == b.t && a.home > b.home);
     }
   };
-  // The home-node heap needs handles whatever the solver's heap is.
+  // The tile heap needs handles whatever the solver's heap is.
   typedef typename D_ary_heap_selector<4>::template heap<Entry, Lower> Heap;
   typedef typename Heap::handle_type Handle;
 
@@ -135,8 +138,8 @@ public:
     return (Solver::bytes_per_node() + sizeof(std::uint32_t)) * domain_.number_of_nodes() +
            points_.capacity() * sizeof(Point_3) +
            is_sample_.capacity() + component_points_.capacity() * sizeof(std::uint32_t) +
-           home_nodes_.capacity() * (sizeof(Node) + sizeof(Handle) + sizeof(std::uint32_t)) +
-           farthest_.size() * 48; // heap node, as allocated by Boost.Heap
+           home_nodes_.capacity() * (sizeof(Node) + sizeof(std::uint32_t)) +
+           tile_handle_.capacity() * (sizeof(Handle) + 1 + 48); // + heap node, as allocated by Boost.Heap
   }
   /// Total number of node updates (nodes whose time was lowered) over all insertions.
   std::size_t number_of_node_updates() const { return fmm_.number_of_accepted_nodes(); }
@@ -151,13 +154,34 @@ private:
     fmm_.propagate([&](Node n) {
       const std::size_t k = home_rank(n);
       if (k == home_nodes_.size()) return;
-      const Entry e{fmm_.time(n), std::uint32_t(k)};
-      if (!in_heap_[k]) {
-        handle_[k] = farthest_.push(e);
-        in_heap_[k] = true;
-      } else
-        farthest_.decrease(handle_[k], e); // the time went down: away from the top
+      const std::size_t tile = k / tile_size;
+      if (!tile_dirty_[tile]) {
+        tile_dirty_[tile] = 1;
+        dirty_tiles_.push_back(tile);
+      }
     });
+    for (std::size_t tile : dirty_tiles_) {
+      tile_dirty_[tile] = 0;
+      const Entry e = farthest_in_tile(tile);
+      if (!tile_in_heap_[tile]) {
+        tile_handle_[tile] = farthest_.push(e);
+        tile_in_heap_[tile] = 1;
+      } else
+        farthest_.decrease(tile_handle_[tile], e); // times only go down: away from the top
+    }
+    dirty_tiles_.clear();
+  }
+
+  // The farthest home node of a tile (the smallest home index on ties, as the heap order).
+  Entry farthest_in_tile(std::size_t tile) const
+  {
+    const std::size_t begin = tile * tile_size, end = (std::min)(begin + tile_size, home_nodes_.size());
+    Entry best{fmm_.time(home_nodes_[begin]), std::uint32_t(begin)};
+    for (std::size_t k = begin + 1; k < end; ++k) {
+      const Time t = fmm_.time(home_nodes_[k]);
+      if (t > best.t) best = Entry{t, std::uint32_t(k)};
+    }
+    return best;
   }
 
   // Index of n among the home nodes, or their count when n is not one.
@@ -186,8 +210,10 @@ private:
       const double d = CGAL::to_double(CGAL::squared_distance(points_[i], domain_.position(home_nodes_[k])));
       if (d < best[k]) { best[k] = d; home_point_[k] = std::uint32_t(i); }
     }
-    handle_.assign(home_nodes_.size(), Handle());
-    in_heap_.assign(home_nodes_.size(), false);
+    const std::size_t tiles = (home_nodes_.size() + tile_size - 1) / tile_size;
+    tile_handle_.assign(tiles, Handle());
+    tile_in_heap_.assign(tiles, 0);
+    tile_dirty_.assign(tiles, 0);
   }
 
   // Connected components of the domain by breadth-first search; the input points of each.
@@ -229,9 +255,11 @@ private:
   std::vector<Point_3> points_;
   std::vector<Sample> samples_;
   std::vector<char> is_sample_;
-  Heap farthest_;                          // home nodes by time, largest on top
-  std::vector<Handle> handle_;             // per home node
-  std::vector<bool> in_heap_;              // per home node (handles are never compared)
+  Heap farthest_;                          // tiles by their farthest home node, largest on top
+  std::vector<Handle> tile_handle_;        // per tile
+  std::vector<char> tile_in_heap_;         // per tile (handles are never compared)
+  std::vector<char> tile_dirty_;           // per tile: changed by the current insertion
+  std::vector<std::size_t> dirty_tiles_;
   std::vector<Node> home_nodes_;           // sorted
   std::vector<std::uint32_t> home_rank_;   // per node: its index in home_nodes_, or no_rank()
   std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -44,11 +45,14 @@ where it arrives earlier than the current `T`: the front stops at nodes of the n
 cells, so an insertion costs time proportional to the nodes it changes, not to the domain.
 The visitor of `propagate()` is told every node whose time was lowered.
 
-The narrow band lives in a mutable heap of `HeapSelector`, with one handle per node.
+The narrow band lives in a mutable heap of `HeapSelector`, with one handle per node, or in a heap
+without handles (`Lazy_d_ary_heap_selector`, `Radix_heap_selector`: a lowered node gets a second
+entry and the stale one is skipped), which saves the handles and is faster on large bands.
 Memory: 16 bytes and one bit per node (time, label, heap handle, in-heap flag), plus the narrow band.
 
 \tparam Domain a model of `FastMarchingDomain` (for instance `Offset_band_grid_3`)
-\tparam HeapSelector a heap selector (see `Mutable_heaps.h`) whose heaps model `MutableHeap`
+\tparam HeapSelector a heap selector (see `Mutable_heaps.h`) whose heaps model `MutableHeap`, or
+        one of the selectors without handles above
 */
 template <class Domain, class HeapSelector = Default_heap_selector>
 class Fast_marching_3
@@ -74,19 +78,34 @@ private:
     Stored_time t;
     Label label;
   };
+  // A narrow-band entry packs the time's bits above the node index: times are >= 0, so their
+  // IEEE bits order as unsigned integers, and one integer comparison orders by time, then node
+  // (smaller node first on ties, for reproducibility).
+  static_assert(sizeof(Node) <= 4, "Fast_marching_3 packs node indices in 32 bits");
   struct Entry
   {
-    Stored_time t;
-    Node node;
+    std::uint64_t key;
+    Entry(Stored_time t, Node n) : key((std::uint64_t(bits_of(t)) << 32) | std::uint64_t(n)) {}
+    Stored_time time() const { return time_of_bits(std::uint32_t(key >> 32)); }
+    Node node() const { return Node(key & 0xFFFFFFFFu); }
   };
-  // Strict "a after b": the top is the smallest time, ties broken by node index for reproducibility.
+  // Strict "a after b": the top is the smallest key.
   struct Later
   {
-    bool operator()(const Entry& a, const Entry& b) const
-    {
-      return a.t > b.t || (a.t == b.t && a.node > b.node);
-    }
+    bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
   };
+  static std::uint32_t bits_of(Stored_time t)
+  {
+    std::uint32_t b;
+    std::memcpy(&b, &t, sizeof b);
+    return b;
+  }
+  static Stored_time time_of_bits(std::uint32_t b)
+  {
+    Stored_time t;
+    std::memcpy(&t, &b, sizeof t);
+    return t;
+  }
   typedef typename HeapSelector::template heap<Entry, Later> Heap;
   // A mutable heap lowers an entry through its handle; an immutable one gets a second entry,
   // and the stale one is skipped when it reaches the top (no handles then).
@@ -166,16 +185,18 @@ public:
     while (!heap_.empty()) {
       const Entry top = heap_.top();
       heap_.pop();
-      if (!mutable_heap && top.t != state_[top.node].t) continue; // stale duplicate
-      in_heap_[top.node] = false;
+      const Node n = top.node();
+      const Stored_time tn = top.time();
+      if (!mutable_heap && tn != state_[n].t) continue; // stale duplicate
+      in_heap_[n] = false;
       ++accepted;
-      on_lowered(top.node);
-      const Label l = state_[top.node].label;
+      on_lowered(n);
+      const Label l = state_[n].label;
       Node around[6];
-      domain_.neighbors(top.node, around);
+      domain_.neighbors(n, around);
       for (int d = 0; d < 6; ++d) {
         const Node m = around[d];
-        if (m == Domain::null_node() || state_[m].t <= top.t) continue;
+        if (m == Domain::null_node() || state_[m].t <= tn) continue;
         const Stored_time t = Stored_time(solve(m, l));
         if (t < state_[m].t) {
           state_[m] = State{t, l};
@@ -216,11 +237,11 @@ private:
   {
     if constexpr (mutable_heap) {
       if (!in_heap_[n])
-        handle_[n] = heap_.push(Entry{t, n});
+        handle_[n] = heap_.push(Entry(t, n));
       else
-        heap_.increase(handle_[n], Entry{t, n}); // "increase" toward the top: the time went down
+        heap_.increase(handle_[n], Entry(t, n)); // "increase" toward the top: the time went down
     } else
-      heap_.push(Entry{t, n});
+      heap_.push(Entry(t, n));
     in_heap_[n] = true;
   }
 

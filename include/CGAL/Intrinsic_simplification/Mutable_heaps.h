@@ -8,6 +8,10 @@
 #include <boost/heap/fibonacci_heap.hpp>
 #include <boost/heap/pairing_heap.hpp>
 
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
 namespace CGAL {
 namespace Intrinsic_simplification {
 
@@ -58,6 +62,82 @@ struct Fibonacci_heap_selector
 
 /// The default, chosen by measurement: the fastest of the five on full-band sweeps
 /// (`benchmark_geodesic_engine --heaps`, figures in `doc/Intrinsic_simplification/benchmarks.md`).
+namespace internal {
+
+// A radix heap (Ahuja, Mehlhorn, Orlin and Tarjan, 1990) on the 64-bit `key` member of its values,
+// smallest key on top. It is monotone: a pushed key below the last popped one is served as if it
+// were equal to it. A Fast Marching narrow band is monotone up to rounding (a node's time is never
+// below the time of the node whose acceptance updated it), so the heap pops in the right order;
+// each element moves down at most 64 buckets, and pushes and pops touch contiguous vectors only,
+// where a binary heap of a large narrow band makes cache misses at every level.
+template <class Value>
+class Radix_heap
+{
+public:
+  typedef Value value_type;
+  typedef std::size_t size_type;
+
+  bool empty() const { return size_ == 0; }
+  size_type size() const { return size_; }
+  void clear()
+  {
+    for (auto& b : buckets_) b.clear();
+    size_ = 0;
+    last_ = 0;
+  }
+  void push(const Value& v)
+  {
+    if (size_ == 0) last_ = 0; // a new march (an incremental insertion) starts from any key
+    buckets_[bucket_of(v.key < last_ ? last_ : v.key)].push_back(v);
+    ++size_;
+  }
+  const Value& top()
+  {
+    if (buckets_[0].empty()) refill();
+    return buckets_[0].back();
+  }
+  void pop()
+  {
+    if (buckets_[0].empty()) refill();
+    buckets_[0].pop_back();
+    --size_;
+  }
+
+private:
+  int bucket_of(std::uint64_t key) const { return key == last_ ? 0 : 64 - __builtin_clzll(key ^ last_); }
+  // Moves the smallest nonempty bucket down around its minimum, which becomes the new last key.
+  void refill()
+  {
+    int i = 1;
+    while (buckets_[i].empty()) ++i;
+    std::vector<Value>& b = buckets_[i];
+    std::uint64_t smallest = b.front().key;
+    for (const Value& v : b) smallest = v.key < smallest ? v.key : smallest;
+    last_ = smallest < last_ ? last_ : smallest;
+    for (const Value& v : b) buckets_[bucket_of(v.key < last_ ? last_ : v.key)].push_back(v);
+    b.clear();
+  }
+
+  std::vector<Value> buckets_[65];
+  size_type size_ = 0;
+  std::uint64_t last_ = 0;
+};
+
+} // namespace internal
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+A monotone radix heap on the 64-bit `key` member of its values, smallest key on top, without
+handles (not a `MutableHeap`: `Fast_marching_3` uses it as a lazy heap, and it ignores `Compare`).
+It needs pushes no smaller than the last pop, which a Fast Marching narrow band satisfies; used
+by `intrinsic_simplify_point_set()` and `Fast_marching_density_checker`.
+*/
+struct Radix_heap_selector
+{
+  template <class Value, class Compare>
+  using heap = internal::Radix_heap<Value>;
+};
+
 typedef D_ary_heap_selector<4> Default_heap_selector;
 /// @}
 

@@ -59,7 +59,8 @@ within `r_i` of some input point `p_i` (the union of balls of paper section 2.3)
 sparsely.
 
 Only band nodes are stored: 28 bytes per node (grid key, nearest input point, the four
-neighbours along x and y; the z neighbours are the adjacent nodes in storage order), plus
+neighbours along x and y with two flags for the z neighbours, which are the adjacent nodes in
+storage order; at most 2^31 - 2 nodes), plus
 4 bytes per input point (its home node), and 4 more each for per-point radii or speeds when given. Nodes are numbered `0 .. number_of_nodes()-1`, grouped in grid columns
 along z, so that the z neighbours of a node are the nodes stored just before and after it.
 
@@ -92,6 +93,16 @@ private:
   // Storage key: (x / B, y / B, x % B, y % B, z) packed so that integer order is storage order.
   // Columns (fixed x, y) are contiguous and sorted by z; B is the build block size.
   typedef std::uint64_t Key;
+  // Per node, the x and y neighbours in 31 bits each; the top bits of the X_MINUS and X_PLUS
+  // entries say whether the z neighbours (the previous and next nodes in storage) exist, so that a
+  // neighbour query reads one 16-byte record.
+  typedef std::array<std::uint32_t, 4> Linked_node;
+  static constexpr std::uint32_t z_flag = 0x80000000u, index_mask = 0x7FFFFFFFu;
+  static Node unlink(std::uint32_t link)
+  {
+    const std::uint32_t i = link & index_mask;
+    return i == index_mask ? null_node() : Node(i);
+  }
   static constexpr int coordinate_bits = 21;
   static constexpr std::int64_t max_cells_per_axis = (std::int64_t(1) << coordinate_bits) - 2;
 
@@ -155,24 +166,24 @@ public:
   /// Neighbour of `n` along `direction` (a `Grid_direction`), or `null_node()` outside the band.
   Node neighbor(Node n, int direction) const
   {
+    const Linked_node& l = links_[n];
     switch (direction) {
-    case Z_MINUS: return (n > 0 && keys_[n - 1] + 1 == keys_[n]) ? n - 1 : null_node();
-    case Z_PLUS:
-      return (std::size_t(n) + 1 < keys_.size() && keys_[n + 1] == keys_[n] + 1) ? n + 1 : null_node();
-    default: return xy_neighbors_[n][direction];
+    case Z_MINUS: return (l[X_MINUS] & z_flag) ? n - 1 : null_node();
+    case Z_PLUS: return (l[X_PLUS] & z_flag) ? n + 1 : null_node();
+    default: return unlink(l[direction]);
     }
   }
 
   /// The six neighbours of `n`, in `Grid_direction` order (`null_node()` outside the band).
   void neighbors(Node n, Node out[6]) const
   {
-    const std::array<Node, 4>& xy = xy_neighbors_[n];
-    out[X_MINUS] = xy[X_MINUS];
-    out[X_PLUS] = xy[X_PLUS];
-    out[Y_MINUS] = xy[Y_MINUS];
-    out[Y_PLUS] = xy[Y_PLUS];
-    out[Z_MINUS] = (n > 0 && keys_[n - 1] + 1 == keys_[n]) ? n - 1 : null_node();
-    out[Z_PLUS] = (std::size_t(n) + 1 < keys_.size() && keys_[n + 1] == keys_[n] + 1) ? n + 1 : null_node();
+    const Linked_node& l = links_[n];
+    out[X_MINUS] = unlink(l[X_MINUS]);
+    out[X_PLUS] = unlink(l[X_PLUS]);
+    out[Y_MINUS] = unlink(l[Y_MINUS]);
+    out[Y_PLUS] = unlink(l[Y_PLUS]);
+    out[Z_MINUS] = (l[X_MINUS] & z_flag) ? n - 1 : null_node();
+    out[Z_PLUS] = (l[X_PLUS] & z_flag) ? n + 1 : null_node();
   }
 
   /// Whether some axis neighbour of `n` is outside the band.
@@ -288,7 +299,7 @@ public:
   std::size_t memory_bytes() const
   {
     return keys_.capacity() * sizeof(Key) + nearest_.capacity() * sizeof(std::uint32_t) +
-           xy_neighbors_.capacity() * sizeof(std::array<Node, 4>) +
+           links_.capacity() * sizeof(Linked_node) +
            home_node_.capacity() * sizeof(Node) + radii_.capacity() * sizeof(float) +
            point_speed_.capacity() * sizeof(float);
   }
@@ -416,7 +427,7 @@ private:
   Key block_mask_ = 15;
   std::vector<Key> keys_;                   // sorted storage keys
   std::vector<std::uint32_t> nearest_;      // nearest input point per node
-  std::vector<std::array<Node, 4> > xy_neighbors_; // X_MINUS, X_PLUS, Y_MINUS, Y_PLUS
+  std::vector<Linked_node> links_; // X_MINUS, X_PLUS, Y_MINUS, Y_PLUS, with the z flags
   std::vector<Node> home_node_;             // per input point
   std::vector<float> radii_;                // per input point, empty when uniform
   std::vector<float> point_speed_;          // per input point, empty when uniform
@@ -613,8 +624,8 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     if ((total_nodes += out.size()) > prm.max_nodes) too_many = true;
   });
   if (too_many || total_nodes > prm.max_nodes) refuse(double(total_nodes), "has more than");
-  if (total_nodes >= std::size_t(null_node()))
-    refuse(double(total_nodes), "has more nodes than a 32-bit index holds:");
+  if (total_nodes >= std::size_t(index_mask))
+    refuse(double(total_nodes), "has more nodes than a 31-bit index holds:");
 
   // 4. Concatenate (block columns are in storage order already).
   std::vector<std::size_t> offset(n_block_columns + 1, 0);
@@ -633,7 +644,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   // 5. Link x and y neighbours, column against column: a grid column is a run of keys that share
   //    everything above the z bits; its +x and +y columns are found by binary search, then merged by z.
   const std::size_t n_nodes = keys_.size();
-  xy_neighbors_.assign(n_nodes, {null_node(), null_node(), null_node(), null_node()});
+  links_.assign(n_nodes, {index_mask, index_mask, index_mask, index_mask});
   std::vector<Node> column_start;
   for (std::size_t i = 0; i < n_nodes; ++i)
     if (i == 0 || (keys_[i] >> coordinate_bits) != (keys_[i - 1] >> coordinate_bits)) column_start.push_back(Node(i));
@@ -654,12 +665,18 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
         if (zi < zj) ++i;
         else if (zj < zi) ++j;
         else {
-          xy_neighbors_[i][plus_dir[axis]] = Node(j);
-          xy_neighbors_[j][plus_dir[axis] - 1] = Node(i);
+          links_[i][plus_dir[axis]] = std::uint32_t(j);
+          links_[j][plus_dir[axis] - 1] = std::uint32_t(i);
           ++i; ++j;
         }
       }
     }
+  });
+
+  // The z flags: consecutive keys in storage are z neighbours.
+  internal::for_each_index<ConcurrencyTag>(n_nodes, [&](std::size_t i) {
+    if (i > 0 && keys_[i - 1] + 1 == keys_[i]) links_[i][X_MINUS] |= z_flag;
+    if (i + 1 < n_nodes && keys_[i + 1] == keys_[i] + 1) links_[i][X_PLUS] |= z_flag;
   });
 
   // 6. Home node of every point: the grid node nearest to it (within h*sqrt(3)/2 <= r_i, so in the band).
