@@ -251,6 +251,20 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_left_intact)
                                                            CGAL::parameters::number_of_output_points(1000));
   BOOST_TEST(out.size() <= few.size());
   BOOST_TEST(out.size() >= 100u);
+
+  // Piles of identical points (merged scans): a clear error when fewer than 7 positions are
+  // distinct, and a result when they are a minority (CGAL's kd-tree alone overflows the stack on these).
+  std::vector<Point> pile(120000, Point(1, 2, 3));
+  const std::vector<Point> pile_copy = pile;
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(pile, CGAL::parameters::number_of_output_points(10)),
+                    IS::Invalid_input);
+  BOOST_TEST((pile == pile_copy));
+  std::vector<Point> scan = analytic::sphere<Point>(20000, 1.0);
+  scan.insert(scan.end(), 250000, scan[0]);
+  out.clear();
+  CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(scan, std::back_inserter(out),
+                                                         CGAL::parameters::number_of_output_points(200));
+  BOOST_TEST(out.size() == 200u);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -690,30 +690,36 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
 
 namespace internal {
 
-// CGAL's average spacing over 6 neighbours. Above 200,000 points the average is taken over
-// 100,000 query points evenly spread in input order (the kd-tree still holds every point): the
-// same estimator on a sample, where querying every point costs seconds per million.
+// CGAL's average spacing over 6 neighbours, of the distinct positions: exact duplicates (merged
+// scans have many) would pull the estimate to 0, and a kd-tree cannot split a pile of identical
+// points (CGAL's recursion overflows the stack on 100k copies of one point). Above 200,000
+// distinct points the average is taken over 100,000 query points evenly spread in sorted order
+// (the kd-tree still holds every point): the same estimator on a sample, where querying every
+// point costs seconds per million. Returns 0 when fewer than 7 positions are distinct.
 template <class ConcurrencyTag, class PointRange, class PointMap>
 double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
 {
-  const std::size_t sample_threshold = 200000, queries = 100000;
-  if (n <= sample_threshold)
-    return CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(
-        points, 6, CGAL::parameters::point_map(point_map)));
   typedef typename boost::property_traits<PointMap>::value_type Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  std::vector<Point> distinct;
+  distinct.reserve(n);
+  for (const auto& item : points) distinct.push_back(get(point_map, item));
+  internal::sort<ConcurrencyTag>(distinct.begin(), distinct.end(), typename Kernel::Less_xyz_3());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const std::size_t m = distinct.size();
+  if (m < 7) return 0;
+  const std::size_t sample_threshold = 200000, queries = 100000;
+  if (m <= sample_threshold)
+    return CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(distinct, 6));
   typedef CGAL::Search_traits_3<Kernel> Traits;
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  std::vector<Point> all;
-  all.reserve(n);
-  for (const auto& item : points) all.push_back(get(point_map, item));
-  typename Search::Tree tree(all.begin(), all.end());
+  typename Search::Tree tree(distinct.begin(), distinct.end());
   tree.build();
-  const std::size_t stride = n / queries;
+  const std::size_t stride = m / queries;
   std::vector<double> sums(queries, 0);
   for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
     // As CGAL's estimator: the query itself (distance 0) and its 6 neighbours, averaged over the 7.
-    Search search(tree, all[q * stride], 7);
+    Search search(tree, distinct[q * stride], 7);
     double sum = 0;
     int count = 0;
     for (auto it = search.begin(); it != search.end(); ++it, ++count) sum += std::sqrt(CGAL::to_double(it->second));
@@ -730,8 +736,9 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
 \ingroup PkgIntrinsicSimplificationRef
 
 Band parameters derived from the data. The grid spacing is `spacing_factor` times CGAL's
-average spacing `s` of the points (`compute_average_spacing()` over 6 neighbours; above 200,000
-points, averaged over 100,000 evenly spread query points), but no finer
+average spacing `s` of the distinct point positions (`compute_average_spacing()` over 6
+neighbours, exact duplicates ignored; above 200,000 distinct points, averaged over 100,000 evenly
+spread query points), but no finer
 than the bounding-box diagonal divided by `cells_per_diagonal` (0: no limit), since a finer grid
 costs memory without improving geodesics at the scale of the object. The radius is
 `radius_factor` times the spacing. With the defaults (`r = 4h`) the band is eight nodes thick,
@@ -739,7 +746,7 @@ which keeps first-order Fast Marching within 3% of the great-circle distance on 
 sphere (4% on a tilted plane) beyond 30 spacings from the source; a thinner band makes
 first-order errors grow (see the user manual).
 
-\throws Invalid_input when the set has fewer than 7 points, a non-finite point, or all points coincide.
+\throws Invalid_input when the set has fewer than 7 distinct points or a non-finite point.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class PointMap = CGAL::Identity_property_map<const typename std::iterator_traits<
@@ -773,7 +780,7 @@ Offset_band_parameters default_offset_band_parameters(const PointRange& points, 
   const double s = internal::average_spacing<ConcurrencyTag>(points, point_map, n);
   if (!(s > 0) || !std::isfinite(s))
     throw Invalid_input("default_offset_band_parameters(): the average spacing is " + std::to_string(s) +
-                        " (all points coincide?); give the spacing and radius explicitly.");
+                        " (fewer than 7 distinct positions?); give the spacing and radius explicitly.");
   Offset_band_parameters prm;
   prm.spacing = spacing_factor * s;
   if (cells_per_diagonal > 0) prm.spacing = (std::max)(prm.spacing, diagonal / cells_per_diagonal);
