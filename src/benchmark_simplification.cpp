@@ -741,14 +741,13 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   const auto t_case = Clock::now();
 
   // The band parameters ours uses (intrinsic_simplify_point_set.h): s the average spacing
-  // (compute_average_spacing, 6 neighbours), h = s sqrt(N/M) / 8, r = max(4h, 2s).
+  // (compute_average_spacing, 6 neighbours), h = s sqrt(N/M) / 8, r = max(2h, 2s).
   auto t0 = Clock::now();
   const IS::Offset_band_parameters p0 = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 4.0, 0);
   const double t_spacing = seconds_since(t0);
   const double s = p0.spacing;
-  IS::Offset_band_parameters prm;
-  prm.spacing = s * std::sqrt(double(N) / double(M)) / 8;
-  prm.radius = (std::max)(4 * prm.spacing, 2 * s);
+  const IS::Offset_band_parameters prm =
+      IS::internal::simplification_band_parameters(s, s * std::sqrt(double(N) / double(M)));
   std::printf("  average spacing s_avg = %.6g (model units; default_offset_band_parameters<%s>: 6 neighbours, %.3f s);\n"
               "  ideal output spacing s_avg sqrt(N/M) = %.6g; band of ours: h = %.6g, r = %.6g (= %.2f h)\n",
               s, fast_tag_name, t_spacing, s * std::sqrt(double(N) / double(M)), prm.spacing, prm.radius,
@@ -900,9 +899,8 @@ Scaling_row time_ours(const std::vector<Point>& points, std::size_t M)
   const IS::Offset_band_parameters p0 = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 4.0, 0);
   row.t_spacing = seconds_since(t0);
   row.s = p0.spacing;
-  IS::Offset_band_parameters prm;
-  prm.spacing = row.s * std::sqrt(double(row.N) / double(M)) / 8;
-  prm.radius = (std::max)(4 * prm.spacing, 2 * row.s);
+  const IS::Offset_band_parameters prm =
+      IS::internal::simplification_band_parameters(row.s, row.s * std::sqrt(double(row.N) / double(M)));
   row.h = prm.spacing;
   row.r = prm.radius;
   row.band_nodes = double(Band(points, prm, Point_map(), Fast_tag()).number_of_nodes());
@@ -962,7 +960,7 @@ void scaling()
               "         bytes per input point; others = average number of cores used by other processes during the run\n"
               "         (the machine is shared). Right of '|', untimed, after the run: s_avg s = time of\n"
               "         default_offset_band_parameters<%s> (the average spacing, also computed inside the call),\n"
-              "         r/h and the node count of the band ours builds (h = s_avg sqrt(N/M) / 8, r = max(4h, 2 s_avg)),\n"
+              "         r/h and the node count of the band ours builds (h = s_avg sqrt(N/M) / 8, r = max(2h, 2 s_avg)),\n"
               "         built again after the run.\n",
               fast_tag_name);
 }

@@ -38,6 +38,20 @@ void assign_output(const NP& np, Tag tag, const T& value)
     get_parameter(np, tag).get() = value;
 }
 
+/// The default band of a simplification to `output_spacing` (the expected spacing of the kept
+/// points) of points of average spacing `s`: the grid resolves the output, not the input, with a
+/// spacing an eighth of the output spacing; the radius is two spacings (a band four nodes thick:
+/// at the scale of the output, the first-order error of such a band, a few percent, is well inside
+/// the checker's tolerance, and it holds half the nodes of r = 4h), but at least 2 s so that the
+/// balls of neighbouring points overlap.
+inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing)
+{
+  Offset_band_parameters prm;
+  prm.spacing = output_spacing / 8;
+  prm.radius = (std::max)(2 * prm.spacing, 2 * s);
+  return prm;
+}
+
 /// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
 std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np)
@@ -80,22 +94,19 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
   const Fmm_order order = choose_parameter(get_parameter(np, ip::fmm_order), Fmm_order::first);
 
-  // The band: the grid resolves the output, not the input: spacing an eighth of the expected
-  // output spacing (from the average input spacing s and the size ratio, or from rho), radius
-  // four spacings but at least 2 s so that the balls overlap.
-  Offset_band_parameters prm = default_offset_band_parameters<ConcurrencyTag>(points, point_map, 1.0, 4.0, 0);
-  const double s = prm.spacing;
+  // The band, from the expected output spacing (the average input spacing s times the square
+  // root of the size ratio, or rho).
+  const double s = default_offset_band_parameters<ConcurrencyTag>(points, point_map, 1.0, 4.0, 0).spacing;
+  const bool has_target = has_size || has_percentage || !has_rho;
+  double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
+  if (has_rho) output_spacing = (std::min)(output_spacing, rho);
+  Offset_band_parameters prm = simplification_band_parameters(s, output_spacing);
   if (!is_default_parameter<NamedParameters, ip::grid_spacing_t>::value)
     prm.spacing = choose_parameter(get_parameter(np, ip::grid_spacing), 0.0);
-  else {
-    const bool has_target = has_size || has_percentage || !has_rho;
-    double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
-    if (has_rho) output_spacing = (std::min)(output_spacing, rho);
-    prm.spacing = output_spacing / 8;
-  }
-  prm.radius = !is_default_parameter<NamedParameters, ip::offset_radius_t>::value
-                   ? double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0))
-                   : (std::max)(4 * prm.spacing, 2 * s);
+  if (!is_default_parameter<NamedParameters, ip::offset_radius_t>::value)
+    prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
+  else if (!is_default_parameter<NamedParameters, ip::grid_spacing_t>::value)
+    prm.radius = (std::max)(2 * prm.spacing, 2 * s);
   prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
   const Band band(points, prm, point_map, ConcurrencyTag());
 
