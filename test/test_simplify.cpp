@@ -16,6 +16,7 @@
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <list>
@@ -342,10 +343,8 @@ BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
       return copy;
     });
     // One band and one checker (the resolution ours uses) measure all three geodesically.
-    IS::Offset_band_parameters prm;
-    prm.spacing = s * std::sqrt(double(c.pts.size()) / double(c.size)) / 8;
-    prm.radius = std::max(4 * prm.spacing, 2 * s);
-    const Band band(c.pts, prm);
+    const Band band(c.pts, IS::internal::simplification_band_parameters(
+                               s, s * std::sqrt(double(c.pts.size()) / double(c.size))));
     const IS::Fast_marching_density_checker<Band> checker(band, [&](std::size_t i) { return c.pts[i]; });
     struct Quality { double ratio, cv; IS::Density_report report; };
     auto quality = [&](const std::vector<Point>& out) {
@@ -380,4 +379,54 @@ BOOST_AUTO_TEST_CASE(forward_ranges_give_the_same_result)
                                                            CGAL::parameters::number_of_output_points(50));
   BOOST_TEST(from_vector.size() == 50u);
   BOOST_TEST((from_vector == from_list));
+}
+
+// Where geodesic and Euclidean distances differ, Euclidean farthest point sampling (Open3D, PCL)
+// fails: two parallel sheets closer than the output spacing. A Euclidean sample on one sheet
+// "covers" the other sheet, which is left with holes; ours samples each sheet for itself. The
+// grid is twice as fine as the default, so that the band keeps sheets 0.4 output spacings apart
+// (the default needs 0.63).
+BOOST_AUTO_TEST_CASE(close_sheets_defeat_euclidean_farthest_point_sampling)
+{
+  const double gap = 0.1;
+  std::vector<Point> pts = analytic::plane<Point>(10000, 1.0, 0.0, 2);
+  const std::vector<Point> upper = analytic::plane<Point>(10000, 1.0, gap, 5);
+  pts.insert(pts.end(), upper.begin(), upper.end());
+  const std::size_t m = 30;
+  const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, 6);
+  IS::Offset_band_parameters prm = IS::internal::simplification_band_parameters(s, s * std::sqrt(double(pts.size()) / double(m)));
+  prm.spacing /= 2;
+  prm.radius = std::max(2 * prm.spacing, 2 * s);
+  std::vector<Point> ours;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      pts, std::back_inserter(ours),
+      ISP::combine(ISP::grid_spacing(prm.spacing), ISP::offset_radius(prm.radius), CGAL::parameters::number_of_output_points(m)));
+  // Brute-force Euclidean farthest point sampling from the same first point as ours.
+  std::vector<Point> euclidean(1, ours.front());
+  std::vector<double> d2(pts.size(), std::numeric_limits<double>::infinity());
+  while (euclidean.size() < m) {
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      d2[i] = std::min(d2[i], CGAL::squared_distance(pts[i], euclidean.back()));
+      if (d2[i] > d2[far]) far = i;
+    }
+    euclidean.push_back(pts[far]);
+  }
+  const Band band(pts, prm);
+  BOOST_TEST_REQUIRE(band.spacing() + 2 * band.max_radius() < gap); // the band keeps the sheets apart
+  const IS::Fast_marching_density_checker<Band> checker(band, [&](std::size_t i) { return pts[i]; });
+  const IS::Density_report r_ours = checker(ours, checker(ours, 0).coverage_radius);
+  const IS::Density_report r_euclidean = checker(euclidean, checker(euclidean, 0).coverage_radius);
+  auto on_upper = [&](const std::vector<Point>& v) {
+    return std::count_if(v.begin(), v.end(), [&](const Point& p) { return p.z() > gap / 2; });
+  };
+  BOOST_TEST_MESSAGE("two sheets " << gap << " apart -> " << m << " | geodesic coverage radius, min separation, samples on"
+                     << " the upper sheet: ours " << r_ours.coverage_radius << ", " << r_ours.min_separation << ", "
+                     << on_upper(ours) << " | Euclidean FPS " << r_euclidean.coverage_radius << ", "
+                     << r_euclidean.min_separation << ", " << on_upper(euclidean));
+  BOOST_TEST(r_ours.ok());
+  BOOST_TEST(r_ours.coverage_radius < 0.9 * r_euclidean.coverage_radius); // measured 0.80
+  BOOST_TEST(r_ours.coverage_radius / r_ours.min_separation <
+             0.7 * r_euclidean.coverage_radius / r_euclidean.min_separation); // measured 0.58
+  BOOST_TEST(std::abs(double(on_upper(ours)) - double(m) / 2) <= 3.0);
 }
