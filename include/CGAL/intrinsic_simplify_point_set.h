@@ -110,9 +110,21 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
   const Band band(points, prm, point_map, ConcurrencyTag());
 
-  std::vector<typename Kernel::Point_3> coordinates;
-  coordinates.reserve(n);
-  for (const auto& item : points) coordinates.push_back(get(point_map, item));
+  // Random access to the points: through the range's own iterators when they allow it, else a copy.
+  typedef typename Kernel::Point_3 Point_3;
+  std::vector<Point_3> coordinates;
+  constexpr bool random_access = std::is_base_of<std::random_access_iterator_tag,
+      typename std::iterator_traits<typename PointRange::const_iterator>::iterator_category>::value;
+  if constexpr (!random_access) {
+    coordinates.reserve(n);
+    for (const auto& item : points) coordinates.push_back(get(point_map, item));
+  }
+  const auto point_at = [&](std::size_t i) -> Point_3 {
+    if constexpr (random_access)
+      return get(point_map, *(points.begin() + std::ptrdiff_t(i)));
+    else
+      return coordinates[i];
+  };
   // The sampler lives in its own scope: its solver state is freed before the checker allocates its own.
   std::vector<std::size_t> indices;
   std::vector<double> radii;
@@ -121,7 +133,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
     // (doc/Intrinsic_simplification/benchmarks.md).
     Farthest_point_sampler_3<Band, Radix_heap_selector> sampler(
-        band, [&](std::size_t i) { return coordinates[i]; }, seed, order);
+        band, point_at, seed, order);
     while (sampler.samples().size() < target) {
       if (callback && !callback(double(sampler.samples().size()) / double(target))) break;
       if (has_rho && sampler.farthest_distance() < rho) break;
@@ -141,10 +153,10 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   }
   assign_output(np, ip::insertion_radii, radii);
   if constexpr (!std::is_same<decltype(get_parameter(np, ip::density_report)), CGAL::internal_np::Param_not_found>::value) {
-    std::vector<typename Kernel::Point_3> sample_points;
-    for (std::size_t i : indices) sample_points.push_back(coordinates[i]);
+    std::vector<Point_3> sample_points;
+    for (std::size_t i : indices) sample_points.push_back(point_at(i));
     get_parameter(np, ip::density_report).get() =
-        Fast_marching_density_checker<Band>(band, [&](std::size_t i) { return coordinates[i]; }, order)(
+        Fast_marching_density_checker<Band>(band, point_at, order)(
             sample_points, farthest);
   }
   return indices;

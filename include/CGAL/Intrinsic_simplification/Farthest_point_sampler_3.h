@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <random>
 #include <unordered_map>
@@ -76,16 +77,15 @@ private:
 public:
   /*!
   Prepares the sampling of the input points of `domain`, whose positions are `point(i)` for
-  `i` in `[0, domain.number_of_input_points())`.
+  `i` in `[0, domain.number_of_input_points())`. The sampler keeps `point` (a copy of the
+  function object, not of the points): what it reads must outlive the sampler.
   */
   template <class PointAccess>
   Farthest_point_sampler_3(const Domain& domain, PointAccess point, unsigned int seed,
                            Fmm_order order = Fmm_order::first)
-    : domain_(domain), fmm_(domain, order), random_(seed)
+    : domain_(domain), fmm_(domain, order), point_(point), random_(seed)
   {
     const std::size_t n = domain.number_of_input_points();
-    points_.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) points_.push_back(point(i));
     is_sample_.assign(n, 0);
     find_components();
     find_home_nodes();
@@ -136,7 +136,6 @@ public:
   std::size_t memory_bytes() const
   {
     return (Solver::bytes_per_node() + sizeof(std::uint32_t)) * domain_.number_of_nodes() +
-           points_.capacity() * sizeof(Point_3) +
            is_sample_.capacity() + component_points_.capacity() * sizeof(std::uint32_t) +
            home_nodes_.capacity() * (sizeof(Node) + sizeof(std::uint32_t)) +
            tile_handle_.capacity() * (sizeof(Handle) + 1 + 48); // + heap node, as allocated by Boost.Heap
@@ -150,7 +149,7 @@ private:
   {
     is_sample_[s.point] = 1;
     samples_.push_back(s);
-    fmm_.add_source(points_[s.point], typename Solver::Label(samples_.size() - 1));
+    fmm_.add_source(point_(s.point), typename Solver::Label(samples_.size() - 1));
     fmm_.propagate([&](Node n) {
       const std::size_t k = home_rank(n);
       if (k == home_nodes_.size()) return;
@@ -207,7 +206,7 @@ private:
     std::vector<double> best(home_nodes_.size(), std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < np; ++i) {
       const std::size_t k = home_rank(domain_.home_node(i));
-      const double d = CGAL::to_double(CGAL::squared_distance(points_[i], domain_.position(home_nodes_[k])));
+      const double d = CGAL::to_double(CGAL::squared_distance(point_(i), domain_.position(home_nodes_[k])));
       if (d < best[k]) { best[k] = d; home_point_[k] = std::uint32_t(i); }
     }
     const std::size_t tiles = (home_nodes_.size() + tile_size - 1) / tile_size;
@@ -251,8 +250,8 @@ private:
 
   const Domain& domain_;
   Solver fmm_;
+  std::function<Point_3(std::size_t)> point_; // the caller's points: no copy
   std::mt19937 random_;
-  std::vector<Point_3> points_;
   std::vector<Sample> samples_;
   std::vector<char> is_sample_;
   Heap farthest_;                          // tiles by their farthest home node, largest on top
