@@ -7,6 +7,7 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/compute_average_spacing.h>
@@ -516,6 +517,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) { sorted[i] = gp[by_block[i].second]; });
     gp.swap(sorted);
   }
+  std::vector<std::pair<Key, std::uint32_t> >().swap(by_block); // peak memory: free what is done with
 
   // 2. Candidate blocks: every block touched by a ball (a ball spans at most the 27 blocks around its home).
   std::vector<Key> blocks;
@@ -623,6 +625,14 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     out.shrink_to_fit();
     if ((total_nodes += out.size()) > prm.max_nodes) too_many = true;
   });
+  // The key of every point's nearest grid node, for step 6; the points themselves are done with.
+  std::vector<Key> home_keys(n);
+  internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t j) {
+    const Grid_point& q = gp[j];
+    home_keys[q.index] = encode(std::int64_t(std::llround(q.x)), std::int64_t(std::llround(q.y)),
+                                std::int64_t(std::llround(q.z)));
+  });
+  std::vector<Grid_point>().swap(gp);
   if (too_many || total_nodes > prm.max_nodes) refuse(double(total_nodes), "has more than");
   if (total_nodes >= std::size_t(index_mask))
     refuse(double(total_nodes), "has more nodes than a 31-bit index holds:");
@@ -681,11 +691,11 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
 
   // 6. Home node of every point: the grid node nearest to it (within h*sqrt(3)/2 <= r_i, so in the band).
   home_node_.resize(n);
-  internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t j) {
-    const Grid_point& q = gp[j];
-    home_node_[q.index] = locate({std::int64_t(std::llround(q.x)), std::int64_t(std::llround(q.y)),
-                                  std::int64_t(std::llround(q.z))});
+  internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
+    home_node_[i] = Node(std::lower_bound(keys_.begin(), keys_.end(), home_keys[i]) - keys_.begin());
+    CGAL_assertion(keys_[home_node_[i]] == home_keys[i]);
   });
+  internal::release_free_memory();
 }
 
 namespace internal {

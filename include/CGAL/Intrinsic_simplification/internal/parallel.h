@@ -14,6 +14,10 @@
 #include <cstddef>
 #include <type_traits>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/parallel_sort.h>
 #endif
@@ -42,6 +46,15 @@ void sort(Iterator begin, Iterator end, Less less)
   }
 #endif
   std::sort(begin, end, less);
+}
+
+/// Returns the heap memory freed by a construction to the system (glibc keeps the many small
+/// per-task buffers of a parallel build mapped otherwise: 14 bytes per band node); no-op elsewhere.
+inline void release_free_memory()
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 } // namespace internal
