@@ -200,6 +200,25 @@ BOOST_AUTO_TEST_CASE(two_sheets_farther_than_the_band_are_two_components)
   BOOST_TEST(count_components(Band(pts, prm)) == 1u);
 }
 
+// The size estimate that guards max_nodes is close to the truth on a curved and a flat surface,
+// for thin and thick bands (an overestimate refuses bands that would fit).
+BOOST_AUTO_TEST_CASE(size_estimate_is_close)
+{
+  const std::vector<Point> sphere = analytic::sphere<Point>(50000, 1.0);
+  const std::vector<Point> plane = analytic::plane<Point>(50000, 1.0);
+  for (const std::vector<Point>* pts : {&sphere, &plane})
+    for (double radius_factor : {2.0, 4.0, 8.0}) {
+      IS::Offset_band_parameters prm;
+      prm.spacing = pts == &sphere ? 0.02 : 0.008;
+      prm.radius = radius_factor * prm.spacing;
+      const double ratio = Band::estimate_number_of_nodes(*pts, prm, CGAL::Identity_property_map<const Point>()) /
+                           double(Band(*pts, prm).number_of_nodes());
+      BOOST_TEST_MESSAGE((pts == &sphere ? "sphere" : "plane") << ", r = " << radius_factor << " h: estimate / actual " << ratio);
+      BOOST_TEST(ratio > 0.8);
+      BOOST_TEST(ratio < 1.7);
+    }
+}
+
 BOOST_AUTO_TEST_CASE(refuses_bad_parameters_with_clear_messages)
 {
   const std::vector<Point> pts = analytic::sphere<Point>(20000, 1.0);
