@@ -236,6 +236,8 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_left_intact)
                     IS::Invalid_input);
   BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, CGAL::parameters::select_percentage(150.0)),
                     IS::Invalid_input);
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::grid_spacing(0.0)), IS::Invalid_input);
+  BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::grid_spacing(-1.0)), IS::Invalid_input);
   BOOST_TEST((pts == copy));
   pts[5] = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   const std::vector<Point> with_nan = pts;

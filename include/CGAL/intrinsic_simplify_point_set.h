@@ -17,6 +17,7 @@
 #include <cmath>
 #include <functional>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -43,11 +44,13 @@ void assign_output(const NP& np, Tag tag, const T& value)
 /// spacing an eighth of the output spacing; the radius is two spacings (a band four nodes thick:
 /// at the scale of the output, the first-order error of such a band, a few percent, is well inside
 /// the checker's tolerance, and it holds half the nodes of r = 4h), but at least 2 s so that the
-/// balls of neighbouring points overlap.
-inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing)
+/// balls of neighbouring points overlap. A given `spacing` replaces the default one, and the radius
+/// follows it (the band refuses a bad one).
+inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing,
+                                                             std::optional<double> spacing = std::nullopt)
 {
   Offset_band_parameters prm;
-  prm.spacing = output_spacing / 8;
+  prm.spacing = spacing ? *spacing : output_spacing / 8;
   prm.radius = (std::max)(2 * prm.spacing, 2 * s);
   return prm;
 }
@@ -100,13 +103,13 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const bool has_target = has_size || has_percentage || !has_rho;
   double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
   if (has_rho) output_spacing = (std::min)(output_spacing, rho);
-  Offset_band_parameters prm = simplification_band_parameters(s, output_spacing);
-  if (!is_default_parameter<NamedParameters, ip::grid_spacing_t>::value)
-    prm.spacing = choose_parameter(get_parameter(np, ip::grid_spacing), 0.0);
+  Offset_band_parameters prm = simplification_band_parameters(
+      s, output_spacing,
+      is_default_parameter<NamedParameters, ip::grid_spacing_t>::value
+          ? std::nullopt
+          : std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)));
   if (!is_default_parameter<NamedParameters, ip::offset_radius_t>::value)
     prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
-  else if (!is_default_parameter<NamedParameters, ip::grid_spacing_t>::value)
-    prm.radius = (std::max)(2 * prm.spacing, 2 * s);
   prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
   const Band band(points, prm, point_map, ConcurrencyTag());
 

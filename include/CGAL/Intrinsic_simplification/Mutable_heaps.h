@@ -60,8 +60,6 @@ struct Fibonacci_heap_selector
   using heap = boost::heap::fibonacci_heap<Value, boost::heap::compare<Compare> >;
 };
 
-/// The default, chosen by measurement: the fastest of the five on full-band sweeps
-/// (`benchmark_geodesic_engine --heaps`, figures in `doc/Intrinsic_simplification/benchmarks.md`).
 namespace internal {
 
 // A radix heap (Ahuja, Mehlhorn, Orlin and Tarjan, 1990) on the 64-bit `key` member of its values,
@@ -88,7 +86,7 @@ public:
   void push(const Value& v)
   {
     if (size_ == 0) last_ = 0; // a new march (an incremental insertion) starts from any key
-    buckets_[bucket_of(v.key < last_ ? last_ : v.key)].push_back(v);
+    buckets_[bucket_of(v.key)].push_back(v);
     ++size_;
   }
   const Value& top()
@@ -104,7 +102,8 @@ public:
   }
 
 private:
-  int bucket_of(std::uint64_t key) const { return key == last_ ? 0 : 64 - __builtin_clzll(key ^ last_); }
+  // Keys below the last pop go with it, in bucket 0 (the monotone clamp).
+  int bucket_of(std::uint64_t key) const { return key <= last_ ? 0 : 64 - __builtin_clzll(key ^ last_); }
   // Moves the smallest nonempty bucket down around its minimum, which becomes the new last key.
   void refill()
   {
@@ -114,7 +113,7 @@ private:
     std::uint64_t smallest = b.front().key;
     for (const Value& v : b) smallest = v.key < smallest ? v.key : smallest;
     last_ = smallest < last_ ? last_ : smallest;
-    for (const Value& v : b) buckets_[bucket_of(v.key < last_ ? last_ : v.key)].push_back(v);
+    for (const Value& v : b) buckets_[bucket_of(v.key)].push_back(v);
     b.clear();
   }
 
@@ -138,6 +137,9 @@ struct Radix_heap_selector
   using heap = internal::Radix_heap<Value>;
 };
 
+/// The default, chosen by measurement: the fastest of the mutable heaps on full-band sweeps (the
+/// radix and lazy heaps, without handles, are faster still; `benchmark_geodesic_engine --heaps`,
+/// figures in `doc/Intrinsic_simplification/benchmarks.md`).
 typedef D_ary_heap_selector<4> Default_heap_selector;
 /// @}
 

@@ -200,9 +200,7 @@ public:
   {
     for (int a = 0; a < 3; ++a)
       if (g[a] < 0 || g[a] > max_cells_per_axis) return null_node();
-    const Key k = encode(g[0], g[1], g[2]);
-    auto it = std::lower_bound(keys_.begin(), keys_.end(), k);
-    return (it != keys_.end() && *it == k) ? Node(it - keys_.begin()) : null_node();
+    return locate_key(encode(g[0], g[1], g[2]));
   }
 
   /*!
@@ -344,6 +342,13 @@ public:
   }
 
 private:
+  // The node of storage key k, or null_node(). O(log n).
+  Node locate_key(Key k) const
+  {
+    auto it = std::lower_bound(keys_.begin(), keys_.end(), k);
+    return (it != keys_.end() && *it == k) ? Node(it - keys_.begin()) : null_node();
+  }
+
   Key encode(std::int64_t x, std::int64_t y, std::int64_t z) const
   {
     const Key bx = Key(x) >> block_shift_, by = Key(y) >> block_shift_;
@@ -694,8 +699,8 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   // 6. Home node of every point: the grid node nearest to it (within h*sqrt(3)/2 <= r_i, so in the band).
   home_node_.resize(n);
   internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
-    home_node_[i] = Node(std::lower_bound(keys_.begin(), keys_.end(), home_keys[i]) - keys_.begin());
-    CGAL_assertion(keys_[home_node_[i]] == home_keys[i]);
+    home_node_[i] = locate_key(home_keys[i]);
+    CGAL_assertion(home_node_[i] != null_node());
   });
   internal::release_free_memory();
 }
