@@ -144,7 +144,7 @@ public:
     typedef Fast_marching_3<Domain, Radix_heap_selector> Solver;
     Solver fmm(domain_, order_);
     for (std::size_t k = 0; k < samples.size(); ++k) fmm.add_source(samples[k], typename Solver::Label(k));
-    fmm.propagate();
+    fmm.sweep(); // thousands of fronts at once: the bucketed sweep
 
     std::vector<std::size_t> cell_size(samples.size(), 0);
     std::unordered_map<std::uint64_t, double> pair_distance; // key: (min label, max label)

@@ -28,10 +28,10 @@ section 3.1), on an incremental geodesic Voronoi diagram.
 Every node of the domain holds the arrival time `T` of the nearest sample and that sample's label
 (`Fast_marching_3`). Inserting a sample propagates its front only where it arrives earlier, so
 the work is proportional to its new Voronoi cell. The distance of an input point to the samples
-is `T` at its home node (the grid node nearest to it). The home nodes, in node order, are grouped
-in tiles of 32; each tile's farthest home node sits in a Boost.Heap mutable max-heap (handles in a
-vector indexed by tile). An insertion marks the tiles of the nodes it changed and re-scans only
-those: the top of the heap is the input point farthest from the samples, the next sample. (The
+is `T` at its home node (the grid node nearest to it). The nodes are grouped in tiles of 64
+consecutive nodes; each tile's farthest home node sits in a Boost.Heap mutable max-heap (handles
+in a vector indexed by tile). An insertion marks the tiles of the nodes it changed and re-scans
+only those (a bit mask per tile says which of its nodes are home nodes): the top of the heap is the input point farthest from the samples, the next sample. (The
 paper keeps the Voronoi vertices in that heap; they are the local maxima of this function, so
 the top is the same; tiles of nodes adjacent in memory make the update a short sequential scan
 instead of one heap operation per changed node.)
@@ -60,9 +60,9 @@ public:
   };
 
 private:
-  static constexpr std::size_t tile_size = 32; // home nodes per tile
-  struct Entry { Time t; std::uint32_t home; };
-  // Strict "a below b" for a max-heap of times; ties: the smaller home index on top.
+  static constexpr int tile_shift = 6; // 64 nodes per tile, one bit each in a mask
+  struct Entry { Time t; Node home; };
+  // Strict "a below b" for a max-heap of times; ties: the smaller node on top.
   struct Lower
   {
     bool operator()(const Entry& a, const Entry& b) const
@@ -124,7 +124,7 @@ public:
     } else {
       if (farthest_.empty()) return nullptr;
       const Entry top = farthest_.top();
-      s.point = home_point_[top.home];
+      s.point = home_point_[home_rank(top.home)];
       s.insertion_radius = top.t;
       if (is_sample_[s.point]) return nullptr;
     }
@@ -135,10 +135,10 @@ public:
   /// Bytes held by the sampler: the solver state per node, and per input point.
   std::size_t memory_bytes() const
   {
-    return (Solver::bytes_per_node() + sizeof(std::uint32_t)) * domain_.number_of_nodes() +
+    return Solver::bytes_per_node() * domain_.number_of_nodes() +
            is_sample_.capacity() + component_points_.capacity() * sizeof(std::uint32_t) +
            home_nodes_.capacity() * (sizeof(Node) + sizeof(std::uint32_t)) +
-           tile_handle_.capacity() * (sizeof(Handle) + 1 + 48); // + heap node, as allocated by Boost.Heap
+           tile_handle_.capacity() * (sizeof(Handle) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 + 48); // + heap node, as allocated by Boost.Heap
   }
   /// Total number of node updates (nodes whose time was lowered) over all insertions.
   std::size_t number_of_node_updates() const { return fmm_.number_of_accepted_nodes(); }
@@ -151,9 +151,7 @@ private:
     samples_.push_back(s);
     fmm_.add_source(point_(s.point), typename Solver::Label(samples_.size() - 1));
     fmm_.propagate([&](Node n) {
-      const std::size_t k = home_rank(n);
-      if (k == home_nodes_.size()) return;
-      const std::size_t tile = k / tile_size;
+      const std::size_t tile = std::size_t(n) >> tile_shift;
       if (!tile_dirty_[tile]) {
         tile_dirty_[tile] = 1;
         dirty_tiles_.push_back(tile);
@@ -161,6 +159,7 @@ private:
     });
     for (std::size_t tile : dirty_tiles_) {
       tile_dirty_[tile] = 0;
+      if (tile_home_mask_[tile] == 0) continue;
       const Entry e = farthest_in_tile(tile);
       if (!tile_in_heap_[tile]) {
         tile_handle_[tile] = farthest_.push(e);
@@ -171,25 +170,26 @@ private:
     dirty_tiles_.clear();
   }
 
-  // The farthest home node of a tile (the smallest home index on ties, as the heap order).
+  // Index of the home node n among the home nodes: the home nodes of the tiles before it and of its tile below it.
+  std::size_t home_rank(Node n) const
+  {
+    const std::uint64_t below = (std::uint64_t(1) << (n & 63)) - 1;
+    return tile_first_home_[n >> tile_shift] + std::size_t(__builtin_popcountll(tile_home_mask_[n >> tile_shift] & below));
+  }
+
+  // The farthest home node of a tile with at least one (the smallest node on ties, as the heap order).
   Entry farthest_in_tile(std::size_t tile) const
   {
-    const std::size_t begin = tile * tile_size, end = (std::min)(begin + tile_size, home_nodes_.size());
-    Entry best{fmm_.time(home_nodes_[begin]), std::uint32_t(begin)};
-    for (std::size_t k = begin + 1; k < end; ++k) {
-      const Time t = fmm_.time(home_nodes_[k]);
-      if (t > best.t) best = Entry{t, std::uint32_t(k)};
+    const Node base = Node(tile << tile_shift);
+    std::uint64_t mask = tile_home_mask_[tile];
+    Entry best{-1, base};
+    for (; mask != 0; mask &= mask - 1) {
+      const Node n = base + Node(__builtin_ctzll(mask));
+      const Time t = fmm_.time(n);
+      if (t > best.t) best = Entry{t, n};
     }
     return best;
   }
-
-  // Index of n among the home nodes, or their count when n is not one.
-  std::size_t home_rank(Node n) const
-  {
-    const std::uint32_t k = home_rank_[n];
-    return k == no_rank() ? home_nodes_.size() : std::size_t(k);
-  }
-  static constexpr std::uint32_t no_rank() { return (std::numeric_limits<std::uint32_t>::max)(); }
 
   // The home nodes, sorted, each with the input point nearest to it.
   void find_home_nodes()
@@ -200,8 +200,12 @@ private:
     std::sort(home_nodes_.begin(), home_nodes_.end());
     home_nodes_.erase(std::unique(home_nodes_.begin(), home_nodes_.end()), home_nodes_.end());
     home_nodes_.shrink_to_fit();
-    home_rank_.assign(domain_.number_of_nodes(), no_rank());
-    for (std::size_t k = 0; k < home_nodes_.size(); ++k) home_rank_[home_nodes_[k]] = std::uint32_t(k);
+    const std::size_t tiles = (domain_.number_of_nodes() >> tile_shift) + 1;
+    tile_home_mask_.assign(tiles, 0);
+    for (const Node n : home_nodes_) tile_home_mask_[n >> tile_shift] |= std::uint64_t(1) << (n & 63);
+    tile_first_home_.assign(tiles, 0);
+    for (std::size_t t = 1; t < tiles; ++t)
+      tile_first_home_[t] = tile_first_home_[t - 1] + std::uint32_t(__builtin_popcountll(tile_home_mask_[t - 1]));
     home_point_.assign(home_nodes_.size(), 0);
     std::vector<double> best(home_nodes_.size(), std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < np; ++i) {
@@ -209,7 +213,6 @@ private:
       const double d = CGAL::to_double(CGAL::squared_distance(point_(i), domain_.position(home_nodes_[k])));
       if (d < best[k]) { best[k] = d; home_point_[k] = std::uint32_t(i); }
     }
-    const std::size_t tiles = (home_nodes_.size() + tile_size - 1) / tile_size;
     tile_handle_.assign(tiles, Handle());
     tile_in_heap_.assign(tiles, 0);
     tile_dirty_.assign(tiles, 0);
@@ -259,8 +262,9 @@ private:
   std::vector<char> tile_in_heap_;         // per tile (handles are never compared)
   std::vector<char> tile_dirty_;           // per tile: changed by the current insertion
   std::vector<std::size_t> dirty_tiles_;
+  std::vector<std::uint64_t> tile_home_mask_; // per tile: which of its nodes are home nodes
+  std::vector<std::uint32_t> tile_first_home_; // per tile: the number of home nodes before it
   std::vector<Node> home_nodes_;           // sorted
-  std::vector<std::uint32_t> home_rank_;   // per node: its index in home_nodes_, or no_rank()
   std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it
   std::vector<std::size_t> component_size_, component_points_begin_;
   std::vector<std::uint32_t> component_points_;

@@ -6,6 +6,7 @@
 
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Bucket_queue.h>
 
 #include <algorithm>
 #include <cmath>
@@ -211,6 +212,63 @@ public:
   /// Same as `propagate(visitor)` with a visitor that does nothing.
   std::size_t propagate() { return propagate([](Node) {}); }
 
+  /*!
+  Marches the seeded fronts to completion like `propagate()`, for many fronts at once (a sweep
+  from thousands of samples): the narrow band is taken in time buckets of half a spacing and,
+  within a bucket, in node order, a node being visited again whenever its time drops after a
+  visit (a label-correcting sweep). Visits in node order keep memory access local where the
+  heap order jumps from front to front, which is several times faster on large domains
+  (`doc/Intrinsic_simplification/benchmarks.md`). Same fixed point of the first-order update
+  as `propagate()`: times agree up to float rounding, labels up to ties.
+  `on_lowered(node)` is called at every visit (a node may be visited more than once).
+  With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
+  Returns the number of visits.
+  */
+  template <class Visitor>
+  std::size_t sweep(Visitor&& on_lowered)
+  {
+    if (order_ != Fmm_order::first) return propagate(on_lowered);
+    internal::Bucket_queue<Node> queue(0.5 * h_);
+    while (!heap_.empty()) { // the seeds
+      const Entry e = heap_.top();
+      heap_.pop();
+      if (!mutable_heap && e.time() != state_[e.node()].t) continue;
+      queue.push(e.node(), queue.bucket_of(e.time()));
+    }
+    std::size_t visits = 0;
+    std::vector<Node> nodes;
+    std::int64_t bucket;
+    // in_heap_[n]: n has a pending entry in the bucket of its time.
+    while (queue.pop_bucket(nodes, bucket)) {
+      for (const Node n : nodes) {
+        const Stored_time tn = state_[n].t;
+        if (!in_heap_[n] || queue.bucket_of(tn) != bucket) continue; // stale
+        in_heap_[n] = false;
+        ++visits;
+        on_lowered(n);
+        const Label l = state_[n].label;
+        Node around[6];
+        domain_.neighbors(n, around);
+        for (int d = 0; d < 6; ++d) {
+          const Node m = around[d];
+          if (m == Domain::null_node() || state_[m].t <= tn) continue;
+          const Stored_time t = Stored_time(solve(m, l));
+          if (t < state_[m].t) {
+            const std::int64_t b = queue.bucket_of(t);
+            if (!in_heap_[m] || queue.bucket_of(state_[m].t) != b) queue.push(m, b);
+            in_heap_[m] = true;
+            state_[m] = State{t, l};
+          }
+        }
+      }
+    }
+    updates_ += visits;
+    return visits;
+  }
+
+  /// Same as `sweep(visitor)` with a visitor that does nothing.
+  std::size_t sweep() { return sweep([](Node) {}); }
+
   /// \name Access
   /// @{
   Time time(Node n) const { return Time(state_[n].t); }
@@ -253,6 +311,7 @@ private:
   // source's own distance, and a new source changes nothing outside its Voronoi cell.
   Time solve(Node m, Label l) const
   {
+    if (order_ == Fmm_order::first) return solve_first_order(m, l);
     struct Axis { Time a, alpha, b; };
     Axis axes[3];
     int count = 0;
@@ -295,6 +354,34 @@ private:
       if (k + 1 == count || t <= axes[k + 1].a) break;
     }
     return t;
+  }
+
+  // The first-order update with two data-dependent branches (the hot path: the upwind choices and
+  // the sorting network are selects). The quadratic of solve() over one, two, three axes.
+  Time solve_first_order(Node m, Label l) const
+  {
+    Node around[6];
+    domain_.neighbors(m, around);
+    const Stored_time inf = stored_infinity();
+    auto time_of = [&](Node k) {
+      const State& st = state_[k == Domain::null_node() ? m : k]; // m itself: a harmless load
+      return (k == Domain::null_node() || st.label != l) ? inf : st.t;
+    };
+    Time a = Time((std::min)(time_of(around[0]), time_of(around[1])));
+    Time b = Time((std::min)(time_of(around[2]), time_of(around[3])));
+    Time c = Time((std::min)(time_of(around[4]), time_of(around[5])));
+    // Sort a <= b <= c.
+    const Time lo = (std::min)(a, b), hi = (std::max)(a, b);
+    b = (std::max)(lo, (std::min)(hi, c));
+    a = (std::min)(lo, c);
+    c = (std::max)(hi, c);
+    const Time fh = Time(domain_.speed(m)) * h_;
+    const Time t1 = a + fh; // one axis (infinity when no neighbour of the front)
+    if (t1 <= b) return t1;
+    const Time s2 = a + b, t2 = (s2 + std::sqrt((std::max)(Time(0), 2 * fh * fh - (a - b) * (a - b)))) / 2;
+    if (t2 <= c) return t2;
+    const Time s3 = s2 + c, q3 = a * a + b * b + c * c - fh * fh;
+    return (s3 + std::sqrt((std::max)(Time(0), s3 * s3 - 3 * q3))) / 3;
   }
 
   const Domain& domain_;

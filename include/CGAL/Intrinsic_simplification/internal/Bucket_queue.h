@@ -1,0 +1,93 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_BUCKET_QUEUE_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_BUCKET_QUEUE_H
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+namespace internal {
+
+/*
+A queue of nodes by time bucket (bucket k holds times in [k w, (k + 1) w)), taken one bucket at a
+time, its nodes sorted by index: the narrow band of `Fast_marching_3::sweep()`. Buckets ahead of
+the current one by less than `window` live in a ring of vectors; farther ones (seeds far away,
+high speeds) wait in an overflow list that is redistributed when the ring reaches them.
+Pushes must not go below the current bucket. Duplicates are allowed: the caller skips stale ones.
+*/
+template <class Node>
+class Bucket_queue
+{
+public:
+  explicit Bucket_queue(double width) : inverse_width_(1 / width) {}
+
+  std::int64_t bucket_of(double t) const { return std::int64_t(t * inverse_width_); }
+
+  void push(Node n, std::int64_t bucket)
+  {
+    if (bucket < current_ + window)
+      ring_[std::size_t(bucket % window)].push_back(n);
+    else {
+      far_.emplace_back(bucket, n);
+      far_min_ = (std::min)(far_min_, bucket);
+    }
+  }
+
+  /// Moves the nodes of the lowest nonempty bucket, sorted and without duplicates, into `out`, and
+  /// returns true with `bucket` set to its index; returns false when the queue is empty.
+  bool pop_bucket(std::vector<Node>& out, std::int64_t& bucket)
+  {
+    for (;;) {
+      std::int64_t b = current_;
+      while (b < current_ + window && ring_[std::size_t(b % window)].empty()) ++b;
+      if (!far_.empty() && (far_min_ <= b || b == current_ + window)) { // the overflow comes first: slide the ring to it
+        current_ = far_min_;
+        redistribute();
+        continue;
+      }
+      if (b == current_ + window) return false;
+      current_ = b;
+      out.clear();
+      out.swap(ring_[std::size_t(b % window)]);
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+      bucket = b;
+      return true;
+    }
+  }
+
+private:
+  static constexpr std::int64_t window = 64;
+
+  void redistribute()
+  {
+    std::vector<std::pair<std::int64_t, Node> > rest;
+    far_min_ = (std::numeric_limits<std::int64_t>::max)();
+    for (const auto& e : far_)
+      if (e.first < current_ + window)
+        ring_[std::size_t(e.first % window)].push_back(e.second);
+      else {
+        rest.push_back(e);
+        far_min_ = (std::min)(far_min_, e.first);
+      }
+    far_.swap(rest);
+  }
+
+  double inverse_width_;
+  std::int64_t current_ = 0;
+  std::vector<Node> ring_[window];
+  std::vector<std::pair<std::int64_t, Node> > far_;
+  std::int64_t far_min_ = (std::numeric_limits<std::int64_t>::max)();
+};
+
+} // namespace internal
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_BUCKET_QUEUE_H
