@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <list>
 #include <map>
@@ -129,6 +130,60 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
     std::size_t increases = 0;
     for (std::size_t i = 1; i < radii.size(); ++i) increases += radii[i] > radii[i - 1];
     BOOST_TEST(increases == 0u);
+  }
+}
+
+// Coarse to fine: the same guarantee and about the same final quality as one grid; reproducible,
+// interruptible; the radii rise only at level changes (at most one per coarse level) and by at
+// most a quarter (the documented "about an eighth" of the radius, with margin).
+BOOST_AUTO_TEST_CASE(coarse_to_fine_keeps_the_guarantee)
+{
+  struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
+  std::vector<Case> cases;
+  cases.push_back({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
+  {
+    std::vector<Point> building;
+    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply",
+                                        std::back_inserter(building)));
+    cases.push_back({"building 2000", building, 2000});
+  }
+  for (const Case& c : cases) {
+    auto run = [&](bool coarse_to_fine, std::vector<double>& radii, IS::Density_report& report,
+                   std::function<bool(double)> callback) {
+      std::vector<Point> out;
+      CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+          c.pts, std::back_inserter(out),
+          ISP::combine(ISP::coarse_to_fine(coarse_to_fine), ISP::insertion_radii(std::ref(radii)),
+                       ISP::density_report(std::ref(report)),
+                       CGAL::parameters::number_of_output_points(c.size).callback(callback)));
+      return out;
+    };
+    std::vector<double> radii, radii_again, radii_one_grid, radii_part;
+    IS::Density_report report, report_again, report_one_grid, report_part;
+    const std::vector<Point> out = run(true, radii, report, {});
+    BOOST_TEST_MESSAGE(c.name << " coarse to fine: " << report.to_json());
+    BOOST_TEST(out.size() == c.size);
+    BOOST_TEST(report.ok(), c.name << " fails " << report.failed_clauses());
+    BOOST_TEST((run(true, radii_again, report_again, {}) == out));
+    run(false, radii_one_grid, report_one_grid, {});
+    const double ratio = report.coverage_radius / report.min_separation,
+                 ratio_one_grid = report_one_grid.coverage_radius / report_one_grid.min_separation;
+    BOOST_TEST_MESSAGE(c.name << ": coverage / separation " << ratio << " (one grid " << ratio_one_grid << ")");
+    BOOST_TEST(ratio <= 1.05 * ratio_one_grid);
+    std::size_t rises = 0;
+    double worst = 1;
+    for (std::size_t i = 2; i < radii.size(); ++i) // infinite: the first sample of a component a coarse band had merged with another
+      if (std::isfinite(radii[i]) && radii[i] > radii[i - 1]) {
+        ++rises;
+        worst = std::max(worst, radii[i] / radii[i - 1]);
+      }
+    BOOST_TEST_MESSAGE(c.name << ": " << rises << " rises, the largest by a factor " << worst);
+    BOOST_TEST(rises <= 2u); // two coarse levels at these sizes (from 64 expected samples per level)
+    BOOST_TEST(worst <= 1.25);
+    std::size_t calls = 0;
+    const std::vector<Point> part = run(true, radii_part, report_part, [&](double) { return ++calls <= 150; });
+    BOOST_TEST(part.size() < out.size());
+    BOOST_TEST(std::equal(part.begin(), part.end(), out.begin()));
   }
 }
 

@@ -14,12 +14,17 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -53,6 +58,28 @@ inline Offset_band_parameters simplification_band_parameters(double s, double ou
   prm.spacing = spacing ? *spacing : output_spacing / 8;
   prm.radius = (std::max)(2 * prm.spacing, 2 * s);
   return prm;
+}
+
+/// The first point (in the order of `candidates`) of every cell of a grid of side `cell`: the
+/// input of a coarse level (see `intrinsic_sample()`).
+template <class ConcurrencyTag, class PointAt>
+std::vector<std::uint32_t> one_point_per_cell(const std::vector<std::uint32_t>& candidates, const PointAt& point_at,
+                                              const std::array<double, 3>& origin, double cell)
+{
+  std::vector<std::pair<std::uint64_t, std::uint32_t> > keyed(candidates.size());
+  for_each_index<ConcurrencyTag>(candidates.size(), [&](std::size_t k) {
+    const auto p = point_at(candidates[k]);
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a)
+      key = (key << 21) | std::uint64_t(std::floor((CGAL::to_double(p[a]) - origin[a]) / cell)); // < 2^21: the band checked the extent
+    keyed[k] = {key, std::uint32_t(k)};
+  });
+  internal::sort<ConcurrencyTag>(keyed.begin(), keyed.end(), std::less<std::pair<std::uint64_t, std::uint32_t> >());
+  std::vector<std::uint32_t> kept;
+  for (std::size_t k = 0; k < keyed.size(); ++k)
+    if (k == 0 || keyed[k].first != keyed[k - 1].first) kept.push_back(candidates[keyed[k].second]);
+  std::sort(kept.begin(), kept.end());
+  return kept;
 }
 
 /// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
@@ -96,6 +123,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
       choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
   const Fmm_order order = choose_parameter(get_parameter(np, ip::fmm_order), Fmm_order::first);
+  const bool coarse_to_fine = choose_parameter(get_parameter(np, ip::coarse_to_fine), false);
 
   // The band, from the expected output spacing (the average input spacing s times the square
   // root of the size ratio, or rho).
@@ -128,16 +156,78 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     else
       return coordinates[i];
   };
-  // The sampler lives in its own scope: its solver state is freed before the checker allocates its own.
+  // Coarse to fine (opt-in). Farthest point sampling on one grid costs about nodes x ln(samples)
+  // node updates: the first samples sweep the whole band for cells many output spacings wide. Level l
+  // (L down to 0) has the spacing h_l = 2^l h_0, h_0 the final one, and a band around one input
+  // point per cell of side h_l and the samples so far; it takes samples while the farthest distance
+  // is at least 8 h_l, the ratio of radius to spacing that level 0 reaches at the end, then the next
+  // level starts from all the samples in one sweep. Nodes shrink 4 times per level (the coarse
+  // levels together cost a third of level 0), and level 0 does ln 4 sweeps' worth of updates, not
+  // ln M; but one sweep from M/4 sources is a fixed cost (measured: 1.4x faster in all at 1M -> 10k).
+  // A level sees one point per cell, so the next level finds points up to about a coarse spacing
+  // farther: the radius may rise there (measured: by up to 19%), which is why it is not the default.
+  // Levels stop above 64 expected samples. Each sampler and coarse band lives in its own scope.
+  // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
+  // (doc/Intrinsic_simplification/benchmarks.md).
+  typedef Farthest_point_sampler_3<Band, Radix_heap_selector> Sampler;
   std::vector<std::size_t> indices;
   std::vector<double> radii;
+  const double expected_size = has_target ? double(target) : double(n) * (s / output_spacing) * (s / output_spacing);
+  int levels = 0;
+  while (coarse_to_fine && levels < 12 && expected_size / std::pow(4.0, levels + 1) >= 64) ++levels;
+  std::vector<std::vector<std::uint32_t> > level_input(levels + 1);
+  if (levels > 0) {
+    std::array<double, 3> origin; // below every point: the cell coordinates are >= 0
+    origin.fill(std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) origin[a] = (std::min)(origin[a], CGAL::to_double(point_at(i)[a]) - 1);
+    std::vector<std::uint32_t> all(n);
+    for (std::size_t i = 0; i < n; ++i) all[i] = std::uint32_t(i);
+    for (int l = 1; l <= levels; ++l)
+      level_input[l] = one_point_per_cell<ConcurrencyTag>(l == 1 ? all : level_input[l - 1], point_at, origin,
+                                                          std::ldexp(prm.spacing, l));
+  }
+  bool interrupted = false;
+  auto keep_going = [&]() {
+    interrupted = interrupted || (callback && !callback(double(indices.size()) / double(target)));
+    return !interrupted && indices.size() < target;
+  };
+  for (int l = levels; l >= 1 && keep_going(); --l) {
+    const double hl = std::ldexp(prm.spacing, l);
+    std::vector<std::uint32_t>& input = level_input[l];
+    // The samples so far are points of this level (local indices in `chosen`).
+    std::unordered_map<std::size_t, std::size_t> local;
+    for (std::size_t k = 0; k < input.size(); ++k) local.emplace(input[k], k);
+    std::vector<std::size_t> chosen;
+    for (std::size_t i : indices) {
+      auto it = local.emplace(i, input.size()).first;
+      if (it->second == input.size()) input.push_back(std::uint32_t(i));
+      chosen.push_back(it->second);
+    }
+    std::vector<Point_3> level_points(input.size());
+    for (std::size_t k = 0; k < input.size(); ++k) level_points[k] = point_at(input[k]);
+    Offset_band_parameters lp = simplification_band_parameters(s, output_spacing, hl);
+    lp.max_nodes = prm.max_nodes;
+    const Band level_band(level_points, lp, CGAL::Identity_property_map<const Point_3>(), ConcurrencyTag());
+    Sampler sampler(level_band, [&](std::size_t k) { return level_points[k]; }, seed, order);
+    sampler.add_samples(chosen, std::vector<typename Sampler::Time>(radii.begin(), radii.end()));
+    while (true) {
+      const double farthest = double(sampler.farthest_distance());
+      if (farthest < 8 * hl || (has_rho && farthest < rho)) break; // on to the finer level
+      const auto* sample = sampler.insert_next();
+      if (sample == nullptr) break;
+      indices.push_back(input[sample->point]);
+      radii.push_back(double(sample->insertion_radius));
+      if (!keep_going()) break;
+    }
+  }
   double farthest = 0;
   {
-    // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
-    // (doc/Intrinsic_simplification/benchmarks.md).
-    Farthest_point_sampler_3<Band, Radix_heap_selector> sampler(
-        band, point_at, seed, order);
-    while (sampler.samples().size() < target) {
+    Sampler sampler(band, point_at, seed, order);
+    sampler.add_samples(indices, std::vector<typename Sampler::Time>(radii.begin(), radii.end()));
+    indices.clear();
+    radii.clear();
+    while (!interrupted && sampler.samples().size() < target) {
       if (callback && !callback(double(sampler.samples().size()) / double(target))) break;
       if (has_rho && sampler.farthest_distance() < rho) break;
       if (sampler.insert_next() == nullptr) break; // the grid resolves no denser sampling
@@ -198,6 +288,7 @@ neighbouring kept points are at most `2 rho` apart.
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes, fmm_order} the offset band and the solver (defaults: derived from the data and the output size) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise by up to about an eighth at a level change (19% measured on a 1M-point scan). Default `false`: radii never increase. \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

@@ -132,11 +132,32 @@ public:
     return &samples_.back();
   }
 
+  /*!
+  Adds samples chosen elsewhere (for instance by a sampling of the same surface on a coarser
+  grid): input points `points[k]` with insertion radii `radii[k]`, in this order after the
+  current samples, all propagated in one sweep (`Fast_marching_3::sweep()`). Their components
+  count as sampled.
+  */
+  void add_samples(const std::vector<std::size_t>& points, const std::vector<Time>& radii)
+  {
+    CGAL_precondition(points.size() == radii.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const std::size_t c = point_component_[points[k]];
+      if (!component_sampled_[c]) {
+        component_sampled_[c] = 1;
+        ++sampled_components_;
+      }
+      add_source(Sample{points[k], radii[k]});
+    }
+    fmm_.sweep(mark_tile());
+    refresh_dirty_tiles();
+  }
+
   /// Bytes held by the sampler: the solver state per node, and per input point.
   std::size_t memory_bytes() const
   {
     return Solver::bytes_per_node() * domain_.number_of_nodes() +
-           is_sample_.capacity() + component_points_.capacity() * sizeof(std::uint32_t) +
+           is_sample_.capacity() + (component_points_.capacity() + point_component_.capacity()) * sizeof(std::uint32_t) +
            home_nodes_.capacity() * (sizeof(Node) + sizeof(std::uint32_t)) +
            tile_handle_.capacity() * (sizeof(Handle) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 + 48); // + heap node, as allocated by Boost.Heap
   }
@@ -147,16 +168,33 @@ public:
 private:
   void insert(const Sample& s)
   {
+    add_source(s);
+    fmm_.propagate(mark_tile());
+    refresh_dirty_tiles();
+  }
+
+  void add_source(const Sample& s)
+  {
     is_sample_[s.point] = 1;
     samples_.push_back(s);
     fmm_.add_source(point_(s.point), typename Solver::Label(samples_.size() - 1));
-    fmm_.propagate([&](Node n) {
+  }
+
+  // The visitor of a march: marks the tile of every changed node.
+  auto mark_tile()
+  {
+    return [this](Node n) {
       const std::size_t tile = std::size_t(n) >> tile_shift;
       if (!tile_dirty_[tile]) {
         tile_dirty_[tile] = 1;
         dirty_tiles_.push_back(tile);
       }
-    });
+    };
+  }
+
+  // Re-scans the marked tiles and moves them in the heap.
+  void refresh_dirty_tiles()
+  {
     for (std::size_t tile : dirty_tiles_) {
       tile_dirty_[tile] = 0;
       if (tile_home_mask_[tile] == 0) continue;
@@ -247,7 +285,11 @@ private:
     for (std::size_t c = 0; c < component_size_.size(); ++c) component_points_begin_[c + 1] += component_points_begin_[c];
     component_points_.resize(np);
     std::vector<std::size_t> fill(component_points_begin_.begin(), component_points_begin_.end() - 1);
-    for (std::size_t i = 0; i < np; ++i) component_points_[fill[component[domain_.home_node(i)]]++] = std::uint32_t(i);
+    point_component_.resize(np);
+    for (std::size_t i = 0; i < np; ++i) {
+      point_component_[i] = component[domain_.home_node(i)];
+      component_points_[fill[point_component_[i]]++] = std::uint32_t(i);
+    }
     component_sampled_.assign(component_size_.size(), 0);
   }
 
@@ -267,7 +309,7 @@ private:
   std::vector<Node> home_nodes_;           // sorted
   std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it
   std::vector<std::size_t> component_size_, component_points_begin_;
-  std::vector<std::uint32_t> component_points_;
+  std::vector<std::uint32_t> component_points_, point_component_;
   std::vector<char> component_sampled_;
   std::size_t sampled_components_ = 0;
 };
