@@ -6,7 +6,8 @@
 //   benchmark_geodesic_engine [--sizes 1000000,4000000] [--heaps] [--accuracy-only]
 //
 // 1. Armadillo (CGAL data set) sampled to N points: band size and memory, band build time
-//    (Parallel_tag and Sequential_tag), one full-band first-order sweep from 10 sources.
+//    (Parallel_tag and Sequential_tag), one full-band first-order sweep from 10 sources, by the
+//    heap order (propagate()) and by the bucketed sweep (sweep(), one thread and Parallel_tag).
 // 2. The same sweep with every heap selector (always for N = 1,000,000; for every N with --heaps).
 // 3. Accuracy against the exact great-circle distance on the unit sphere (200,000 points),
 //    at the data-derived resolution and at half the spacing, first and second order.
@@ -286,14 +287,17 @@ Options parse(int argc, char** argv)
 struct Sweep_result
 {
   double init_s = 0;     // construction of the solver state (allocation + fill)
-  double sweep_s = 0;    // add_source() of every source + propagate()
+  double sweep_s = 0;    // add_source() of every source + propagate() (or sweep())
   std::size_t accepted = 0;
   std::size_t reached = 0; // nodes with a finite time
   double sum_t = 0, max_t = 0;
   std::size_t bytes_per_node = 0;
 };
 
-template <class HeapSelector>
+// How the fronts march: the heap order (propagate()) or the bucketed sweep, on one thread or on all.
+enum class March { heap_order, bucketed, bucketed_parallel };
+
+template <class HeapSelector, March march = March::heap_order>
 Sweep_result sweep(const Band& band, const std::vector<Point>& sources, IS::Fmm_order order)
 {
   typedef IS::Fast_marching_3<Band, HeapSelector> Fmm;
@@ -304,7 +308,9 @@ Sweep_result sweep(const Band& band, const std::vector<Point>& sources, IS::Fmm_
   r.init_s = seconds_since(t0);
   const auto t1 = Clock::now();
   for (std::size_t i = 0; i < sources.size(); ++i) fmm.add_source(sources[i], typename Fmm::Label(i));
-  r.accepted = fmm.propagate();
+  r.accepted = march == March::heap_order ? fmm.propagate()
+               : march == March::bucketed ? fmm.sweep()
+                                          : fmm.template sweep<Fast_tag>();
   r.sweep_s = seconds_since(t1);
   for (double t : fmm.times())
     if (t < Fmm::infinity()) { ++r.reached; r.sum_t += t; r.max_t = (std::max)(r.max_t, t); }
@@ -499,6 +505,21 @@ void armadillo(const Mesh& mesh, std::size_t N, bool heaps)
   std::printf("  TOTAL build + sweep: %.3f s (band build %.3f s + state construction %.3f s + sweep %.3f s);"
               " with default parameters: %.3f s\n",
               t_build + s.init_s + s.sweep_s, t_build, s.init_s, s.sweep_s, t_defaults + t_build + s.init_s + s.sweep_s);
+
+  // The same fronts by the bucketed sweep (Fast_marching_3::sweep(): time buckets, node order).
+  {
+    const Sweep_result b = sweep<IS::Radix_heap_selector, March::bucketed>(band, sources, IS::Fmm_order::first);
+    const Sweep_result p = sweep<IS::Radix_heap_selector, March::bucketed_parallel>(band, sources, IS::Fmm_order::first);
+    std::printf("  bucketed sweep (Fast_marching_3::sweep(), Radix_heap_selector state, 8 B/node), same %zu sources:\n"
+                "    one thread              %.3f s, %s visits (%.3f per node), %s; reached %s nodes, max T = %.6g\n"
+                "    %-23s %.3f s, %s visits (%.3f per node), %s; reached %s nodes, max T = %.6g\n",
+                sources.size(), b.sweep_s, with_commas(b.accepted).c_str(), double(b.accepted) / double(nodes),
+                rate(double(nodes), b.sweep_s).c_str(), with_commas(b.reached).c_str(), b.max_t, fast_tag_name, p.sweep_s,
+                with_commas(p.accepted).c_str(), double(p.accepted) / double(nodes), rate(double(nodes), p.sweep_s).c_str(),
+                with_commas(p.reached).c_str(), p.max_t);
+    std::printf("  TOTAL build + bucketed sweep (%s): %.3f s (band build %.3f s + state construction %.3f s + sweep %.3f s)\n",
+                fast_tag_name, t_build + p.init_s + p.sweep_s, t_build, p.init_s, p.sweep_s);
+  }
 
   if (heaps) heap_comparison(band, sources, s);
 

@@ -383,11 +383,12 @@ struct Method_result
   std::string note;
 };
 
-// Ours, timed, without or with the density report.
-Method_result run_ours(const std::vector<Point>& points, std::size_t M, bool with_report, IS::Density_report* report)
+// Ours, timed, without or with the density report, on one grid or coarse to fine.
+Method_result run_ours(const std::vector<Point>& points, std::size_t M, bool with_report, IS::Density_report* report,
+                       bool coarse_to_fine = false)
 {
   Method_result r;
-  r.name = with_report ? "ours + density_report" : "ours";
+  r.name = with_report ? "ours + density_report" : coarse_to_fine ? "ours, coarse_to_fine" : "ours";
   std::vector<Point> out;
   out.reserve(M);
   const Stage st = begin_stage();
@@ -397,8 +398,9 @@ Method_result run_ours(const std::vector<Point>& points, std::size_t M, bool wit
         points, std::back_inserter(out),
         ISP::combine(ISP::density_report(std::ref(*report)), CGAL::parameters::number_of_output_points(M)));
   else
-    CGAL::intrinsic_simplify_point_set<Fast_tag>(points, std::back_inserter(out),
-                                                 CGAL::parameters::number_of_output_points(M));
+    CGAL::intrinsic_simplify_point_set<Fast_tag>(
+        points, std::back_inserter(out),
+        ISP::combine(ISP::coarse_to_fine(coarse_to_fine), CGAL::parameters::number_of_output_points(M)));
   r.time_s = seconds_since(t0);
   r.peak_bytes = stage_peak_bytes(st);
   r.other_cores = other_cores_since(st.cpu);
@@ -759,11 +761,13 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   results.push_back(run_ours(points, M, false, nullptr));
   std::printf(" (%.2f s), ours + density_report", results.back().time_s); std::fflush(stdout);
   results.push_back(run_ours(points, M, true, &own));
-  std::printf(" (%.2f s), grid", results.back().time_s); std::fflush(stdout);
   if (results[0].samples != results[1].samples)
     std::printf("\n  WARNING: ours gave different outputs with and without density_report\n");
   results[1].samples.clear();
   results[1].has_samples = false; // same output as "ours"
+  std::printf(", ours coarse_to_fine"); std::fflush(stdout);
+  results.push_back(run_ours(points, M, false, nullptr, true));
+  std::printf(" (%.2f s), grid", results.back().time_s); std::fflush(stdout);
   results.push_back(run_grid(points, M, s));
   std::printf(" (%.2f s tuning), hierarchy", results.back().tuning_s); std::fflush(stdout);
   results.push_back(run_hierarchy(points, M));

@@ -12,6 +12,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
+#include <CGAL/tags.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 
 #include <cmath>
@@ -305,14 +306,15 @@ BOOST_AUTO_TEST_CASE(all_heaps_give_the_same_times)
 // The bucketed sweep against the heap-ordered march: one source (no bisector: the same fixed
 // point, up to float rounding), many sources (labels differ at ties only, times within the
 // bisector tolerance of the incremental test), and seeds farther apart in time than the bucket
-// ring (64 buckets of h/2), which wait in its overflow.
+// ring (64 buckets of h/2), which wait in its overflow. Sequential and parallel (threads visit
+// the nodes of a bucket concurrently: the order of ties varies, the tolerances do not).
 BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
 {
   const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
   const Band band(pts, IS::default_offset_band_parameters(pts));
   const double h = band.spacing();
   auto compare = [&](const std::vector<std::size_t>& sources, double time_offset_step, double max_allowed,
-                     std::size_t max_label_diff) {
+                     std::size_t max_label_diff, bool parallel) {
     Fmm heap(band), bucketed(band);
     for (std::size_t k = 0; k < sources.size(); ++k)
       for (Fmm* f : {&heap, &bucketed}) {
@@ -321,7 +323,7 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
         for (const auto& nd : around) f->seed(nd.first, nd.second + double(k) * time_offset_step, Fmm::Label(k));
       }
     heap.propagate();
-    const std::size_t visits = bucketed.sweep();
+    const std::size_t visits = parallel ? bucketed.sweep<CGAL::Parallel_tag>() : bucketed.sweep();
     double max_diff = 0;
     std::size_t label_diff = 0;
     for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
@@ -329,7 +331,7 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
       max_diff = std::max(max_diff, std::abs(heap.time(n) - bucketed.time(n)));
       label_diff += heap.label(n) != bucketed.label(n);
     }
-    BOOST_TEST_MESSAGE(sources.size() << " sources, offset " << time_offset_step << ": max |T_sweep - T_heap| = " << max_diff
+    BOOST_TEST_MESSAGE((parallel ? "parallel, " : "") << sources.size() << " sources, offset " << time_offset_step << ": max |T_sweep - T_heap| = " << max_diff
                        << " (h = " << h << "), label differences " << label_diff << ", visits per node "
                        << double(visits) / double(band.number_of_nodes()));
     BOOST_TEST(max_diff <= max_allowed);
@@ -337,12 +339,14 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
     BOOST_TEST(visits >= band.number_of_nodes());
     BOOST_TEST(visits <= 2 * band.number_of_nodes());
   };
-  compare({0}, 0, 1e-5, 0);
   std::vector<std::size_t> many;
   for (std::size_t k = 0; k < 200; ++k) many.push_back(k * 149);
-  compare(many, 0, h, band.number_of_nodes() / 100);
-  // Staggered seeds: source k starts 40 h after source k - 1 (the ring spans 32 h).
-  compare({0, 7000, 14000, 21000}, 40 * h, h, band.number_of_nodes() / 100);
+  for (bool parallel : {false, true}) {
+    compare({0}, 0, 1e-5, 0, parallel);
+    compare(many, 0, h, band.number_of_nodes() / 100, parallel);
+    // Staggered seeds: source k starts 40 h after source k - 1 (the ring spans 32 h).
+    compare({0, 7000, 14000, 21000}, 40 * h, h, band.number_of_nodes() / 100, parallel);
+  }
 }
 
 // The radix heap against std::priority_queue: monotone pushes (never below the last pop)

@@ -8,7 +8,16 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Bucket_queue.h>
 
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -79,6 +88,23 @@ private:
     Stored_time t;
     Label label;
   };
+  // A node's state is one 64-bit word, read and written atomically so that sweep() may run on
+  // several threads: the time's float bits (low half), the label in 31 bits, and the sweep's
+  // "queued" bit on top.
+  typedef std::uint64_t Word;
+  static constexpr Word queued_bit = Word(1) << 63;
+  static constexpr std::uint32_t null_label_field = 0x7FFFFFFFu;
+  static Word pack(Stored_time t, Label l)
+  {
+    return Word(bits_of(t)) | (Word(l == null_label() ? null_label_field : l) << 32);
+  }
+  static State unpack(Word w)
+  {
+    const std::uint32_t l = std::uint32_t(w >> 32) & null_label_field;
+    return State{time_of_bits(std::uint32_t(w)), l == null_label_field ? null_label() : Label(l)};
+  }
+  State state(Node n) const { return unpack(state_[n].load(std::memory_order_relaxed)); }
+  void set_state(Node n, Stored_time t, Label l) { state_[n].store(pack(t, l), std::memory_order_relaxed); }
   // A narrow-band entry packs the time's bits above the node index: times are >= 0, so their
   // IEEE bits order as unsigned integers, and one integer comparison orders by time, then node
   // (smaller node first on ties, for reproducibility).
@@ -121,16 +147,18 @@ public:
   /// @{
   explicit Fast_marching_3(const Domain& domain, Fmm_order order = Fmm_order::first)
     : domain_(domain), order_(order), h_(double(domain.spacing())),
-      state_(domain.number_of_nodes(), State{stored_infinity(), null_label()}),
+      state_(domain.number_of_nodes()),
       handle_(mutable_heap ? domain.number_of_nodes() : 0), in_heap_(domain.number_of_nodes(), false)
-  {}
+  {
+    for (auto& w : state_) w.store(pack(stored_infinity(), null_label()), std::memory_order_relaxed);
+  }
   /// @}
 
   /// Sets every time to infinity and every label to `null_label()`.
   void reset()
   {
     heap_.clear();
-    std::fill(state_.begin(), state_.end(), State{stored_infinity(), null_label()});
+    for (auto& w : state_) w.store(pack(stored_infinity(), null_label()), std::memory_order_relaxed);
     std::fill(handle_.begin(), handle_.end(), Handle());
     in_heap_.assign(in_heap_.size(), false);
   }
@@ -141,12 +169,15 @@ public:
   /*!
   Lowers the time of `node` to `t` with label `label` if `t` is smaller than its current time,
   and puts it in the narrow band. Returns whether the time was lowered.
+  \throws Invalid_input when `label` is neither `null_label()` nor below 2^31 - 1.
   */
   bool seed(Node node, Time t, Label label)
   {
+    if (label != null_label() && label >= null_label_field)
+      throw Invalid_input("Fast_marching_3::seed(): label " + std::to_string(label) + " is too large; labels are below 2^31 - 1.");
     const Stored_time ts = Stored_time(t);
-    if (!(ts < state_[node].t)) return false;
-    state_[node] = State{ts, label};
+    if (!(ts < state(node).t)) return false;
+    set_state(node, ts, label);
     push_or_decrease(node, ts);
     return true;
   }
@@ -188,19 +219,19 @@ public:
       heap_.pop();
       const Node n = top.node();
       const Stored_time tn = top.time();
-      if (!mutable_heap && tn != state_[n].t) continue; // stale duplicate
+      if (!mutable_heap && tn != state(n).t) continue; // stale duplicate
       in_heap_[n] = false;
       ++accepted;
       on_lowered(n);
-      const Label l = state_[n].label;
+      const Label l = state(n).label;
       Node around[6];
       domain_.neighbors(n, around);
       for (int d = 0; d < 6; ++d) {
         const Node m = around[d];
-        if (m == Domain::null_node() || state_[m].t <= tn) continue;
+        if (m == Domain::null_node() || state(m).t <= tn) continue;
         const Stored_time t = Stored_time(solve(m, l));
-        if (t < state_[m].t) {
-          state_[m] = State{t, l};
+        if (t < state(m).t) {
+          set_state(m, t, l);
           push_or_decrease(m, t);
         }
       }
@@ -219,12 +250,14 @@ public:
   visit (a label-correcting sweep). Visits in node order keep memory access local where the
   heap order jumps from front to front, which is several times faster on large domains
   (`doc/Intrinsic_simplification/benchmarks.md`). Same fixed point of the first-order update
-  as `propagate()`: times agree up to float rounding, labels up to ties.
+  as `propagate()`: from one source the same times, from several the same up to ties at bisectors.
+  With `CGAL::Parallel_tag` (and TBB) the nodes of a bucket are visited by several threads (a
+  node's state is one word updated by compare-and-swap); `on_lowered` must then be thread-safe.
   `on_lowered(node)` is called at every visit (a node may be visited more than once).
   With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
   Returns the number of visits.
   */
-  template <class Visitor>
+  template <class ConcurrencyTag = CGAL::Sequential_tag, class Visitor>
   std::size_t sweep(Visitor&& on_lowered)
   {
     if (order_ != Fmm_order::first) return propagate(on_lowered);
@@ -232,52 +265,53 @@ public:
     while (!heap_.empty()) { // the seeds
       const Entry e = heap_.top();
       heap_.pop();
-      if (!mutable_heap && e.time() != state_[e.node()].t) continue;
-      queue.push(e.node(), queue.bucket_of(e.time()));
+      const Node n = e.node();
+      if (!in_heap_[n]) continue; // a stale duplicate of a lazy heap
+      in_heap_[n] = false;
+      state_[n].fetch_or(queued_bit, std::memory_order_relaxed);
+      queue.push(n, queue.bucket_of(e.time()));
     }
     std::size_t visits = 0;
     std::vector<Node> nodes;
     std::int64_t bucket;
-    // in_heap_[n]: n has a pending entry in the bucket of its time.
     while (queue.pop_bucket(nodes, bucket)) {
-      for (const Node n : nodes) {
-        const Stored_time tn = state_[n].t;
-        if (!in_heap_[n] || queue.bucket_of(tn) != bucket) continue; // stale
-        in_heap_[n] = false;
-        ++visits;
-        on_lowered(n);
-        const Label l = state_[n].label;
-        Node around[6];
-        domain_.neighbors(n, around);
-        for (int d = 0; d < 6; ++d) {
-          const Node m = around[d];
-          if (m == Domain::null_node() || state_[m].t <= tn) continue;
-          const Stored_time t = Stored_time(solve(m, l));
-          if (t < state_[m].t) {
-            const std::int64_t b = queue.bucket_of(t);
-            if (!in_heap_[m] || queue.bucket_of(state_[m].t) != b) queue.push(m, b);
-            in_heap_[m] = true;
-            state_[m] = State{t, l};
-          }
-        }
+#ifdef CGAL_LINKED_WITH_TBB
+      if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
+        typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
+        tbb::enumerable_thread_specific<Pushes> pushes;
+        tbb::enumerable_thread_specific<std::size_t> count(0);
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes.size(), 2048), [&](const auto& range) {
+          Pushes& mine = pushes.local();
+          std::size_t& c = count.local();
+          auto push = [&](Node m, std::int64_t b) { mine.emplace_back(b, m); };
+          for (std::size_t i = range.begin(); i != range.end(); ++i) c += visit<true>(nodes[i], queue, push, on_lowered);
+        });
+        for (const Pushes& p : pushes)
+          for (const auto& e : p) queue.push(e.second, e.first);
+        for (std::size_t c : count) visits += c;
+        continue;
       }
+#endif
+      auto push = [&](Node m, std::int64_t b) { queue.push(m, b); };
+      for (const Node n : nodes) visits += visit<false>(n, queue, push, on_lowered);
     }
     updates_ += visits;
     return visits;
   }
 
   /// Same as `sweep(visitor)` with a visitor that does nothing.
-  std::size_t sweep() { return sweep([](Node) {}); }
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  std::size_t sweep() { return sweep<ConcurrencyTag>([](Node) {}); }
 
   /// \name Access
   /// @{
-  Time time(Node n) const { return Time(state_[n].t); }
-  Label label(Node n) const { return state_[n].label; }
+  Time time(Node n) const { return Time(state(n).t); }
+  Label label(Node n) const { return state(n).label; }
   /// A copy of the times of all nodes, in node order.
   std::vector<Time> times() const
   {
     std::vector<Time> t(state_.size());
-    for (std::size_t i = 0; i < state_.size(); ++i) t[i] = Time(state_[i].t);
+    for (std::size_t i = 0; i < state_.size(); ++i) t[i] = Time(state(Node(i)).t);
     return t;
   }
   const Domain& domain() const { return domain_; }
@@ -290,6 +324,46 @@ public:
 
 private:
   static constexpr Stored_time stored_infinity() { return std::numeric_limits<Stored_time>::infinity(); }
+
+  // One visit of a sweep: n's queued bit is cleared before its state is read (so that a lowering
+  // after the read queues n again), then every neighbour its front reaches earlier is lowered,
+  // queued and pushed (to the bucket of its new time) unless already queued in that bucket.
+  // Concurrent: the bit and the lowerings are atomic read-modify-writes. Returns whether n was due.
+  template <bool concurrent, class Push, class Visitor>
+  bool visit(Node n, const internal::Bucket_queue<Node>& queue, Push& push, Visitor& on_lowered)
+  {
+    Word w;
+    if constexpr (concurrent)
+      w = state_[n].fetch_and(~queued_bit, std::memory_order_acq_rel);
+    else {
+      w = state_[n].load(std::memory_order_relaxed);
+      state_[n].store(w & ~queued_bit, std::memory_order_relaxed);
+    }
+    if (!(w & queued_bit)) return false; // visited since it was queued
+    on_lowered(n);
+    const State sn = unpack(w);
+    Node around[6];
+    domain_.neighbors(n, around);
+    for (int d = 0; d < 6; ++d) {
+      const Node m = around[d];
+      if (m == Domain::null_node()) continue;
+      Word current = state_[m].load(std::memory_order_relaxed);
+      while (unpack(current).t > sn.t) {
+        const Stored_time t = Stored_time(solve(m, sn.label));
+        const Stored_time old = unpack(current).t;
+        if (!(t < old)) break;
+        const Word lowered = pack(t, sn.label) | queued_bit;
+        if constexpr (concurrent) {
+          if (!state_[m].compare_exchange_weak(current, lowered, std::memory_order_acq_rel)) continue; // solve again
+        } else
+          state_[m].store(lowered, std::memory_order_relaxed);
+        const std::int64_t b = queue.clamped_bucket_of(t);
+        if (!(current & queued_bit) || queue.clamped_bucket_of(old) != b) push(m, b);
+        break;
+      }
+    }
+    return true;
+  }
 
   void push_or_decrease(Node n, Stored_time t)
   {
@@ -318,7 +392,9 @@ private:
     Node around[6];
     domain_.neighbors(m, around);
     auto time_of = [&](Node k) {
-      return (k == Domain::null_node() || state_[k].label != l) ? infinity() : Time(state_[k].t);
+      if (k == Domain::null_node()) return infinity();
+      const State st = state(k);
+      return st.label != l ? infinity() : Time(st.t);
     };
     for (int axis = 0; axis < 3; ++axis) {
       const Node lo = around[2 * axis], hi = around[2 * axis + 1];
@@ -364,7 +440,7 @@ private:
     domain_.neighbors(m, around);
     const Stored_time inf = stored_infinity();
     auto time_of = [&](Node k) {
-      const State& st = state_[k == Domain::null_node() ? m : k]; // m itself: a harmless load
+      const State st = state(k == Domain::null_node() ? m : k); // m itself: a harmless load
       return (k == Domain::null_node() || st.label != l) ? inf : st.t;
     };
     Time a = Time((std::min)(time_of(around[0]), time_of(around[1])));
@@ -387,7 +463,7 @@ private:
   const Domain& domain_;
   Fmm_order order_;
   double h_;
-  std::vector<State> state_;
+  std::vector<std::atomic<Word> > state_;
   std::vector<Handle> handle_;
   std::vector<bool> in_heap_; // one bit per node
   Heap heap_;

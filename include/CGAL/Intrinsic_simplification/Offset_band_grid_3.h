@@ -731,7 +731,7 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
   typedef CGAL::Search_traits_3<Kernel> Traits;
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   typename Search::Tree tree(distinct.begin(), distinct.end());
-  tree.build();
+  tree.template build<ConcurrencyTag>();
   const std::size_t stride = m / queries;
   std::vector<double> sums(queries, 0);
   for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {

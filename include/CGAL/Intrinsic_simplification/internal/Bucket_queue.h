@@ -19,7 +19,8 @@ A queue of nodes by time bucket (bucket k holds times in [k w, (k + 1) w)), take
 time, its nodes sorted by index: the narrow band of `Fast_marching_3::sweep()`. Buckets ahead of
 the current one by less than `window` live in a ring of vectors; farther ones (seeds far away,
 high speeds) wait in an overflow list that is redistributed when the ring reaches them.
-Pushes must not go below the current bucket. Duplicates are allowed: the caller skips stale ones.
+Pushes must not go below the current bucket (see `clamped_bucket_of()`). Duplicates are allowed:
+the caller skips stale ones.
 */
 template <class Node>
 class Bucket_queue
@@ -28,6 +29,8 @@ public:
   explicit Bucket_queue(double width) : inverse_width_(1 / width) {}
 
   std::int64_t bucket_of(double t) const { return std::int64_t(t * inverse_width_); }
+  /// The bucket of `t`, or the current one if below (a time rounded a hair under its upwind one's bucket).
+  std::int64_t clamped_bucket_of(double t) const { return (std::max)(bucket_of(t), current_); }
 
   void push(Node n, std::int64_t bucket)
   {
