@@ -328,16 +328,42 @@ public:
         ball_cells += 4.0 / 3.0 * pi * std::pow(r / h + 0.87, 3);
       }
     }
-    std::vector<std::array<std::int64_t, 3> > cells;
-    cells.reserve(n);
-    for (const auto& item : points) {
+    // Occupied cells of side r_max, counted by sorting their keys: 21 bits per axis from the
+    // smallest cell (a wider extent has more cells per axis than a band supports anyway).
+    auto cell_of = [&](const auto& item) {
       const auto& p = get(point_map, item);
-      cells.push_back({std::int64_t(std::floor(CGAL::to_double(p.x()) / r_max)),
-                       std::int64_t(std::floor(CGAL::to_double(p.y()) / r_max)),
-                       std::int64_t(std::floor(CGAL::to_double(p.z()) / r_max))});
+      const double c[3] = {CGAL::to_double(p.x()) / r_max, CGAL::to_double(p.y()) / r_max, CGAL::to_double(p.z()) / r_max};
+      std::array<std::int64_t, 3> cell;
+      for (int a = 0; a < 3; ++a) // clamped: non-finite or huge inputs (refused by the build) stay defined
+        cell[a] = std::int64_t((std::max)(-4e18, (std::min)(4e18, std::isfinite(c[a]) ? std::floor(c[a]) : 0.0)));
+      return cell;
+    };
+    std::array<std::int64_t, 3> lo, hi;
+    lo.fill((std::numeric_limits<std::int64_t>::max)());
+    hi.fill((std::numeric_limits<std::int64_t>::min)());
+    for (const auto& item : points) {
+      const std::array<std::int64_t, 3> cell = cell_of(item);
+      for (int a = 0; a < 3; ++a) { lo[a] = (std::min)(lo[a], cell[a]); hi[a] = (std::max)(hi[a], cell[a]); }
     }
-    std::sort(cells.begin(), cells.end());
-    const double occupied = double(std::unique(cells.begin(), cells.end()) - cells.begin());
+    bool packed = true;
+    for (int a = 0; a < 3; ++a) packed = packed && n > 0 && double(hi[a]) - double(lo[a]) < double(1 << 21);
+    double occupied = 0;
+    if (packed) {
+      std::vector<std::uint64_t> keys;
+      keys.reserve(n);
+      for (const auto& item : points) {
+        const std::array<std::int64_t, 3> cell = cell_of(item);
+        keys.push_back((std::uint64_t(cell[0] - lo[0]) << 42) | (std::uint64_t(cell[1] - lo[1]) << 21) | std::uint64_t(cell[2] - lo[2]));
+      }
+      std::sort(keys.begin(), keys.end());
+      occupied = double(std::unique(keys.begin(), keys.end()) - keys.begin());
+    } else {
+      std::vector<std::array<std::int64_t, 3> > cells;
+      cells.reserve(n);
+      for (const auto& item : points) cells.push_back(cell_of(item));
+      std::sort(cells.begin(), cells.end());
+      occupied = double(std::unique(cells.begin(), cells.end()) - cells.begin());
+    }
     return (std::min)(ball_cells, occupied * 2.0 * std::pow(r_max / h, 3));
   }
 
