@@ -177,10 +177,10 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   while (coarse_to_fine && levels < 12 && expected_size / std::pow(4.0, levels + 1) >= 64) ++levels;
   std::vector<std::vector<std::uint32_t> > level_input(levels + 1);
   if (levels > 0) {
-    std::array<double, 3> origin; // below every point: the cell coordinates are >= 0
+    std::array<double, 3> origin; // the smallest coordinates: cell coordinates are >= 0
     origin.fill(std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < 3; ++a) origin[a] = (std::min)(origin[a], CGAL::to_double(point_at(i)[a]) - 1);
+      for (int a = 0; a < 3; ++a) origin[a] = (std::min)(origin[a], CGAL::to_double(point_at(i)[a]));
     std::vector<std::uint32_t> all(n);
     for (std::size_t i = 0; i < n; ++i) all[i] = std::uint32_t(i);
     for (int l = 1; l <= levels; ++l)
