@@ -349,6 +349,28 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
   }
 }
 
+// Buckets follow the speed (half a spacing times the smallest speed): a slow band is swept with
+// as few visits as a unit-speed one, and a negative time is refused.
+BOOST_AUTO_TEST_CASE(bucketed_sweep_follows_the_speed)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(10000, 1.0);
+  Band band(pts, IS::default_offset_band_parameters(pts));
+  band.set_point_speeds(std::vector<float>(pts.size(), 0.01f));
+  Fmm heap(band), bucketed(band);
+  heap.add_source(pts[0], 0);
+  bucketed.add_source(pts[0], 0);
+  heap.propagate();
+  const std::size_t visits = bucketed.sweep();
+  double max_rel = 0;
+  for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
+    if (heap.time(n) > 0) max_rel = std::max(max_rel, std::abs(heap.time(n) - bucketed.time(n)) / heap.time(n));
+  BOOST_TEST_MESSAGE("speed 0.01: visits per node " << double(visits) / double(band.number_of_nodes()) << ", max rel diff " << max_rel);
+  BOOST_TEST(max_rel <= 1e-6);
+  BOOST_TEST(visits <= 2 * band.number_of_nodes());
+  BOOST_CHECK_THROW(bucketed.seed(0, -1.0, 0), IS::Invalid_input);
+  BOOST_CHECK_THROW(bucketed.seed(0, std::numeric_limits<double>::quiet_NaN(), 0), IS::Invalid_input);
+}
+
 // The radix heap against std::priority_queue: monotone pushes (never below the last pop)
 // interleaved with pops, duplicates included, and a restart after it runs empty.
 BOOST_AUTO_TEST_CASE(radix_heap_pops_in_key_order)

@@ -23,7 +23,6 @@
 #include <optional>
 #include <string>
 #include <type_traits>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -165,7 +164,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   // levels together cost a third of level 0), and level 0 does ln 4 sweeps' worth of updates, not
   // ln M; but one sweep from M/4 sources is a fixed cost (measured: 1.4x faster in all at 1M -> 10k).
   // A level sees one point per cell, so the next level finds points up to about a coarse spacing
-  // farther: the radius may rise there (measured: by up to 19%), which is why it is not the default.
+  // farther: the radius may rise there (measured: by up to 19%), and a component that a coarse band
+  // merged with another gets its first sample (infinite radius) late; hence not the default.
   // Levels stop above 64 expected samples. Each sampler and coarse band lives in its own scope.
   // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
   // (doc/Intrinsic_simplification/benchmarks.md).
@@ -196,17 +196,22 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     const double hl = std::ldexp(prm.spacing, l);
     std::vector<std::uint32_t>& input = level_input[l];
     // The samples so far are points of this level (local indices in `chosen`).
-    std::unordered_map<std::size_t, std::size_t> local;
-    for (std::size_t k = 0; k < input.size(); ++k) local.emplace(input[k], k);
+    const std::size_t cell_points = input.size(); // sorted; the samples not among them go after
     std::vector<std::size_t> chosen;
     for (std::size_t i : indices) {
-      auto it = local.emplace(i, input.size()).first;
-      if (it->second == input.size()) input.push_back(std::uint32_t(i));
-      chosen.push_back(it->second);
+      const auto it = std::lower_bound(input.begin(), input.begin() + std::ptrdiff_t(cell_points), std::uint32_t(i));
+      if (it != input.begin() + std::ptrdiff_t(cell_points) && *it == std::uint32_t(i))
+        chosen.push_back(std::size_t(it - input.begin()));
+      else {
+        chosen.push_back(input.size());
+        input.push_back(std::uint32_t(i));
+      }
     }
     std::vector<Point_3> level_points(input.size());
     for (std::size_t k = 0; k < input.size(); ++k) level_points[k] = point_at(input[k]);
+    // The level's spacing, and the final radius where it is larger (a given offset_radius too).
     Offset_band_parameters lp = simplification_band_parameters(s, output_spacing, hl);
+    lp.radius = (std::min)((std::max)(lp.radius, prm.radius), 64 * hl);
     lp.max_nodes = prm.max_nodes;
     const Band level_band(level_points, lp, CGAL::Identity_property_map<const Point_3>(), ConcurrencyTag());
     Sampler sampler(level_band, [&](std::size_t k) { return level_points[k]; }, seed, order);
@@ -288,7 +293,7 @@ neighbouring kept points are at most `2 rho` apart.
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes, fmm_order} the offset band and the solver (defaults: derived from the data and the output size) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise by up to about an eighth at a level change (19% measured on a 1M-point scan). Default `false`: radii never increase. \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise at a level change (by up to 19% measured on a 1M-point scan), and a component that a coarse band merged with another gets its first sample, of infinite radius, when it separates. Default `false`: radii never increase. \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

@@ -169,10 +169,13 @@ public:
   /*!
   Lowers the time of `node` to `t` with label `label` if `t` is smaller than its current time,
   and puts it in the narrow band. Returns whether the time was lowered.
-  \throws Invalid_input when `label` is neither `null_label()` nor below 2^31 - 1.
+  \throws Invalid_input when `t` is not >= 0 (NaN included) or `label` is neither `null_label()`
+  nor below 2^31 - 1.
   */
   bool seed(Node node, Time t, Label label)
   {
+    if (!(t >= 0))
+      throw Invalid_input("Fast_marching_3::seed(): time " + std::to_string(t) + " is not >= 0; arrival times are non-negative.");
     if (label != null_label() && label >= null_label_field)
       throw Invalid_input("Fast_marching_3::seed(): label " + std::to_string(label) + " is too large; labels are below 2^31 - 1.");
     const Stored_time ts = Stored_time(t);
@@ -250,8 +253,11 @@ public:
   visit (a label-correcting sweep). Visits in node order keep memory access local where the
   heap order jumps from front to front, which is several times faster on large domains
   (`doc/Intrinsic_simplification/benchmarks.md`). Same fixed point of the first-order update
-  as `propagate()`: from one source the same times, from several the same up to ties at bisectors.
-  With `CGAL::Parallel_tag` (and TBB) the nodes of a bucket are visited by several threads (a
+  as `propagate()`: from one source the same times; from several, the same up to ties near
+  bisectors, where times may differ by less than one spacing (as between incremental and batch
+  marching). Buckets are half a spacing times the smallest speed wide (a scan of the speeds: the
+  sweep is meant for marches over the whole domain). If `on_lowered` throws, the queued marks are
+  cleared before the exception leaves. With `CGAL::Parallel_tag` (and TBB) the nodes of a bucket are visited by several threads (a
   node's state is one word updated by compare-and-swap); `on_lowered` must then be thread-safe.
   `on_lowered(node)` is called at every visit (a node may be visited more than once).
   With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
@@ -261,7 +267,9 @@ public:
   std::size_t sweep(Visitor&& on_lowered)
   {
     if (order_ != Fmm_order::first) return propagate(on_lowered);
-    internal::Bucket_queue<Node> queue(0.5 * h_);
+    double min_speed = std::numeric_limits<double>::infinity();
+    for (Node n = 0; n < Node(state_.size()); ++n) min_speed = (std::min)(min_speed, double(domain_.speed(n)));
+    internal::Bucket_queue<Node> queue(0.5 * h_ * (std::isfinite(min_speed) ? min_speed : 1.0));
     while (!heap_.empty()) { // the seeds
       const Entry e = heap_.top();
       heap_.pop();
@@ -274,26 +282,31 @@ public:
     std::size_t visits = 0;
     std::vector<Node> nodes;
     std::int64_t bucket;
-    while (queue.pop_bucket(nodes, bucket)) {
+    try {
+      while (queue.pop_bucket(nodes, bucket)) {
 #ifdef CGAL_LINKED_WITH_TBB
-      if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
-        typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
-        tbb::enumerable_thread_specific<Pushes> pushes;
-        tbb::enumerable_thread_specific<std::size_t> count(0);
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes.size(), 2048), [&](const auto& range) {
-          Pushes& mine = pushes.local();
-          std::size_t& c = count.local();
-          auto push = [&](Node m, std::int64_t b) { mine.emplace_back(b, m); };
-          for (std::size_t i = range.begin(); i != range.end(); ++i) c += visit<true>(nodes[i], queue, push, on_lowered);
-        });
-        for (const Pushes& p : pushes)
-          for (const auto& e : p) queue.push(e.second, e.first);
-        for (std::size_t c : count) visits += c;
-        continue;
-      }
+        if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
+          typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
+          tbb::enumerable_thread_specific<Pushes> pushes;
+          tbb::enumerable_thread_specific<std::size_t> count(0);
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nodes.size(), 2048), [&](const auto& range) {
+            Pushes& mine = pushes.local();
+            std::size_t& c = count.local();
+            auto push = [&](Node m, std::int64_t b) { mine.emplace_back(b, m); };
+            for (std::size_t i = range.begin(); i != range.end(); ++i) c += visit<true>(nodes[i], queue, push, on_lowered);
+          });
+          for (const Pushes& p : pushes)
+            for (const auto& e : p) queue.push(e.second, e.first);
+          for (std::size_t c : count) visits += c;
+          continue;
+        }
 #endif
-      auto push = [&](Node m, std::int64_t b) { queue.push(m, b); };
-      for (const Node n : nodes) visits += visit<false>(n, queue, push, on_lowered);
+        auto push = [&](Node m, std::int64_t b) { queue.push(m, b); };
+        for (const Node n : nodes) visits += visit<false>(n, queue, push, on_lowered);
+      }
+    } catch (...) {
+      for (auto& w : state_) w.fetch_and(~queued_bit, std::memory_order_relaxed);
+      throw;
     }
     updates_ += visits;
     return visits;

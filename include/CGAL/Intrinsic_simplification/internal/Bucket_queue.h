@@ -28,7 +28,12 @@ class Bucket_queue
 public:
   explicit Bucket_queue(double width) : inverse_width_(1 / width) {}
 
-  std::int64_t bucket_of(double t) const { return std::int64_t(t * inverse_width_); }
+  // Clamped to [0, 2^62]: a negative or huge time (seed() refuses negative ones) stays defined.
+  std::int64_t bucket_of(double t) const
+  {
+    const double b = t * inverse_width_;
+    return b >= 0 ? (b < 4.6e18 ? std::int64_t(b) : std::int64_t(1) << 62) : 0;
+  }
   /// The bucket of `t`, or the current one if below (a time rounded a hair under its upwind one's bucket).
   std::int64_t clamped_bucket_of(double t) const { return (std::max)(bucket_of(t), current_); }
 
