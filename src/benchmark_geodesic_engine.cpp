@@ -411,12 +411,14 @@ void armadillo(const Mesh& mesh, std::size_t N, bool heaps)
   std::vector<Point> points;
   points.reserve(N);
   auto t0 = Clock::now();
+  // random_seed seeds the choice of faces; the points inside a face come from CGAL's default random.
+  CGAL::get_default_random() = CGAL::Random(42);
   CGAL::Polygon_mesh_processing::sample_triangle_mesh(
       mesh, std::back_inserter(points),
       CGAL::parameters::number_of_points_on_faces(N).do_sample_vertices(false).do_sample_edges(false).random_seed(
           42u));
   const double t_sample = seconds_since(t0);
-  std::printf("  sampling (sample_triangle_mesh, random uniform on faces, seed 42): %zu points in %.3f s"
+  std::printf("  sampling (sample_triangle_mesh, random uniform on faces, random_seed 42, get_default_random() seeded 42): %zu points in %.3f s"
               " [not part of the target]\n",
               points.size(), t_sample);
   print_memory("sampling:");
