@@ -34,12 +34,16 @@ typedef IS::Offset_band_grid_3<K> Band;
 
 namespace {
 
-std::vector<Point> read_xyz(const std::string& name)
+// The points of a file of CGAL's data set (any format CGAL::IO::read_points reads).
+std::vector<Point> read_data_points(const std::string& name)
 {
   std::vector<Point> pts;
   BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/" + name, std::back_inserter(pts)));
   return pts;
 }
+
+// A point set and the output size to simplify it to.
+struct Sized_case { std::string name; std::vector<Point> pts; std::size_t size; };
 
 } // namespace
 
@@ -102,18 +106,12 @@ BOOST_AUTO_TEST_CASE(work_per_insertion_is_the_new_cell)
 
 BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
 {
-  struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
-  std::vector<Case> cases;
-  cases.push_back({"kitten 500", read_xyz("points_3/kitten.xyz"), 500});
-  cases.push_back({"kitten 100", read_xyz("points_3/kitten.xyz"), 100});
+  std::vector<Sized_case> cases;
+  cases.push_back({"kitten 500", read_data_points("points_3/kitten.xyz"), 500});
+  cases.push_back({"kitten 100", read_data_points("points_3/kitten.xyz"), 100});
   cases.push_back({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
-  {
-    std::vector<Point> building;
-    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply",
-                                        std::back_inserter(building)));
-    cases.push_back({"building 2000", building, 2000});
-  }
-  for (const Case& c : cases) {
+  cases.push_back({"building 2000", read_data_points("points_3/building.ply"), 2000});
+  for (const Sized_case& c : cases) {
     std::vector<double> radii;
     IS::Density_report report;
     std::vector<Point> out;
@@ -135,19 +133,13 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
 
 // Coarse to fine: the same guarantee and about the same final quality as one grid; reproducible,
 // interruptible; the radii rise only at level changes (at most one per coarse level) and by at
-// most a quarter (the documented "about an eighth" of the radius, with margin).
+// most a quarter (20 % measured on armadillo 1M, documented).
 BOOST_AUTO_TEST_CASE(coarse_to_fine_keeps_the_guarantee)
 {
-  struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
-  std::vector<Case> cases;
+  std::vector<Sized_case> cases;
   cases.push_back({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
-  {
-    std::vector<Point> building;
-    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply",
-                                        std::back_inserter(building)));
-    cases.push_back({"building 2000", building, 2000});
-  }
-  for (const Case& c : cases) {
+  cases.push_back({"building 2000", read_data_points("points_3/building.ply"), 2000});
+  for (const Sized_case& c : cases) {
     auto run = [&](bool coarse_to_fine, std::vector<double>& radii, IS::Density_report& report,
                    std::function<bool(double)> callback) {
       std::vector<Point> out;
@@ -189,7 +181,7 @@ BOOST_AUTO_TEST_CASE(coarse_to_fine_keeps_the_guarantee)
 
 BOOST_AUTO_TEST_CASE(progressive_reproducible_and_interruptible)
 {
-  const std::vector<Point> pts = read_xyz("points_3/kitten.xyz");
+  const std::vector<Point> pts = read_data_points("points_3/kitten.xyz");
   // The grid follows the requested size by default; fixed here so that runs of different sizes
   // share it, and a smaller request must then be a prefix of a larger one.
   auto run = [&](unsigned seed, std::size_t size) {
@@ -374,16 +366,10 @@ std::vector<Point> tune(double lo, double hi, std::size_t m, Run run)
 
 BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
 {
-  struct Case { std::string name; std::vector<Point> pts; std::size_t size; };
-  std::vector<Case> cases;
-  cases.push_back({"kitten", read_xyz("points_3/kitten.xyz"), 500});
-  {
-    std::vector<Point> building;
-    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply",
-                                        std::back_inserter(building)));
-    cases.push_back({"building", building, 1000});
-  }
-  for (const Case& c : cases) {
+  std::vector<Sized_case> cases;
+  cases.push_back({"kitten", read_data_points("points_3/kitten.xyz"), 500});
+  cases.push_back({"building", read_data_points("points_3/building.ply"), 1000});
+  for (const Sized_case& c : cases) {
     const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(c.pts, 6);
     std::vector<Point> ours;
     CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(c.pts, std::back_inserter(ours),
@@ -427,7 +413,7 @@ BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
 
 BOOST_AUTO_TEST_CASE(forward_ranges_give_the_same_result)
 {
-  const std::vector<Point> pts = read_xyz("points_3/kitten.xyz");
+  const std::vector<Point> pts = read_data_points("points_3/kitten.xyz");
   const std::list<Point> as_list(pts.begin(), pts.end());
   std::vector<Point> from_vector, from_list;
   CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, std::back_inserter(from_vector),

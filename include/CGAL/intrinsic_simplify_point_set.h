@@ -164,7 +164,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   // levels together cost a third of level 0), and level 0 does ln 4 sweeps' worth of updates, not
   // ln M; but one sweep from M/4 sources is a fixed cost (measured: 1.4x faster in all at 1M -> 10k).
   // A level sees one point per cell, so the next level finds points up to about a coarse spacing
-  // farther: the radius may rise there (measured: by up to 19%), and a component that a coarse band
+  // farther: the radius may rise there (measured: by up to 20%), and a component that a coarse band
   // merged with another gets its first sample (infinite radius) late; hence not the default.
   // Levels stop above 64 expected samples. Each sampler and coarse band lives in its own scope.
   // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
@@ -187,12 +187,14 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
       level_input[l] = one_point_per_cell<ConcurrencyTag>(l == 1 ? all : level_input[l - 1], point_at, origin,
                                                           std::ldexp(prm.spacing, l));
   }
+  // Before every insertion, on every level: the target not reached and the callback not refusing.
   bool interrupted = false;
-  auto keep_going = [&]() {
-    interrupted = interrupted || (callback && !callback(double(indices.size()) / double(target)));
-    return !interrupted && indices.size() < target;
+  auto keep_going = [&](std::size_t done) {
+    if (interrupted || done >= target) return false;
+    interrupted = callback && !callback(double(done) / double(target));
+    return !interrupted;
   };
-  for (int l = levels; l >= 1 && keep_going(); --l) {
+  for (int l = levels; l >= 1 && !interrupted && indices.size() < target; --l) {
     const double hl = std::ldexp(prm.spacing, l);
     std::vector<std::uint32_t>& input = level_input[l];
     // The samples so far are points of this level (local indices in `chosen`).
@@ -215,25 +217,23 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     lp.max_nodes = prm.max_nodes;
     const Band level_band(level_points, lp, CGAL::Identity_property_map<const Point_3>(), ConcurrencyTag());
     Sampler sampler(level_band, [&](std::size_t k) { return level_points[k]; }, seed, order);
-    sampler.add_samples(chosen, std::vector<typename Sampler::Time>(radii.begin(), radii.end()));
-    while (true) {
+    sampler.add_samples(chosen, radii);
+    while (keep_going(indices.size())) {
       const double farthest = double(sampler.farthest_distance());
       if (farthest < 8 * hl || (has_rho && farthest < rho)) break; // on to the finer level
       const auto* sample = sampler.insert_next();
       if (sample == nullptr) break;
       indices.push_back(input[sample->point]);
       radii.push_back(double(sample->insertion_radius));
-      if (!keep_going()) break;
     }
   }
   double farthest = 0;
   {
     Sampler sampler(band, point_at, seed, order);
-    sampler.add_samples(indices, std::vector<typename Sampler::Time>(radii.begin(), radii.end()));
+    sampler.add_samples(indices, radii);
     indices.clear();
     radii.clear();
-    while (!interrupted && sampler.samples().size() < target) {
-      if (callback && !callback(double(sampler.samples().size()) / double(target))) break;
+    while (keep_going(sampler.samples().size())) {
       if (has_rho && sampler.farthest_distance() < rho) break;
       if (sampler.insert_next() == nullptr) break; // the grid resolves no denser sampling
     }
@@ -293,7 +293,7 @@ neighbouring kept points are at most `2 rho` apart.
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes, fmm_order} the offset band and the solver (defaults: derived from the data and the output size) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise at a level change (by up to 19% measured on a 1M-point scan), and a component that a coarse band merged with another gets its first sample, of infinite radius, when it separates. Default `false`: radii never increase. \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise at a level change (by up to 20% measured on a 1M-point scan), and a component that a coarse band merged with another gets its first sample, of infinite radius, when it separates. Default `false`: radii never increase. \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

@@ -119,8 +119,7 @@ public:
       const std::size_t first = component_points_begin_[best], count = component_points_begin_[best + 1] - first;
       s.point = component_points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random_)];
       s.insertion_radius = Solver::infinity();
-      component_sampled_[best] = 1;
-      ++sampled_components_;
+      mark_sampled(best);
     } else {
       if (farthest_.empty()) return nullptr;
       const Entry top = farthest_.top();
@@ -142,11 +141,7 @@ public:
   {
     CGAL_precondition(points.size() == radii.size());
     for (std::size_t k = 0; k < points.size(); ++k) {
-      const std::size_t c = point_component_[points[k]];
-      if (!component_sampled_[c]) {
-        component_sampled_[c] = 1;
-        ++sampled_components_;
-      }
+      mark_sampled(point_component_[points[k]]);
       add_source(Sample{points[k], radii[k]});
     }
     fmm_.sweep(mark_tile());
@@ -158,12 +153,12 @@ public:
   {
     return Solver::bytes_per_node() * domain_.number_of_nodes() +
            is_sample_.capacity() + (component_points_.capacity() + point_component_.capacity()) * sizeof(std::uint32_t) +
-           home_nodes_.capacity() * (sizeof(Node) + sizeof(std::uint32_t)) +
+           home_point_.capacity() * sizeof(std::uint32_t) +
            tile_handle_.capacity() * (sizeof(Handle) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 + 48); // + heap node, as allocated by Boost.Heap
   }
   /// Total number of node updates (nodes whose time was lowered) over all insertions.
   std::size_t number_of_node_updates() const { return fmm_.number_of_accepted_nodes(); }
-  std::size_t number_of_home_nodes() const { return home_nodes_.size(); }
+  std::size_t number_of_home_nodes() const { return home_point_.size(); }
 
 private:
   void insert(const Sample& s)
@@ -171,6 +166,14 @@ private:
     add_source(s);
     fmm_.propagate(mark_tile());
     refresh_dirty_tiles();
+  }
+
+  void mark_sampled(std::size_t component)
+  {
+    if (!component_sampled_[component]) {
+      component_sampled_[component] = 1;
+      ++sampled_components_;
+    }
   }
 
   void add_source(const Sample& s)
@@ -233,22 +236,21 @@ private:
   void find_home_nodes()
   {
     const std::size_t np = domain_.number_of_input_points();
-    home_nodes_.reserve(np);
-    for (std::size_t i = 0; i < np; ++i) home_nodes_.push_back(domain_.home_node(i));
-    std::sort(home_nodes_.begin(), home_nodes_.end());
-    home_nodes_.erase(std::unique(home_nodes_.begin(), home_nodes_.end()), home_nodes_.end());
-    home_nodes_.shrink_to_fit();
     const std::size_t tiles = (domain_.number_of_nodes() >> tile_shift) + 1;
     tile_home_mask_.assign(tiles, 0);
-    for (const Node n : home_nodes_) tile_home_mask_[n >> tile_shift] |= std::uint64_t(1) << (n & 63);
+    for (std::size_t i = 0; i < np; ++i) {
+      const Node n = domain_.home_node(i);
+      tile_home_mask_[n >> tile_shift] |= std::uint64_t(1) << (n & 63);
+    }
     tile_first_home_.assign(tiles, 0);
     for (std::size_t t = 1; t < tiles; ++t)
       tile_first_home_[t] = tile_first_home_[t - 1] + std::uint32_t(__builtin_popcountll(tile_home_mask_[t - 1]));
-    home_point_.assign(home_nodes_.size(), 0);
-    std::vector<double> best(home_nodes_.size(), std::numeric_limits<double>::infinity());
+    const std::size_t home_nodes = tile_first_home_.back() + std::size_t(__builtin_popcountll(tile_home_mask_.back()));
+    home_point_.assign(home_nodes, 0);
+    std::vector<double> best(home_nodes, std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < np; ++i) {
       const std::size_t k = home_rank(domain_.home_node(i));
-      const double d = CGAL::to_double(CGAL::squared_distance(point_(i), domain_.position(home_nodes_[k])));
+      const double d = CGAL::to_double(CGAL::squared_distance(point_(i), domain_.position(domain_.home_node(i))));
       if (d < best[k]) { best[k] = d; home_point_[k] = std::uint32_t(i); }
     }
     tile_handle_.assign(tiles, Handle());
@@ -280,16 +282,14 @@ private:
     }
     // Input points grouped by component (counting sort).
     const std::size_t np = domain_.number_of_input_points();
+    point_component_.resize(np);
+    for (std::size_t i = 0; i < np; ++i) point_component_[i] = component[domain_.home_node(i)];
     component_points_begin_.assign(component_size_.size() + 1, 0);
-    for (std::size_t i = 0; i < np; ++i) ++component_points_begin_[component[domain_.home_node(i)] + 1];
+    for (std::size_t i = 0; i < np; ++i) ++component_points_begin_[point_component_[i] + 1];
     for (std::size_t c = 0; c < component_size_.size(); ++c) component_points_begin_[c + 1] += component_points_begin_[c];
     component_points_.resize(np);
     std::vector<std::size_t> fill(component_points_begin_.begin(), component_points_begin_.end() - 1);
-    point_component_.resize(np);
-    for (std::size_t i = 0; i < np; ++i) {
-      point_component_[i] = component[domain_.home_node(i)];
-      component_points_[fill[point_component_[i]]++] = std::uint32_t(i);
-    }
+    for (std::size_t i = 0; i < np; ++i) component_points_[fill[point_component_[i]]++] = std::uint32_t(i);
     component_sampled_.assign(component_size_.size(), 0);
   }
 
@@ -306,8 +306,7 @@ private:
   std::vector<std::size_t> dirty_tiles_;
   std::vector<std::uint64_t> tile_home_mask_; // per tile: which of its nodes are home nodes
   std::vector<std::uint32_t> tile_first_home_; // per tile: the number of home nodes before it
-  std::vector<Node> home_nodes_;           // sorted
-  std::vector<std::uint32_t> home_point_;  // per home node: the input point nearest to it
+  std::vector<std::uint32_t> home_point_;  // per home node (in node order, see home_rank()): the input point nearest to it
   std::vector<std::size_t> component_size_, component_points_begin_;
   std::vector<std::uint32_t> component_points_, point_component_;
   std::vector<char> component_sampled_;
