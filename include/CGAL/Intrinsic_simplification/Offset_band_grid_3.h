@@ -6,6 +6,7 @@
 
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
+#include <CGAL/Intrinsic_simplification/internal/prefetch.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -186,6 +187,9 @@ public:
     out[Z_MINUS] = (l[X_MINUS] & z_flag) ? n - 1 : null_node();
     out[Z_PLUS] = (l[X_PLUS] & z_flag) ? n + 1 : null_node();
   }
+
+  /// Hints the processor to fetch what `neighbors(n)` reads (an optional `FastMarchingDomain` member).
+  void prefetch(Node n) const { internal::prefetch(&links_[n]); }
 
   /// Whether some axis neighbour of `n` is outside the band.
   bool is_on_boundary(Node n) const
@@ -459,9 +463,11 @@ private:
   double r_min_ = 1;
   int block_shift_ = 4;
   Key block_mask_ = 15;
-  std::vector<Key> keys_;                   // sorted storage keys
-  std::vector<std::uint32_t> nearest_;      // nearest input point per node
-  std::vector<Linked_node> links_; // X_MINUS, X_PLUS, Y_MINUS, Y_PLUS, with the z flags
+  // Per node; resize() leaves them unwritten (the build writes every element, in parallel).
+  template <class T> using Node_array = std::vector<T, internal::Default_init_allocator<T> >;
+  Node_array<Key> keys_;                    // sorted storage keys
+  Node_array<std::uint32_t> nearest_;       // nearest input point per node
+  Node_array<Linked_node> links_;           // X_MINUS, X_PLUS, Y_MINUS, Y_PLUS, with the z flags
   std::vector<Node> home_node_;             // per input point
   std::vector<float> radii_;                // per input point, empty when uniform
   std::vector<float> point_speed_;          // per input point, empty when uniform
@@ -587,11 +593,17 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   std::atomic<std::size_t> total_nodes(0);
   std::atomic<bool> too_many(false);
   const std::size_t cells_per_block = std::size_t(B * B * B);
+  struct Column_scratch { std::vector<float> best; std::vector<std::uint32_t> nearest; };
+  internal::Per_thread<Column_scratch> column_scratch;
   internal::for_each_index<ConcurrencyTag>(n_block_columns, [&](std::size_t c) {
     if (too_many) return;
     const std::size_t first = column_begin[c], count = column_begin[c + 1] - first;
-    std::vector<float> best(count * cells_per_block, std::numeric_limits<float>::infinity());
-    std::vector<std::uint32_t> nearest(count * cells_per_block);
+    // Per-thread scratch, reused from column to column (a fresh allocation each time costs page faults).
+    Column_scratch& scratch = column_scratch.local();
+    std::vector<float>& best = scratch.best;
+    std::vector<std::uint32_t>& nearest = scratch.nearest;
+    best.assign(count * cells_per_block, std::numeric_limits<float>::infinity());
+    nearest.resize(count * cells_per_block);
     for (std::size_t k = 0; k < count; ++k) {
       const Key bk = blocks[first + k];
       const std::int64_t bx = std::int64_t(bk >> 42), by = std::int64_t((bk >> 21) & 0x1FFFFF),
@@ -628,15 +640,18 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
                   const double rz = std::sqrt(ry2);
                   const std::int64_t za = (std::max)(z0, ceil_positive(q.z - rz));
                   const std::int64_t zb = (std::min)(z0 + B - 1, floor_positive(q.z + rz));
-                  const std::size_t row = std::size_t(((x - x0) * B + (y - y0)) * B - z0);
-                  const double dxy2 = dx * dx + dy * dy;
-                  for (std::int64_t z = za; z <= zb; ++z) {
-                    const double dz = double(z) - q.z;
-                    const float d2 = float(dxy2 + dz * dz);
-                    if (d2 < best_k[row + std::size_t(z)]) {
-                      best_k[row + std::size_t(z)] = d2;
-                      nearest_k[row + std::size_t(z)] = pi;
-                    }
+                  // The column's cells za..zb in block coordinates, in float: small numbers there,
+                  // and a loop the compiler vectorises (selects, no branch).
+                  const std::size_t row = std::size_t(((x - x0) * B + (y - y0)) * B);
+                  float* best_row = best_k + row;
+                  std::uint32_t* nearest_row = nearest_k + row;
+                  const float fz = float(q.z - double(z0)), dxy2 = float(dx * dx + dy * dy);
+                  for (int z = int(za - z0); z <= int(zb - z0); ++z) {
+                    const float dz = float(z) - fz;
+                    const float d2 = dxy2 + dz * dz, old = best_row[z];
+                    const std::uint32_t closer = 0u - std::uint32_t(d2 < old);
+                    best_row[z] = d2 < old ? d2 : old;
+                    nearest_row[z] = (pi & closer) | (nearest_row[z] & ~closer);
                   }
                 }
               }
@@ -659,18 +674,19 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     if ((total_nodes += out.size()) > prm.max_nodes) too_many = true;
   });
   // The key of every point's nearest grid node, for step 6; the points themselves are done with.
-  std::vector<Key> home_keys(n);
+  std::vector<std::pair<Key, std::uint32_t> > home_keys(n);
   internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t j) {
     const Grid_point& q = gp[j];
-    home_keys[q.index] = encode(std::int64_t(std::llround(q.x)), std::int64_t(std::llround(q.y)),
-                                std::int64_t(std::llround(q.z)));
+    home_keys[j] = {encode(std::int64_t(std::llround(q.x)), std::int64_t(std::llround(q.y)),
+                           std::int64_t(std::llround(q.z))), q.index};
   });
   std::vector<Grid_point>().swap(gp);
   if (too_many || total_nodes > prm.max_nodes) refuse(double(total_nodes), "has more than");
   if (total_nodes >= std::size_t(index_mask))
     refuse(double(total_nodes), "has more nodes than a 31-bit index holds:");
 
-  // 4. Concatenate (block columns are in storage order already).
+  // 4. Concatenate (block columns are in storage order already); the arrays are written once, in
+  //    parallel (their resize() does not initialise).
   std::vector<std::size_t> offset(n_block_columns + 1, 0);
   for (std::size_t c = 0; c < n_block_columns; ++c) offset[c + 1] = offset[c] + results[c].size();
   keys_.resize(offset.back());
@@ -684,49 +700,73 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   });
   results.clear();
 
-  // 5. Link x and y neighbours, column against column: a grid column is a run of keys that share
-  //    everything above the z bits; its +x and +y columns are found by binary search, then merged by z.
+  // 5. Links. First no x or y neighbour, and the z flags: consecutive keys in storage are z neighbours.
   const std::size_t n_nodes = keys_.size();
-  links_.assign(n_nodes, {index_mask, index_mask, index_mask, index_mask});
+  links_.resize(n_nodes);
+  internal::for_each_index<ConcurrencyTag>(n_nodes, [&](std::size_t i) {
+    const bool z_minus = i > 0 && keys_[i - 1] + 1 == keys_[i];
+    const bool z_plus = i + 1 < n_nodes && keys_[i + 1] == keys_[i] + 1;
+    links_[i] = {index_mask | (z_minus ? z_flag : 0u), index_mask | (z_plus ? z_flag : 0u), index_mask, index_mask};
+  });
+  // Then x and y, column against column: a grid column is a run of keys that share everything
+  // above the z bits; its +x and +y columns come a few columns later in storage (found by a
+  // galloping search), and are merged with it by z.
   std::vector<Node> column_start;
+  std::vector<Key> column_code;
   for (std::size_t i = 0; i < n_nodes; ++i)
-    if (i == 0 || (keys_[i] >> coordinate_bits) != (keys_[i - 1] >> coordinate_bits)) column_start.push_back(Node(i));
+    if (i == 0 || (keys_[i] >> coordinate_bits) != (keys_[i - 1] >> coordinate_bits)) {
+      column_start.push_back(Node(i));
+      column_code.push_back(keys_[i] >> coordinate_bits);
+    }
+  const std::size_t n_columns = column_start.size();
   column_start.push_back(Node(n_nodes));
-  internal::for_each_index<ConcurrencyTag>(column_start.size() - 1, [&](std::size_t c) {
+  auto find_column = [&](std::size_t from, Key code) { // the first column >= from with a code >= code
+    std::size_t lo = from, hi = from, step = 1;
+    while (hi < n_columns && column_code[hi] < code) { lo = hi + 1; hi += step; step *= 2; }
+    hi = (std::min)(hi, n_columns);
+    return std::size_t(std::lower_bound(column_code.begin() + std::ptrdiff_t(lo), column_code.begin() + std::ptrdiff_t(hi), code) -
+                       column_code.begin());
+  };
+  internal::for_each_index<ConcurrencyTag>(n_columns, [&](std::size_t c) {
     const std::size_t begin = column_start[c], end = column_start[c + 1];
     const Grid_coordinates g = decode(keys_[begin]);
     const int plus_dir[2] = {X_PLUS, Y_PLUS};
     for (int axis = 0; axis < 2; ++axis) {
       const std::int64_t nx = g[0] + (axis == 0), ny = g[1] + (axis == 1);
       if (nx > max_cells_per_axis || ny > max_cells_per_axis) continue;
-      const Key column_key = encode(nx, ny, 0);
-      auto it = std::lower_bound(keys_.begin(), keys_.end(), column_key);
-      std::size_t j = std::size_t(it - keys_.begin());
-      std::size_t i = begin;
-      while (i < end && j < n_nodes && (keys_[j] >> coordinate_bits) == (column_key >> coordinate_bits)) {
-        const Key zi = keys_[i] & ((Key(1) << coordinate_bits) - 1), zj = keys_[j] & ((Key(1) << coordinate_bits) - 1);
+      const Key code = encode(nx, ny, 0) >> coordinate_bits;
+      const std::size_t other = find_column(c + 1, code);
+      if (other == n_columns || column_code[other] != code) continue;
+      std::size_t i = begin, j = column_start[other];
+      const std::size_t j_end = column_start[other + 1];
+      const Key z_mask = (Key(1) << coordinate_bits) - 1;
+      while (i < end && j < j_end) {
+        const Key zi = keys_[i] & z_mask, zj = keys_[j] & z_mask;
         if (zi < zj) ++i;
         else if (zj < zi) ++j;
-        else {
-          links_[i][plus_dir[axis]] = std::uint32_t(j);
-          links_[j][plus_dir[axis] - 1] = std::uint32_t(i);
+        else { // the z flags share the X words: keep them
+          std::uint32_t& plus = links_[i][plus_dir[axis]];
+          std::uint32_t& minus = links_[j][plus_dir[axis] - 1];
+          plus = (plus & z_flag) | std::uint32_t(j);
+          minus = (minus & z_flag) | std::uint32_t(i);
           ++i; ++j;
         }
       }
     }
   });
 
-  // The z flags: consecutive keys in storage are z neighbours.
-  internal::for_each_index<ConcurrencyTag>(n_nodes, [&](std::size_t i) {
-    if (i > 0 && keys_[i - 1] + 1 == keys_[i]) links_[i][X_MINUS] |= z_flag;
-    if (i + 1 < n_nodes && keys_[i + 1] == keys_[i] + 1) links_[i][X_PLUS] |= z_flag;
-  });
-
-  // 6. Home node of every point: the grid node nearest to it (within h*sqrt(3)/2 <= r_i, so in the band).
+  // 6. Home node of every point: the grid node nearest to it (within h*sqrt(3)/2 <= r_i, so in the
+  //    band), by merging the sorted home keys with the node keys, in chunks.
+  internal::sort<ConcurrencyTag>(home_keys.begin(), home_keys.end(), [](const auto& a, const auto& b) { return a < b; });
   home_node_.resize(n);
-  internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
-    home_node_[i] = locate_key(home_keys[i]);
-    CGAL_assertion(home_node_[i] != null_node());
+  const std::size_t chunk = 4096;
+  internal::for_each_index<ConcurrencyTag>((n + chunk - 1) / chunk, [&](std::size_t b) {
+    auto it = std::lower_bound(keys_.begin(), keys_.end(), home_keys[b * chunk].first);
+    for (std::size_t j = b * chunk; j < (std::min)(n, (b + 1) * chunk); ++j) {
+      while (*it < home_keys[j].first) ++it;
+      CGAL_assertion(*it == home_keys[j].first);
+      home_node_[home_keys[j].second] = Node(it - keys_.begin());
+    }
   });
   internal::release_free_memory();
 }

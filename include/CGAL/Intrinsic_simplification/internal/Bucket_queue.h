@@ -26,7 +26,18 @@ template <class Node>
 class Bucket_queue
 {
 public:
-  explicit Bucket_queue(double width) : inverse_width_(1 / width) {}
+  explicit Bucket_queue(double width = 1) : inverse_width_(1 / width) {}
+
+  /// Empties the queue and sets the bucket width; the buckets keep their memory (a sampler runs
+  /// one small sweep per insertion).
+  void reset(double width)
+  {
+    inverse_width_ = 1 / width;
+    current_ = 0;
+    for (auto& bucket : ring_) bucket.clear();
+    far_.clear();
+    far_min_ = (std::numeric_limits<std::int64_t>::max)();
+  }
 
   // Clamped to [0, 2^62]: a negative or huge time (seed() refuses negative ones) stays defined.
   std::int64_t bucket_of(double t) const
