@@ -7,7 +7,6 @@
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Bucket_queue.h>
-#include <CGAL/Intrinsic_simplification/internal/prefetch.h>
 
 #include <CGAL/tags.h>
 
@@ -299,10 +298,7 @@ public:
             Pushes& mine = pushes.local();
             std::size_t& c = count.local();
             auto push = [&](Node m, std::int64_t b) { mine.emplace_back(b, m); };
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-              prefetch_visit(nodes.data(), i, range.end());
-              c += visit<true>(nodes[i], queue, push, on_lowered);
-            }
+            for (std::size_t i = range.begin(); i != range.end(); ++i) c += visit<true>(nodes[i], queue, push, on_lowered);
           });
           for (const Pushes& p : pushes)
             for (const auto& e : p) queue.push(e.second, e.first);
@@ -311,12 +307,7 @@ public:
         }
 #endif
         auto push = [&](Node m, std::int64_t b) { queue.push(m, b); };
-        const Node* bucket_nodes = nodes.data();
-        const std::size_t count = nodes.size();
-        for (std::size_t i = 0; i < count; ++i) {
-          prefetch_visit(bucket_nodes, i, count);
-          visits += visit<false>(bucket_nodes[i], queue, push, on_lowered);
-        }
+        for (const Node n : nodes) visits += visit<false>(n, queue, push, on_lowered);
       }
     } catch (...) {
       for (auto& w : state_) w.fetch_and(~queued_bit, std::memory_order_relaxed);
@@ -352,29 +343,6 @@ public:
 
 private:
   static constexpr Stored_time stored_infinity() { return std::numeric_limits<Stored_time>::infinity(); }
-
-  // The nodes of a sweep's bucket are known in advance, and on a large domain their states and
-  // links are cache misses: fetch node i + 8's own data and node i + 4's neighbours' ahead of the
-  // visits (measured: full-band sweeps 1.7 times faster). The domain's part through its optional
-  // `prefetch(n)`.
-  template <class D, class = void> struct has_prefetch : std::false_type {};
-  template <class D>
-  struct has_prefetch<D, decltype(std::declval<const D&>().prefetch(std::declval<typename D::Node>()))> : std::true_type {};
-  void prefetch_node(Node n) const
-  {
-    internal::prefetch(&state_[n]);
-    if constexpr (has_prefetch<Domain>::value) domain_.prefetch(n);
-  }
-  void prefetch_visit(const Node* nodes, std::size_t i, std::size_t end) const
-  {
-    if (i + 8 < end) prefetch_node(nodes[i + 8]);
-    if (i + 4 < end) {
-      Node around[6];
-      domain_.neighbors(nodes[i + 4], around);
-      for (int d = 0; d < 6; ++d)
-        if (around[d] != Domain::null_node()) prefetch_node(around[d]);
-    }
-  }
 
   // One visit of a sweep: n's queued bit is cleared before its state is read (so that a lowering
   // after the read queues n again), then every neighbour its front reaches earlier is lowered,

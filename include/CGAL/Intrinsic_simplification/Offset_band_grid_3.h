@@ -6,7 +6,6 @@
 
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
-#include <CGAL/Intrinsic_simplification/internal/prefetch.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -187,9 +186,6 @@ public:
     out[Z_MINUS] = (l[X_MINUS] & z_flag) ? n - 1 : null_node();
     out[Z_PLUS] = (l[X_PLUS] & z_flag) ? n + 1 : null_node();
   }
-
-  /// Hints the processor to fetch what `neighbors(n)` reads (an optional `FastMarchingDomain` member).
-  void prefetch(Node n) const { internal::prefetch(&links_[n]); }
 
   /// Whether some axis neighbour of `n` is outside the band.
   bool is_on_boundary(Node n) const
