@@ -25,7 +25,8 @@ from `double`. The solver computes in `double` whatever `FT` is. (With
 
 <b>Lifetime.</b> `Fast_marching_3` keeps a reference to the domain and sizes its per-node arrays
 with `number_of_nodes()` at construction: the domain must outlive the solver and keep its nodes.
-`speed()` is read during `add_source()` and `propagate()`.
+`speed()` is read during `add_source()`, `propagate()` and `sweep()`; `sweep()` scans the
+smallest speed once (its bucket width), so after changing the speeds call `Fast_marching_3::reset()`.
 
 \cgalHasModel `CGAL::Intrinsic_simplification::Offset_band_grid_3`
 */

@@ -156,13 +156,15 @@ public:
            home_point_.capacity() * sizeof(std::uint32_t) +
            tile_handle_.capacity() * (sizeof(Handle) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 + 48); // + heap node, as allocated by Boost.Heap
   }
-  /// Total number of node updates (nodes whose time was lowered) over all insertions.
+  /// Total number of node updates over all insertions: visits of nodes whose time was lowered
+  /// (`Fast_marching_3::sweep()` may visit a node again when its time drops a second time).
   std::size_t number_of_node_updates() const { return fmm_.number_of_accepted_nodes(); }
   std::size_t number_of_home_nodes() const { return home_point_.size(); }
 
 private:
-  // The new front in a sweep (the same fixed point as propagate(), faster: measured 1.15x on
-  // 10,000 insertions into 3.5M nodes, same times and labels).
+  // The new front by sweep() (first order; the second falls back to propagate()): the same fixed
+  // point as propagate(), faster (measured 1.15x on 10,000 insertions into 3.5M nodes, with the
+  // same times and labels).
   void insert(const Sample& s)
   {
     add_source(s);

@@ -161,6 +161,7 @@ public:
     for (auto& w : state_) w.store(pack(stored_infinity(), null_label()), std::memory_order_relaxed);
     std::fill(handle_.begin(), handle_.end(), Handle());
     in_heap_.assign(in_heap_.size(), false);
+    min_speed_ = 0; // the domain's speeds may have changed: scanned again at the next sweep
   }
 
   /// \name Sources
@@ -260,7 +261,9 @@ public:
   one per sample of a farthest point sampling, cost no allocations). If `on_lowered` throws, the queued marks are
   cleared before the exception leaves. With `CGAL::Parallel_tag` (and TBB) the nodes of a bucket are visited by several threads (a
   node's state is one word updated by compare-and-swap); `on_lowered` must then be thread-safe.
-  `on_lowered(node)` is called at every visit (a node may be visited more than once).
+  `on_lowered(node)` is called at every visit (a node may be visited more than once); it must not
+  call `sweep()` of the same solver. The buckets keep their memory (at most the largest bucket
+  front seen, a few MB on millions of nodes) until the solver is destroyed.
   With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
   Returns the number of visits.
   */
@@ -275,19 +278,19 @@ public:
     }
     internal::Bucket_queue<Node>& queue = sweep_queue_;
     queue.reset(0.5 * h_ * min_speed_);
-    while (!heap_.empty()) { // the seeds
-      const Entry e = heap_.top();
-      heap_.pop();
-      const Node n = e.node();
-      if (!in_heap_[n]) continue; // a stale duplicate of a lazy heap
-      in_heap_[n] = false;
-      state_[n].fetch_or(queued_bit, std::memory_order_relaxed);
-      queue.push(n, queue.bucket_of(e.time()));
-    }
     std::size_t visits = 0;
     std::vector<Node>& nodes = sweep_nodes_;
     std::int64_t bucket;
     try {
+      while (!heap_.empty()) { // the seeds
+        const Entry e = heap_.top();
+        heap_.pop();
+        const Node n = e.node();
+        if (!in_heap_[n]) continue; // a stale duplicate of a lazy heap
+        in_heap_[n] = false;
+        state_[n].fetch_or(queued_bit, std::memory_order_relaxed);
+        queue.push(n, queue.bucket_of(e.time()));
+      }
       while (queue.pop_bucket(nodes, bucket)) {
 #ifdef CGAL_LINKED_WITH_TBB
         if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {

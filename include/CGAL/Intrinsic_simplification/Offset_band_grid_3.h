@@ -590,7 +590,8 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   std::atomic<bool> too_many(false);
   const std::size_t cells_per_block = std::size_t(B * B * B);
   struct Column_scratch { std::vector<float> best; std::vector<std::uint32_t> nearest; };
-  internal::Per_thread<Column_scratch> column_scratch;
+  {
+  internal::Per_thread<Column_scratch> column_scratch; // freed after this step
   internal::for_each_index<ConcurrencyTag>(n_block_columns, [&](std::size_t c) {
     if (too_many) return;
     const std::size_t first = column_begin[c], count = column_begin[c + 1] - first;
@@ -637,7 +638,8 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
                   const std::int64_t za = (std::max)(z0, ceil_positive(q.z - rz));
                   const std::int64_t zb = (std::min)(z0 + B - 1, floor_positive(q.z + rz));
                   // The column's cells za..zb in block coordinates, in float: small numbers there,
-                  // and a loop the compiler vectorises (selects, no branch).
+                  // and a loop the compiler vectorises (selects, no branch). The nearest point is
+                  // thus the nearest up to float rounding of squared distances in grid units.
                   const std::size_t row = std::size_t(((x - x0) * B + (y - y0)) * B);
                   float* best_row = best_k + row;
                   std::uint32_t* nearest_row = nearest_k + row;
@@ -669,6 +671,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     out.shrink_to_fit();
     if ((total_nodes += out.size()) > prm.max_nodes) too_many = true;
   });
+  }
   // The key of every point's nearest grid node, for step 6; the points themselves are done with.
   std::vector<std::pair<Key, std::uint32_t> > home_keys(n);
   internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t j) {
@@ -705,8 +708,8 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
     links_[i] = {index_mask | (z_minus ? z_flag : 0u), index_mask | (z_plus ? z_flag : 0u), index_mask, index_mask};
   });
   // Then x and y, column against column: a grid column is a run of keys that share everything
-  // above the z bits; its +x and +y columns come a few columns later in storage (found by a
-  // galloping search), and are merged with it by z.
+  // above the z bits; its +x and +y columns come later in storage, mostly a few columns later
+  // (a block row later across a block boundary): found by a galloping search, then merged by z.
   std::vector<Node> column_start;
   std::vector<Key> column_code;
   for (std::size_t i = 0; i < n_nodes; ++i)
@@ -759,11 +762,12 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   internal::for_each_index<ConcurrencyTag>((n + chunk - 1) / chunk, [&](std::size_t b) {
     auto it = std::lower_bound(keys_.begin(), keys_.end(), home_keys[b * chunk].first);
     for (std::size_t j = b * chunk; j < (std::min)(n, (b + 1) * chunk); ++j) {
-      while (*it < home_keys[j].first) ++it;
-      CGAL_assertion(*it == home_keys[j].first);
+      while (it != keys_.end() && *it < home_keys[j].first) ++it;
+      CGAL_assertion(it != keys_.end() && *it == home_keys[j].first);
       home_node_[home_keys[j].second] = Node(it - keys_.begin());
     }
   });
+  std::vector<std::pair<Key, std::uint32_t> >().swap(home_keys);
   internal::release_free_memory();
 }
 

@@ -33,7 +33,10 @@ namespace internal {
 template <class ConcurrencyTag, class Function>
 void for_each_index(std::size_t n, const Function& f)
 {
-#ifdef CGAL_LINKED_WITH_TBB
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#else
   if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t i = range.begin(); i != range.end(); ++i) f(i);
