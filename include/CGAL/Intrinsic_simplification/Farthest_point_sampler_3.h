@@ -7,6 +7,7 @@
 #include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/bits.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -219,7 +220,7 @@ private:
   std::size_t home_rank(Node n) const
   {
     const std::uint64_t below = (std::uint64_t(1) << (n & 63)) - 1;
-    return tile_first_home_[n >> tile_shift] + std::size_t(__builtin_popcountll(tile_home_mask_[n >> tile_shift] & below));
+    return tile_first_home_[n >> tile_shift] + std::size_t(internal::popcount64(tile_home_mask_[n >> tile_shift] & below));
   }
 
   // The farthest home node of a tile with at least one (the smallest node on ties, as the heap order).
@@ -229,7 +230,7 @@ private:
     std::uint64_t mask = tile_home_mask_[tile];
     Entry best{-1, base};
     for (; mask != 0; mask &= mask - 1) {
-      const Node n = base + Node(__builtin_ctzll(mask));
+      const Node n = base + Node(internal::count_trailing_zeros64(mask));
       const Time t = fmm_.time(n);
       if (t > best.t) best = Entry{t, n};
     }
@@ -248,8 +249,8 @@ private:
     }
     tile_first_home_.assign(tiles, 0);
     for (std::size_t t = 1; t < tiles; ++t)
-      tile_first_home_[t] = tile_first_home_[t - 1] + std::uint32_t(__builtin_popcountll(tile_home_mask_[t - 1]));
-    const std::size_t home_nodes = tile_first_home_.back() + std::size_t(__builtin_popcountll(tile_home_mask_.back()));
+      tile_first_home_[t] = tile_first_home_[t - 1] + std::uint32_t(internal::popcount64(tile_home_mask_[t - 1]));
+    const std::size_t home_nodes = tile_first_home_.back() + std::size_t(internal::popcount64(tile_home_mask_.back()));
     home_point_.assign(home_nodes, 0);
     std::vector<double> best(home_nodes, std::numeric_limits<double>::infinity());
     for (std::size_t i = 0; i < np; ++i) {

@@ -4,6 +4,8 @@
 #ifndef CGAL_INTRINSIC_SIMPLIFICATION_MUTABLE_HEAPS_H
 #define CGAL_INTRINSIC_SIMPLIFICATION_MUTABLE_HEAPS_H
 
+#include <CGAL/Intrinsic_simplification/internal/bits.h>
+
 #include <boost/heap/d_ary_heap.hpp>
 #include <boost/heap/fibonacci_heap.hpp>
 #include <boost/heap/pairing_heap.hpp>
@@ -103,7 +105,7 @@ public:
 
 private:
   // Keys below the last pop go with it, in bucket 0 (the monotone clamp).
-  int bucket_of(std::uint64_t key) const { return key <= last_ ? 0 : 64 - __builtin_clzll(key ^ last_); }
+  int bucket_of(std::uint64_t key) const { return key <= last_ ? 0 : 64 - internal::count_leading_zeros64(key ^ last_); }
   // Moves the smallest nonempty bucket down around its minimum, which becomes the new last key.
   void refill()
   {
