@@ -19,6 +19,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -309,11 +310,12 @@ public:
   `r_max` occupied by points, times the band volume `2 r_max^3` per occupied cell, capped by
   the total volume of the balls. Measured at 0.9 to 1.55 times the actual count on a sphere, a
   plane, the armadillo and the building scan, for `r / h` from 2 to 8 (the build refuses on the
-  exact count too, before allocating the node arrays).
+  exact count too, before allocating the node arrays). With `CGAL::Parallel_tag` the sort of the
+  occupied cells runs in parallel.
   */
-  template <class PointRange, class PointMap>
+  template <class PointRange, class PointMap, class ConcurrencyTag = CGAL::Sequential_tag>
   static double estimate_number_of_nodes(const PointRange& points, const Offset_band_parameters& prm,
-                                         PointMap point_map)
+                                         PointMap point_map, ConcurrencyTag = ConcurrencyTag())
   {
     const double h = prm.spacing;
     double r_max = prm.radius, ball_cells = 0;
@@ -355,7 +357,7 @@ public:
         const std::array<std::int64_t, 3> cell = cell_of(item);
         keys.push_back((std::uint64_t(cell[0] - lo[0]) << 42) | (std::uint64_t(cell[1] - lo[1]) << 21) | std::uint64_t(cell[2] - lo[2]));
       }
-      std::sort(keys.begin(), keys.end());
+      internal::sort<ConcurrencyTag>(keys.begin(), keys.end(), std::less<std::uint64_t>());
       occupied = double(std::unique(keys.begin(), keys.end()) - keys.begin());
     } else {
       std::vector<std::array<std::int64_t, 3> > cells;
@@ -480,7 +482,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   r_max_ = prm.radii.empty() ? prm.radius : *std::max_element(prm.radii.begin(), prm.radii.end());
   r_min_ = prm.radii.empty() ? prm.radius : *std::min_element(prm.radii.begin(), prm.radii.end());
 
-  const double estimate = estimate_number_of_nodes(points, prm, point_map);
+  const double estimate = estimate_number_of_nodes(points, prm, point_map, ConcurrencyTag());
   auto refuse = [&](double nodes, const char* what) {
     std::ostringstream msg;
     msg << "Offset_band_grid_3: the offset band " << what << ' ' << std::size_t(nodes) << " nodes (about "
