@@ -314,7 +314,6 @@ public:
       }
     } catch (...) {
       for (auto& w : state_) w.fetch_and(~queued_bit, std::memory_order_relaxed);
-      queue.reset(1);
       throw;
     }
     updates_ += visits;

@@ -363,7 +363,7 @@ public:
       std::vector<std::array<std::int64_t, 3> > cells;
       cells.reserve(n);
       for (const auto& item : points) cells.push_back(cell_of(item));
-      std::sort(cells.begin(), cells.end());
+      internal::sort<ConcurrencyTag>(cells.begin(), cells.end(), std::less<std::array<std::int64_t, 3> >());
       occupied = double(std::unique(cells.begin(), cells.end()) - cells.begin());
     }
     return (std::min)(ball_cells, occupied * 2.0 * std::pow(r_max / h, 3));
