@@ -21,6 +21,7 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <random>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -164,8 +165,9 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   // levels together cost a third of level 0), and level 0 does ln 4 sweeps' worth of updates, not
   // ln M; but one sweep from M/4 sources is a fixed cost (measured: 1.4x faster in all at 1M -> 10k).
   // A level sees one point per cell, so the next level finds points up to about a coarse spacing
-  // farther: the radius may rise there (measured: by up to 20%), and a component that a coarse band
-  // merged with another gets its first sample (infinite radius) late; hence not the default.
+  // farther: the radius may rise there (measured: by up to 20%); hence not the default. The first
+  // sample of every component of the final band is drawn before the levels, as on one grid (a
+  // coarse band may merge components).
   // Levels stop above 64 expected samples. Each sampler and coarse band lives in its own scope.
   // The radix heap narrow band: no handles, and faster than the d-ary heaps on large bands
   // (doc/Intrinsic_simplification/benchmarks.md).
@@ -194,6 +196,14 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     interrupted = callback && !callback(double(done) / double(target));
     return !interrupted;
   };
+  if (levels > 0) { // every component of the final band gets its first sample first, the same as on one grid
+    Point_components<Band> components(band);
+    std::mt19937 random(seed);
+    while (!components.all_sampled() && keep_going(indices.size())) {
+      indices.push_back(components.take_unsampled(random));
+      radii.push_back(std::numeric_limits<double>::infinity());
+    }
+  }
   for (int l = levels; l >= 1 && !interrupted && indices.size() < target; --l) {
     const double hl = std::ldexp(prm.spacing, l);
     std::vector<std::uint32_t>& input = level_input[l];
@@ -293,7 +303,7 @@ neighbouring kept points are at most `2 rho` apart.
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes, fmm_order} the offset band and the solver (defaults: derived from the data and the output size) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise at a level change (by up to 20% measured on a 1M-point scan), and a component that a coarse band merged with another gets its first sample, of infinite radius, when it separates. Default `false`: radii never increase. \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::coarse_to_fine} `true`: take the first samples on coarser grids (spacing doubled per level, down to the final one at a quarter of the output size), each level starting from the samples of the previous one in one sweep. About 1.4 times faster on large reductions (1M to 10k points), same guarantee and quality of the final set; but the insertion radii are measured on each level's grid, so they may rise at a level change (by up to 20% measured on a 1M-point scan; more where a coarse band bridges gaps of the scan: 2.7 times on the building scan). Every component gets its first sample first, as on one grid. Default `false`: radii never increase. \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

@@ -7,6 +7,7 @@
 #include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 #include <CGAL/Intrinsic_simplification/internal/bits.h>
 
 #include <algorithm>
@@ -84,23 +85,21 @@ public:
   template <class PointAccess>
   Farthest_point_sampler_3(const Domain& domain, PointAccess point, unsigned int seed,
                            Fmm_order order = Fmm_order::first)
-    : domain_(domain), fmm_(domain, order), point_(point), random_(seed)
+    : domain_(domain), fmm_(domain, order), point_(point), random_(seed), components_(domain)
   {
-    const std::size_t n = domain.number_of_input_points();
-    is_sample_.assign(n, 0);
-    find_components();
+    is_sample_.assign(domain.number_of_input_points(), 0);
     find_home_nodes();
   }
 
   /// Number of connected components of the domain.
-  std::size_t number_of_components() const { return component_size_.size(); }
+  std::size_t number_of_components() const { return components_.number_of_components(); }
   const std::vector<Sample>& samples() const { return samples_; }
   const Solver& solver() const { return fmm_; }
 
   /// The largest distance from an input point to the samples (infinity while a component has none).
   Time farthest_distance() const
   {
-    if (sampled_components_ < component_size_.size()) return Solver::infinity();
+    if (!components_.all_sampled()) return Solver::infinity();
     return farthest_.empty() ? Time(0) : farthest_.top().t;
   }
 
@@ -112,15 +111,9 @@ public:
   const Sample* insert_next()
   {
     Sample s;
-    if (sampled_components_ < component_size_.size()) {
-      std::size_t best = component_size_.size(); // the largest component without a sample
-      for (std::size_t c = 0; c < component_size_.size(); ++c)
-        if (!component_sampled_[c] && (best == component_size_.size() || component_size_[c] > component_size_[best]))
-          best = c;
-      const std::size_t first = component_points_begin_[best], count = component_points_begin_[best + 1] - first;
-      s.point = component_points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random_)];
+    if (!components_.all_sampled()) {
+      s.point = components_.take_unsampled(random_);
       s.insertion_radius = Solver::infinity();
-      mark_sampled(best);
     } else {
       if (farthest_.empty()) return nullptr;
       const Entry top = farthest_.top();
@@ -142,7 +135,7 @@ public:
   {
     CGAL_precondition(points.size() == radii.size());
     for (std::size_t k = 0; k < points.size(); ++k) {
-      mark_sampled(point_component_[points[k]]);
+      components_.mark_sampled_point(points[k]);
       add_source(Sample{points[k], radii[k]});
     }
     fmm_.sweep(mark_tile());
@@ -153,7 +146,7 @@ public:
   std::size_t memory_bytes() const
   {
     return Solver::bytes_per_node() * domain_.number_of_nodes() +
-           is_sample_.capacity() + (component_points_.capacity() + point_component_.capacity()) * sizeof(std::uint32_t) +
+           is_sample_.capacity() + components_.memory_bytes() +
            home_point_.capacity() * sizeof(std::uint32_t) +
            tile_handle_.capacity() * (sizeof(Handle) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 + 48); // + heap node, as allocated by Boost.Heap
   }
@@ -171,14 +164,6 @@ private:
     add_source(s);
     fmm_.sweep(mark_tile());
     refresh_dirty_tiles();
-  }
-
-  void mark_sampled(std::size_t component)
-  {
-    if (!component_sampled_[component]) {
-      component_sampled_[component] = 1;
-      ++sampled_components_;
-    }
   }
 
   void add_source(const Sample& s)
@@ -263,41 +248,6 @@ private:
     tile_dirty_.assign(tiles, 0);
   }
 
-  // Connected components of the domain by breadth-first search; the input points of each.
-  void find_components()
-  {
-    const std::size_t n = domain_.number_of_nodes();
-    const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
-    std::vector<std::uint32_t> component(n, none);
-    std::vector<Node> queue;
-    for (Node s = 0; s < n; ++s) {
-      if (component[s] != none) continue;
-      const std::uint32_t c = std::uint32_t(component_size_.size());
-      component[s] = c;
-      queue.assign(1, s);
-      for (std::size_t q = 0; q < queue.size(); ++q)
-        for (int d = 0; d < 6; ++d) {
-          const Node m = domain_.neighbor(queue[q], d);
-          if (m != Domain::null_node() && component[m] == none) {
-            component[m] = c;
-            queue.push_back(m);
-          }
-        }
-      component_size_.push_back(queue.size());
-    }
-    // Input points grouped by component (counting sort).
-    const std::size_t np = domain_.number_of_input_points();
-    point_component_.resize(np);
-    for (std::size_t i = 0; i < np; ++i) point_component_[i] = component[domain_.home_node(i)];
-    component_points_begin_.assign(component_size_.size() + 1, 0);
-    for (std::size_t i = 0; i < np; ++i) ++component_points_begin_[point_component_[i] + 1];
-    for (std::size_t c = 0; c < component_size_.size(); ++c) component_points_begin_[c + 1] += component_points_begin_[c];
-    component_points_.resize(np);
-    std::vector<std::size_t> fill(component_points_begin_.begin(), component_points_begin_.end() - 1);
-    for (std::size_t i = 0; i < np; ++i) component_points_[fill[point_component_[i]]++] = std::uint32_t(i);
-    component_sampled_.assign(component_size_.size(), 0);
-  }
-
   const Domain& domain_;
   Solver fmm_;
   std::function<Point_3(std::size_t)> point_; // the caller's points: no copy
@@ -312,10 +262,7 @@ private:
   std::vector<std::uint64_t> tile_home_mask_; // per tile: which of its nodes are home nodes
   std::vector<std::uint32_t> tile_first_home_; // per tile: the number of home nodes before it
   std::vector<std::uint32_t> home_point_;  // per home node (in node order, see home_rank()): the input point nearest to it
-  std::vector<std::size_t> component_size_, component_points_begin_;
-  std::vector<std::uint32_t> component_points_, point_component_;
-  std::vector<char> component_sampled_;
-  std::size_t sampled_components_ = 0;
+  internal::Point_components<Domain> components_;
 };
 
 } // namespace Intrinsic_simplification

@@ -1,0 +1,110 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_POINT_COMPONENTS_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_POINT_COMPONENTS_H
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+namespace internal {
+
+/*
+The connected components of a domain (breadth-first search over the node neighbours), the input
+points of each, and which of them hold a sample. Farthest point sampling gives every component a
+sample before any other: while one has none it is infinitely far, and the next sample is a random
+point of the largest such component (`take_unsampled()`). Shared by `Farthest_point_sampler_3`
+and the coarse-to-fine driver, which draws these first samples on the final band before its
+coarse levels, so that both draw the same ones.
+*/
+template <class Domain>
+class Point_components
+{
+public:
+  explicit Point_components(const Domain& domain)
+  {
+    typedef typename Domain::Node Node;
+    const std::size_t n = domain.number_of_nodes();
+    const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
+    std::vector<std::uint32_t> component(n, none);
+    std::vector<Node> queue;
+    for (Node s = 0; s < n; ++s) {
+      if (component[s] != none) continue;
+      const std::uint32_t c = std::uint32_t(size_.size());
+      component[s] = c;
+      queue.assign(1, s);
+      for (std::size_t q = 0; q < queue.size(); ++q) {
+        Node around[6];
+        domain.neighbors(queue[q], around);
+        for (const Node m : around)
+          if (m != Domain::null_node() && component[m] == none) {
+            component[m] = c;
+            queue.push_back(m);
+          }
+      }
+      size_.push_back(queue.size());
+    }
+    // Input points grouped by component (counting sort, input order within a component).
+    const std::size_t np = domain.number_of_input_points();
+    point_component_.resize(np);
+    for (std::size_t i = 0; i < np; ++i) point_component_[i] = component[domain.home_node(i)];
+    points_begin_.assign(size_.size() + 1, 0);
+    for (std::size_t i = 0; i < np; ++i) ++points_begin_[point_component_[i] + 1];
+    for (std::size_t c = 0; c < size_.size(); ++c) points_begin_[c + 1] += points_begin_[c];
+    points_.resize(np);
+    std::vector<std::size_t> fill(points_begin_.begin(), points_begin_.end() - 1);
+    for (std::size_t i = 0; i < np; ++i) points_[fill[point_component_[i]]++] = std::uint32_t(i);
+    sampled_.assign(size_.size(), 0);
+  }
+
+  std::size_t number_of_components() const { return size_.size(); }
+  bool all_sampled() const { return number_sampled_ == size_.size(); }
+
+  /// Counts the component of input point `i` as sampled.
+  void mark_sampled_point(std::size_t i) { mark_sampled(point_component_[i]); }
+
+  /// A random input point (from `random`) of the largest component without a sample (the first
+  /// such on ties), whose component then counts as sampled. Precondition: `!all_sampled()`.
+  std::size_t take_unsampled(std::mt19937& random)
+  {
+    std::size_t best = size_.size();
+    for (std::size_t c = 0; c < size_.size(); ++c)
+      if (!sampled_[c] && (best == size_.size() || size_[c] > size_[best])) best = c;
+    const std::size_t first = points_begin_[best], count = points_begin_[best + 1] - first;
+    mark_sampled(best);
+    return points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random)];
+  }
+
+  std::size_t memory_bytes() const
+  {
+    return (points_.capacity() + point_component_.capacity()) * sizeof(std::uint32_t) +
+           (size_.capacity() + points_begin_.capacity()) * sizeof(std::size_t) + sampled_.capacity();
+  }
+
+private:
+  void mark_sampled(std::size_t c)
+  {
+    if (!sampled_[c]) {
+      sampled_[c] = 1;
+      ++number_sampled_;
+    }
+  }
+
+  std::vector<std::size_t> size_;         // nodes per component
+  std::vector<std::size_t> points_begin_; // per component, its first entry in points_
+  std::vector<std::uint32_t> points_;     // input points grouped by component
+  std::vector<std::uint32_t> point_component_;
+  std::vector<char> sampled_;
+  std::size_t number_sampled_ = 0;
+};
+
+} // namespace internal
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_POINT_COMPONENTS_H
