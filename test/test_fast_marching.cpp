@@ -182,15 +182,27 @@ BOOST_AUTO_TEST_CASE(incremental_insertion_equals_multi_source_run)
   const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
   const Band band(pts, IS::default_offset_band_parameters(pts));
   const std::vector<std::size_t> sources = {0, 5000, 10000, 15000, 20000, 25000, 29999, 123, 4567};
-  for (IS::Fmm_order order : {IS::Fmm_order::first, IS::Fmm_order::second}) {
+  // Each source marched by propagate() (heap order), by sweep() (buckets; it skips updates that
+  // would repeat an earlier one, by stamps kept from sweep to sweep), or by sweeps alternately
+  // sequential and parallel (whose lowerings share one stamp).
+  enum Method { by_propagate, by_sweep, by_alternating_sweeps };
+  for (auto [order, method] : {std::make_pair(IS::Fmm_order::first, by_propagate), std::make_pair(IS::Fmm_order::second, by_propagate),
+                               std::make_pair(IS::Fmm_order::first, by_sweep), std::make_pair(IS::Fmm_order::first, by_alternating_sweeps)}) {
     Fmm batch(band, order), incremental(band, order);
     for (std::size_t k = 0; k < sources.size(); ++k) batch.add_source(pts[sources[k]], Fmm::Label(k));
     batch.propagate();
     std::size_t changed_total = 0;
     for (std::size_t k = 0; k < sources.size(); ++k) {
+      const std::vector<double> before = incremental.times();
       incremental.add_source(pts[sources[k]], Fmm::Label(k));
+      if (method == by_propagate)
+        incremental.propagate();
+      else if (method == by_sweep || k % 2 == 0)
+        incremental.sweep();
+      else
+        incremental.sweep<CGAL::Parallel_tag>();
       std::size_t changed = 0;
-      incremental.propagate([&](Band::Node) { ++changed; });
+      for (Band::Node n = 0; n < band.number_of_nodes(); ++n) changed += incremental.time(n) < before[n];
       // A new source changes exactly its own Voronoi cell.
       std::size_t cell = 0;
       for (Band::Node n = 0; n < band.number_of_nodes(); ++n) cell += incremental.label(n) == Fmm::Label(k);
@@ -221,7 +233,7 @@ BOOST_AUTO_TEST_CASE(incremental_insertion_equals_multi_source_run)
           std::abs(single[incremental.label(n)][n] - single[batch.label(n)][n]) <= band.spacing();
       label_diff_off_bisector += !on_bisector;
     }
-    BOOST_TEST_MESSAGE("order " << int(order) + 1 << ": max |T_incremental - T_batch| = " << max_diff
+    BOOST_TEST_MESSAGE("order " << int(order) + 1 << ", method " << int(method) << ": max |T_incremental - T_batch| = " << max_diff
                        << " (h = " << band.spacing() << "), mean " << sum_diff / double(band.number_of_nodes())
                        << ", label differences " << label_diff << " of " << band.number_of_nodes()
                        << ", nodes changed in all " << changed_total);

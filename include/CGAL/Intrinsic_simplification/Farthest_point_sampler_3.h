@@ -87,7 +87,7 @@ public:
                            Fmm_order order = Fmm_order::first)
     : domain_(domain), fmm_(domain, order), point_(point), random_(seed), components_(domain)
   {
-    is_sample_.assign(domain.number_of_input_points(), 0);
+    is_sample_.assign(domain.number_of_input_points(), false);
     find_home_nodes();
   }
 
@@ -142,11 +142,11 @@ public:
     refresh_dirty_tiles();
   }
 
-  /// Bytes held by the sampler: the solver state per node, and per input point.
+  /// Bytes held by the sampler: the solver's per-node arrays, and per input point.
   std::size_t memory_bytes() const
   {
-    return Solver::bytes_per_node() * domain_.number_of_nodes() +
-           is_sample_.capacity() + components_.memory_bytes() +
+    return fmm_.memory_bytes() +
+           is_sample_.capacity() / 8 + components_.memory_bytes() +
            home_point_.capacity() * sizeof(std::uint32_t) +
            tile_handle_.capacity() * (sizeof(Handle) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + 2 + 48); // + heap node, as allocated by Boost.Heap
   }
@@ -168,7 +168,7 @@ private:
 
   void add_source(const Sample& s)
   {
-    is_sample_[s.point] = 1;
+    is_sample_[s.point] = true;
     samples_.push_back(s);
     fmm_.add_source(point_(s.point), typename Solver::Label(samples_.size() - 1));
   }
@@ -253,7 +253,7 @@ private:
   std::function<Point_3(std::size_t)> point_; // the caller's points: no copy
   std::mt19937 random_;
   std::vector<Sample> samples_;
-  std::vector<char> is_sample_;
+  std::vector<bool> is_sample_;           // per input point: a bit
   Heap farthest_;                          // tiles by their farthest home node, largest on top
   std::vector<Handle> tile_handle_;        // per tile
   std::vector<char> tile_in_heap_;         // per tile (handles are never compared)

@@ -58,7 +58,8 @@ The visitor of `propagate()` is told every node whose time was lowered.
 The narrow band lives in a mutable heap of `HeapSelector`, with one handle per node, or in a heap
 without handles (`Lazy_d_ary_heap_selector`, `Radix_heap_selector`: a lowered node gets a second
 entry and the stale one is skipped), which saves the handles and is faster on large bands.
-Memory: 16 bytes and one bit per node (time, label, heap handle, in-heap flag), plus the narrow band.
+Memory: 16 bytes and one bit per node (time, label, heap handle, in-heap flag), plus the narrow band;
+`sweep()` adds 4 bytes per node at its first call (see there).
 
 \tparam Domain a model of `FastMarchingDomain` (for instance `Offset_band_grid_3`)
 \tparam HeapSelector a heap selector (see `Mutable_heaps.h`) whose heaps model `MutableHeap`, or
@@ -161,6 +162,7 @@ public:
     for (auto& w : state_) w.store(pack(stored_infinity(), null_label()), std::memory_order_relaxed);
     std::fill(handle_.begin(), handle_.end(), Handle());
     in_heap_.assign(in_heap_.size(), false);
+    clear_stamps();
     min_speed_ = 0; // the domain's speeds may have changed: scanned again at the next sweep
   }
 
@@ -182,6 +184,7 @@ public:
     const Stored_time ts = Stored_time(t);
     if (!(ts < state(node).t)) return false;
     set_state(node, ts, label);
+    if (!stamps_.empty()) stamp(node);
     push_or_decrease(node, ts);
     return true;
   }
@@ -236,6 +239,7 @@ public:
         const Stored_time t = Stored_time(solve(m, l));
         if (t < state(m).t) {
           set_state(m, t, l);
+          if (!stamps_.empty()) stamp(m);
           push_or_decrease(m, t);
         }
       }
@@ -265,6 +269,10 @@ public:
   call `sweep()` of the same solver. The buckets keep their memory (at most the largest bucket
   front seen, a few MB on millions of nodes) until the solver is destroyed.
   With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
+  A visit skips the update of a neighbour of its own label whose last update came after the
+  visited node's last lowering (it would compute the same time): half the updates of a farthest
+  point sampling, 1.2 times faster (`doc/Intrinsic_simplification/benchmarks.md`). For that the
+  first sweep allocates a 32-bit stamp per node (4 bytes), kept until the solver is destroyed.
   Returns the number of visits.
   */
   template <class ConcurrencyTag = CGAL::Sequential_tag, class Visitor>
@@ -281,6 +289,10 @@ public:
     std::size_t visits = 0;
     std::vector<Node>& nodes = sweep_nodes_;
     std::int64_t bucket;
+    if (stamps_.size() != state_.size()) {
+      std::vector<std::atomic<std::uint32_t> >(state_.size()).swap(stamps_);
+      clear_stamps(); // zero: no update recorded, so nothing skipped
+    }
     try {
       while (!heap_.empty()) { // the seeds
         const Entry e = heap_.top();
@@ -294,6 +306,8 @@ public:
       while (queue.pop_bucket(nodes, bucket)) {
 #ifdef CGAL_LINKED_WITH_TBB
         if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
+          // No skipping here: every lowering is stamped with one epoch, older than any later update.
+          epoch_ = tick();
           typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
           tbb::enumerable_thread_specific<Pushes> pushes;
           tbb::enumerable_thread_specific<std::size_t> count(0);
@@ -306,6 +320,7 @@ public:
           for (const Pushes& p : pushes)
             for (const auto& e : p) queue.push(e.second, e.first);
           for (std::size_t c : count) visits += c;
+          tick();
           continue;
         }
 #endif
@@ -339,8 +354,14 @@ public:
   Fmm_order order() const { return order_; }
   /// Total number of nodes that left the narrow band since construction.
   std::size_t number_of_accepted_nodes() const { return updates_; }
-  /// Bytes held per node by the solver state (the narrow band not included).
+  /// Bytes held per node by the solver state (the narrow band and the stamps of `sweep()` not included).
   static constexpr std::size_t bytes_per_node() { return sizeof(State) + (mutable_heap ? sizeof(Handle) : 0); }
+  /// Bytes held by the solver's per-node arrays (states, handles, in-heap bits, the stamps of `sweep()`).
+  std::size_t memory_bytes() const
+  {
+    return state_.capacity() * sizeof(Word) + handle_.capacity() * sizeof(Handle) + in_heap_.capacity() / 8 +
+           stamps_.capacity() * sizeof(std::uint32_t);
+  }
   /// @}
 
 private:
@@ -363,6 +384,7 @@ private:
     if (!(w & queued_bit)) return false; // visited since it was queued
     on_lowered(n);
     const State sn = unpack(w);
+    const std::uint32_t n_stamp = stamps_[n].load(std::memory_order_relaxed);
     Node around[6];
     domain_.neighbors(n, around);
     for (int d = 0; d < 6; ++d) {
@@ -370,14 +392,23 @@ private:
       if (m == Domain::null_node()) continue;
       Word current = state_[m].load(std::memory_order_relaxed);
       while (unpack(current).t > sn.t) {
+        const bool same_label = unpack(current).label == sn.label;
+        // m's last update of this label saw n's time: it would compute the same again.
+        if (!concurrent && same_label && stamps_[m].load(std::memory_order_relaxed) > n_stamp) break;
         const Stored_time t = Stored_time(solve(m, sn.label));
         const Stored_time old = unpack(current).t;
-        if (!(t < old)) break;
+        if (!(t < old)) {
+          if (!concurrent && same_label) stamp(m);
+          break;
+        }
         const Word lowered = pack(t, sn.label) | queued_bit;
         if constexpr (concurrent) {
           if (!state_[m].compare_exchange_weak(current, lowered, std::memory_order_acq_rel)) continue; // solve again
-        } else
+          stamps_[m].store(epoch_, std::memory_order_relaxed);
+        } else {
           state_[m].store(lowered, std::memory_order_relaxed);
+          stamp(m);
+        }
         const std::int64_t b = queue.clamped_bucket_of(t);
         if (!(current & queued_bit) || queue.clamped_bucket_of(old) != b) push(m, b);
         break;
@@ -396,6 +427,23 @@ private:
     } else
       heap_.push(Entry(t, n));
     in_heap_[n] = true;
+  }
+
+  // Update stamps (sweep()): when a node was last lowered or updated with its own label, on one
+  // clock (zero: never). A node's last lowering is no later than its stamp, so an update of m from
+  // n may be skipped when m's stamp is later than n's: m was updated after n last changed. A
+  // lowering by concurrent visits gets the epoch of its bucket, later than every stamp before the
+  // bucket and earlier than every one after it. When the clock wraps all are cleared.
+  std::uint32_t tick()
+  {
+    if (clock_ == (std::numeric_limits<std::uint32_t>::max)()) clear_stamps();
+    return ++clock_;
+  }
+  void stamp(Node m) { stamps_[m].store(tick(), std::memory_order_relaxed); }
+  void clear_stamps()
+  {
+    for (auto& st : stamps_) st.store(0, std::memory_order_relaxed);
+    clock_ = 0;
   }
 
   // A handle is never compared: a default-constructed one may be a singular iterator (d_ary_heap).
@@ -493,6 +541,8 @@ private:
   double min_speed_ = 0; // the smallest speed of the domain, scanned at the first sweep
   internal::Bucket_queue<Node> sweep_queue_; // sweep()'s, kept with its memory between sweeps
   std::vector<Node> sweep_nodes_;
+  std::vector<std::atomic<std::uint32_t> > stamps_; // sweep()'s, allocated at its first call
+  std::uint32_t clock_ = 0, epoch_ = 0;
 };
 
 } // namespace Intrinsic_simplification

@@ -66,7 +66,10 @@ public:
   bool all_sampled() const { return number_sampled_ == size_.size(); }
 
   /// Counts the component of input point `i` as sampled.
-  void mark_sampled_point(std::size_t i) { mark_sampled(point_component_[i]); }
+  void mark_sampled_point(std::size_t i)
+  {
+    if (!all_sampled()) mark_sampled(point_component_[i]);
+  }
 
   /// A random input point (from `random`) of the largest component without a sample (the first
   /// such on ties), whose component then counts as sampled. Precondition: `!all_sampled()`.
@@ -76,8 +79,9 @@ public:
     for (std::size_t c = 0; c < size_.size(); ++c)
       if (!sampled_[c] && (best == size_.size() || size_[c] > size_[best])) best = c;
     const std::size_t first = points_begin_[best], count = points_begin_[best + 1] - first;
-    mark_sampled(best);
-    return points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random)];
+    const std::size_t point = points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random)];
+    mark_sampled(best); // may free points_
+    return point;
   }
 
   std::size_t memory_bytes() const
@@ -87,11 +91,17 @@ public:
   }
 
 private:
+  // Once every component has a sample the per-point lists are of no more use: freed (8 bytes per
+  // input point, during the sampling's peak).
   void mark_sampled(std::size_t c)
   {
     if (!sampled_[c]) {
       sampled_[c] = 1;
       ++number_sampled_;
+    }
+    if (all_sampled()) {
+      std::vector<std::uint32_t>().swap(points_);
+      std::vector<std::uint32_t>().swap(point_component_);
     }
   }
 
