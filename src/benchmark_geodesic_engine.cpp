@@ -292,6 +292,7 @@ struct Sweep_result
   std::size_t reached = 0; // nodes with a finite time
   double sum_t = 0, max_t = 0;
   std::size_t bytes_per_node = 0;
+  double solver_bytes_per_node = 0; // Fast_marching_3::memory_bytes() / nodes after the march (sweep()'s stamps included)
 };
 
 // How the fronts march: the heap order (propagate()) or the bucketed sweep, on one thread or on all.
@@ -312,6 +313,7 @@ Sweep_result sweep(const Band& band, const std::vector<Point>& sources, IS::Fmm_
                : march == March::bucketed ? fmm.sweep()
                                           : fmm.template sweep<Fast_tag>();
   r.sweep_s = seconds_since(t1);
+  r.solver_bytes_per_node = double(fmm.memory_bytes()) / double(band.number_of_nodes());
   for (double t : fmm.times())
     if (t < Fmm::infinity()) { ++r.reached; r.sum_t += t; r.max_t = (std::max)(r.max_t, t); }
   return r;
@@ -512,9 +514,11 @@ void armadillo(const Mesh& mesh, std::size_t N, bool heaps)
   {
     const Sweep_result b = sweep<IS::Radix_heap_selector, March::bucketed>(band, sources, IS::Fmm_order::first);
     const Sweep_result p = sweep<IS::Radix_heap_selector, March::bucketed_parallel>(band, sources, IS::Fmm_order::first);
-    std::printf("  bucketed sweep (Fast_marching_3::sweep(), Radix_heap_selector state, 8 B/node), same %zu sources:\n"
+    std::printf("  bucketed sweep (Fast_marching_3::sweep(), Radix_heap_selector state: %.2f B/node with sweep()'s stamps;"
+                " band + solver %.2f B/node), same %zu sources:\n"
                 "    one thread              %.3f s, %s visits (%.3f per node), %s; reached %s nodes, max T = %.6g\n"
                 "    %-23s %.3f s, %s visits (%.3f per node), %s; reached %s nodes, max T = %.6g\n",
+                b.solver_bytes_per_node, double(band.memory_bytes()) / double(nodes) + b.solver_bytes_per_node,
                 sources.size(), b.sweep_s, with_commas(b.accepted).c_str(), double(b.accepted) / double(nodes),
                 rate(double(nodes), b.sweep_s).c_str(), with_commas(b.reached).c_str(), b.max_t, fast_tag_name, p.sweep_s,
                 with_commas(p.accepted).c_str(), double(p.accepted) / double(nodes), rate(double(nodes), p.sweep_s).c_str(),

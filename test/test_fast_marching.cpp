@@ -361,6 +361,81 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
   }
 }
 
+// The sweep's skipped updates (stamps kept from sweep to sweep) lose nothing. From one source the
+// fixed point is unique, so a sweep on a solver that already swept (after reset(), and again
+// without it, from a seed of an existing label) must give exactly the heap order's times, also
+// with a speed varying inside the source ball (where a seed's exact time can exceed what a
+// neighbouring seed's update gives, so that a seed must not count as already updated). Then a
+// parallel sweep from many sources (buckets large enough for the concurrent visits, whose
+// lowerings share one stamp) followed by sequential insertions agrees with a batch run.
+BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
+  Band band(pts, IS::default_offset_band_parameters(pts));
+  std::mt19937 random(7);
+  std::vector<float> speed(pts.size());
+  for (float& f : speed) f = std::uniform_real_distribution<float>(1.0f, 4.0f)(random);
+  for (bool varying : {false, true}) {
+    band.set_point_speeds(varying ? speed : std::vector<float>());
+    typedef IS::Fast_marching_3<Band, IS::Radix_heap_selector> Bucketed;
+    Bucketed reused(band);
+    reused.add_source(pts[100], 0);
+    reused.sweep();
+    reused.reset();
+    for (std::size_t source : {std::size_t(0), std::size_t(12345)}) {
+      reused.reset();
+      reused.add_source(pts[source], 0);
+      reused.sweep();
+      Fmm heap(band);
+      heap.add_source(pts[source], 0);
+      heap.propagate();
+      double worst = 0;
+      for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
+        worst = std::max(worst, std::abs(reused.time(n) - heap.time(n)) / std::max(1e-12, heap.time(n)));
+      BOOST_TEST_MESSAGE((varying ? "varying" : "unit") << " speed, source " << source
+                         << ": max relative |T_sweep - T_heap| after reset() " << worst);
+      BOOST_TEST(worst <= 1e-5);
+    }
+    // A second source of the same label on the swept solver: the union of the two fronts.
+    reused.add_source(pts[20000], 0);
+    reused.sweep();
+    Fmm heap(band);
+    heap.add_source(pts[12345], 0);
+    heap.add_source(pts[20000], 0);
+    heap.propagate();
+    double worst = 0;
+    for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
+      worst = std::max(worst, std::abs(reused.time(n) - heap.time(n)) / std::max(1e-12, heap.time(n)));
+    BOOST_TEST_MESSAGE((varying ? "varying" : "unit") << " speed, a second seed of label 0: max relative difference " << worst);
+    BOOST_TEST(worst <= 1e-5);
+  }
+  band.set_point_speeds({});
+  std::vector<std::size_t> sources;
+  for (std::size_t k = 0; k < 300; ++k) sources.push_back(k * 97);
+  Fmm batch(band);
+  IS::Fast_marching_3<Band, IS::Radix_heap_selector> mixed(band);
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    batch.add_source(pts[sources[k]], Fmm::Label(k));
+    if (k < 290) mixed.add_source(pts[sources[k]], Fmm::Label(k));
+  }
+  batch.propagate();
+  mixed.sweep<CGAL::Parallel_tag>();
+  for (std::size_t k = 290; k < sources.size(); ++k) {
+    mixed.add_source(pts[sources[k]], Fmm::Label(k));
+    mixed.sweep();
+  }
+  double max_diff = 0;
+  std::size_t label_diff = 0;
+  for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
+    max_diff = std::max(max_diff, std::abs(batch.time(n) - mixed.time(n)));
+    label_diff += batch.label(n) != mixed.label(n);
+  }
+  BOOST_TEST_MESSAGE("300 sources, 290 by a parallel sweep then 10 by sequential ones: max |dT| " << max_diff
+                     << " (h = " << band.spacing() << "), label differences " << label_diff);
+  BOOST_TEST(max_diff <= band.spacing());
+  BOOST_TEST(label_diff <= band.number_of_nodes() / 100);
+}
+
 // Buckets follow the speed (half a spacing times the smallest speed): a slow band is swept with
 // as few visits as a unit-speed one, and a negative time is refused.
 BOOST_AUTO_TEST_CASE(bucketed_sweep_follows_the_speed)

@@ -184,7 +184,7 @@ public:
     const Stored_time ts = Stored_time(t);
     if (!(ts < state(node).t)) return false;
     set_state(node, ts, label);
-    if (!stamps_.empty()) stamp(node);
+    if (!stamps_.empty()) stamps_[node].store(seed_stamp(), std::memory_order_relaxed);
     push_or_decrease(node, ts);
     return true;
   }
@@ -269,10 +269,11 @@ public:
   call `sweep()` of the same solver. The buckets keep their memory (at most the largest bucket
   front seen, a few MB on millions of nodes) until the solver is destroyed.
   With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
-  A visit skips the update of a neighbour of its own label whose last update came after the
-  visited node's last lowering (it would compute the same time): half the updates of a farthest
-  point sampling, 1.2 times faster (`doc/Intrinsic_simplification/benchmarks.md`). For that the
-  first sweep allocates a 32-bit stamp per node (4 bytes), kept until the solver is destroyed.
+  A sequential visit skips the update of a neighbour of its own label that was updated (or
+  seeded) after the visited node last changed (it would compute the same time): half the updates
+  of a farthest point sampling, 1.2 times faster (`doc/Intrinsic_simplification/benchmarks.md`).
+  For that the first sweep allocates a 32-bit stamp per node (4 bytes), kept until the solver is
+  destroyed.
   Returns the number of visits.
   */
   template <class ConcurrencyTag = CGAL::Sequential_tag, class Visitor>
@@ -393,7 +394,7 @@ private:
       Word current = state_[m].load(std::memory_order_relaxed);
       while (unpack(current).t > sn.t) {
         const bool same_label = unpack(current).label == sn.label;
-        // m's last update of this label saw n's time: it would compute the same again.
+        // m was updated (or seeded) after n last changed: the update would not lower it.
         if (!concurrent && same_label && stamps_[m].load(std::memory_order_relaxed) > n_stamp) break;
         const Stored_time t = Stored_time(solve(m, sn.label));
         const Stored_time old = unpack(current).t;
@@ -430,20 +431,32 @@ private:
   }
 
   // Update stamps (sweep()): when a node was last lowered or updated with its own label, on one
-  // clock (zero: never). A node's last lowering is no later than its stamp, so an update of m from
-  // n may be skipped when m's stamp is later than n's: m was updated after n last changed. A
-  // lowering by concurrent visits gets the epoch of its bucket, later than every stamp before the
-  // bucket and earlier than every one after it. When the clock wraps all are cleared.
+  // clock (zero: never). A node's last lowering is no later than its stamp, and its time is then
+  // at most what an update gives, so an update of m from n may be skipped when m's stamp is later
+  // than n's: m was updated after n last changed. A seed's time is set, not updated: all the seeds
+  // between two marches share one stamp (so that no seed skips another), as the lowerings by
+  // concurrent visits share their bucket's epoch; either is later than every stamp before and
+  // earlier than every one after. When the clock wraps all are cleared.
   std::uint32_t tick()
   {
     if (clock_ == (std::numeric_limits<std::uint32_t>::max)()) clear_stamps();
+    seeding_ = false;
     return ++clock_;
+  }
+  std::uint32_t seed_stamp()
+  {
+    if (!seeding_) {
+      seed_epoch_ = tick();
+      seeding_ = true;
+    }
+    return seed_epoch_;
   }
   void stamp(Node m) { stamps_[m].store(tick(), std::memory_order_relaxed); }
   void clear_stamps()
   {
     for (auto& st : stamps_) st.store(0, std::memory_order_relaxed);
     clock_ = 0;
+    seeding_ = false;
   }
 
   // A handle is never compared: a default-constructed one may be a singular iterator (d_ary_heap).
@@ -542,7 +555,8 @@ private:
   internal::Bucket_queue<Node> sweep_queue_; // sweep()'s, kept with its memory between sweeps
   std::vector<Node> sweep_nodes_;
   std::vector<std::atomic<std::uint32_t> > stamps_; // sweep()'s, allocated at its first call
-  std::uint32_t clock_ = 0, epoch_ = 0;
+  std::uint32_t clock_ = 0, epoch_ = 0, seed_epoch_ = 0;
+  bool seeding_ = false; // seed_epoch_ is the current seeds' stamp
 };
 
 } // namespace Intrinsic_simplification
