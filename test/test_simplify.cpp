@@ -299,6 +299,18 @@ BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_left_intact)
                     IS::Invalid_input);
   BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::grid_spacing(0.0)), IS::Invalid_input);
   BOOST_CHECK_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::grid_spacing(-1.0)), IS::Invalid_input);
+  // A band over the node limit: refused before any per-node allocation, with what to change.
+  try {
+    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, ISP::max_band_nodes(std::size_t(1000)));
+    BOOST_ERROR("a band of more than 1000 nodes was not refused");
+  } catch (const IS::Band_size_exceeded& e) {
+    const std::string what = e.what();
+    BOOST_TEST_MESSAGE("refused: " << what);
+    BOOST_TEST(e.node_limit == 1000u);
+    BOOST_TEST(e.estimated_nodes > 1000u);
+    BOOST_TEST(what.find("intrinsic_simplify_point_set()") != std::string::npos);
+    BOOST_TEST(what.find("grid_spacing") != std::string::npos);
+  }
   BOOST_TEST((pts == copy));
   pts[5] = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   const std::vector<Point> with_nan = pts;

@@ -139,7 +139,24 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   if (!is_default_parameter<NamedParameters, ip::offset_radius_t>::value)
     prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
   prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
-  const Band band(points, prm, point_map, ConcurrencyTag());
+  // The band's own message names its parameters; say where they came from and what the caller can change.
+  auto make_band = [&]() {
+    try {
+      return Band(points, prm, point_map, ConcurrencyTag());
+    } catch (const Band_size_exceeded& e) {
+      const bool default_band = is_default_parameter<NamedParameters, ip::grid_spacing_t>::value &&
+                                is_default_parameter<NamedParameters, ip::offset_radius_t>::value;
+      throw Band_size_exceeded(
+          std::string(e.what()) + " intrinsic_simplify_point_set(): " +
+              (default_band ? "for " + std::to_string(target) + " of " + std::to_string(n) +
+                                  " points the default grid spacing is an eighth of the expected output spacing (" +
+                                  std::to_string(output_spacing) + ") and the radius at least twice the average spacing (" +
+                                  std::to_string(s) + "): keeping fewer points, or a larger grid_spacing, shrinks the band."
+                            : std::string("a larger grid_spacing or a smaller offset_radius shrinks the band.")),
+          e.estimated_nodes, e.node_limit);
+    }
+  };
+  const Band band = make_band();
 
   // Random access to the points: through the range's own iterators when they allow it, else a copy.
   typedef typename Kernel::Point_3 Point_3;
