@@ -271,7 +271,7 @@ public:
   With `Fmm_order::second` (whose update reads which nodes are final) it is `propagate()`.
   A sequential visit skips the update of a neighbour of its own label that was updated (or
   seeded) after the visited node last changed (it would compute the same time): half the updates
-  of a farthest point sampling, 1.2 times faster (`doc/Intrinsic_simplification/benchmarks.md`).
+  of a farthest point sampling, 1.17 times faster (`doc/Intrinsic_simplification/benchmarks.md`).
   For that the first sweep allocates a 32-bit stamp per node (4 bytes), kept until the solver is
   destroyed.
   Returns the number of visits.
