@@ -213,11 +213,14 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     interrupted = callback && !callback(double(done) / double(target));
     return !interrupted;
   };
-  if (levels > 0) { // every component of the final band gets its first sample first, the same as on one grid
-    Point_components<Band> components(band);
+  // Every component of the final band gets its first sample first, the same as on one grid; the
+  // components are kept for the final sampler (their per-point lists are freed once all are sampled).
+  std::optional<Point_components<Band> > final_components;
+  if (levels > 0) {
+    final_components.emplace(band);
     std::mt19937 random(seed);
-    while (!components.all_sampled() && keep_going(indices.size())) {
-      indices.push_back(components.take_unsampled(random));
+    while (!final_components->all_sampled() && keep_going(indices.size())) {
+      indices.push_back(final_components->take_unsampled(random));
       radii.push_back(std::numeric_limits<double>::infinity());
     }
   }
@@ -256,7 +259,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   }
   double farthest = 0;
   {
-    Sampler sampler(band, point_at, seed, order);
+    Sampler sampler = final_components ? Sampler(band, point_at, seed, order, std::move(*final_components))
+                                       : Sampler(band, point_at, seed, order);
     sampler.add_samples(indices, radii);
     indices.clear();
     radii.clear();

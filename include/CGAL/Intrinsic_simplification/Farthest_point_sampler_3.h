@@ -16,6 +16,7 @@
 #include <limits>
 #include <random>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -85,11 +86,21 @@ public:
   template <class PointAccess>
   Farthest_point_sampler_3(const Domain& domain, PointAccess point, unsigned int seed,
                            Fmm_order order = Fmm_order::first)
-    : domain_(domain), fmm_(domain, order), point_(point), random_(seed), components_(domain)
+    : Farthest_point_sampler_3(domain, point, seed, order, internal::Point_components<Domain>(domain))
+  {}
+
+  /// \cond SKIP_IN_MANUAL
+  // With the components of `domain` computed already (the coarse-to-fine driver draws the first
+  // sample of each before its coarse levels).
+  template <class PointAccess>
+  Farthest_point_sampler_3(const Domain& domain, PointAccess point, unsigned int seed, Fmm_order order,
+                           internal::Point_components<Domain>&& components)
+    : domain_(domain), fmm_(domain, order), point_(point), random_(seed), components_(std::move(components))
   {
     is_sample_.assign(domain.number_of_input_points(), false);
     find_home_nodes();
   }
+  /// \endcond
 
   /// Number of connected components of the domain.
   std::size_t number_of_components() const { return components_.number_of_components(); }
