@@ -365,7 +365,8 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
 // fixed point is unique, so a sweep on a solver that already swept (after reset(), and again
 // without it, from a seed of an existing label) must give exactly the heap order's times, also
 // with a speed varying inside the source ball (where a seed's exact time can exceed what a
-// neighbouring seed's update gives, so that a seed must not count as already updated). Then a
+// neighbouring seed's update gives, so that a seed must not count as already updated), and with
+// the stamps' clock wrapping around in the middle of a sweep. Then a
 // parallel sweep from many sources (buckets large enough for the concurrent visits, whose
 // lowerings share one stamp) followed by sequential insertions agrees with a batch run.
 BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
@@ -385,6 +386,7 @@ BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
     for (std::size_t source : {std::size_t(0), std::size_t(12345)}) {
       reused.reset();
       reused.add_source(pts[source], 0);
+      if (source != 0) reused.advance_stamp_clock(100000); // the clock wraps during this sweep (all stamps cleared)
       reused.sweep();
       Fmm heap(band);
       heap.add_source(pts[source], 0);

@@ -355,6 +355,15 @@ public:
   Fmm_order order() const { return order_; }
   /// Total number of nodes that left the narrow band since construction.
   std::size_t number_of_accepted_nodes() const { return updates_; }
+  /// \cond SKIP_IN_MANUAL
+  // For tests: moves the clock of sweep()'s stamps forward to `ticks_left` ticks before it wraps
+  // around (stamps stay below the clock, so nothing changes but when the wrap comes).
+  void advance_stamp_clock(std::uint32_t ticks_left)
+  {
+    clock_ = (std::max)(clock_, (std::numeric_limits<std::uint32_t>::max)() - ticks_left);
+  }
+  /// \endcond
+
   /// Bytes held per node by the solver state (the narrow band and the stamps of `sweep()` not included).
   static constexpr std::size_t bytes_per_node() { return sizeof(State) + (mutable_heap ? sizeof(Handle) : 0); }
   /// Bytes held by the solver's per-node arrays (states, handles, in-heap bits, the stamps of `sweep()`).
