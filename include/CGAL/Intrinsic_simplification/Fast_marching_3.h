@@ -184,7 +184,7 @@ public:
     const Stored_time ts = Stored_time(t);
     if (!(ts < state(node).t)) return false;
     set_state(node, ts, label);
-    if (!stamps_.empty()) stamps_[node].store(seed_stamp(), std::memory_order_relaxed);
+    if (!stamps_.empty()) stamps_[node].store(shared_stamp(), std::memory_order_relaxed);
     push_or_decrease(node, ts);
     return true;
   }
@@ -307,8 +307,8 @@ public:
       while (queue.pop_bucket(nodes, bucket)) {
 #ifdef CGAL_LINKED_WITH_TBB
         if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
-          // No skipping here: every lowering is stamped with one epoch, older than any later update.
-          epoch_ = tick();
+          // No skipping here: every lowering gets one shared stamp (read by visit<true>).
+          shared_stamp();
           typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
           tbb::enumerable_thread_specific<Pushes> pushes;
           tbb::enumerable_thread_specific<std::size_t> count(0);
@@ -321,7 +321,6 @@ public:
           for (const Pushes& p : pushes)
             for (const auto& e : p) queue.push(e.second, e.first);
           for (std::size_t c : count) visits += c;
-          tick();
           continue;
         }
 #endif
@@ -414,7 +413,7 @@ private:
         const Word lowered = pack(t, sn.label) | queued_bit;
         if constexpr (concurrent) {
           if (!state_[m].compare_exchange_weak(current, lowered, std::memory_order_acq_rel)) continue; // solve again
-          stamps_[m].store(epoch_, std::memory_order_relaxed);
+          stamps_[m].store(shared_stamp_, std::memory_order_relaxed);
         } else {
           state_[m].store(lowered, std::memory_order_relaxed);
           stamp(m);
@@ -442,30 +441,30 @@ private:
   // Update stamps (sweep()): when a node was last lowered or updated with its own label, on one
   // clock (zero: never). A node's last lowering is no later than its stamp, and its time is then
   // at most what an update gives, so an update of m from n may be skipped when m's stamp is later
-  // than n's: m was updated after n last changed. A seed's time is set, not updated: all the seeds
-  // between two marches share one stamp (so that no seed skips another), as the lowerings by
-  // concurrent visits share their bucket's epoch; either is later than every stamp before and
-  // earlier than every one after. When the clock wraps all are cleared.
+  // than n's: m was updated after n last changed. Lowerings that are not updates in that order --
+  // seeds (their time is set) and the lowerings of a parallel bucket -- share one stamp until the
+  // next tick, so that none of them skips another; the shared stamp is later than every stamp
+  // before it and earlier than every one after. When the clock wraps all are cleared.
   std::uint32_t tick()
   {
     if (clock_ == (std::numeric_limits<std::uint32_t>::max)()) clear_stamps();
-    seeding_ = false;
+    sharing_ = false;
     return ++clock_;
   }
-  std::uint32_t seed_stamp()
+  std::uint32_t shared_stamp()
   {
-    if (!seeding_) {
-      seed_epoch_ = tick();
-      seeding_ = true;
+    if (!sharing_) {
+      shared_stamp_ = tick();
+      sharing_ = true;
     }
-    return seed_epoch_;
+    return shared_stamp_;
   }
   void stamp(Node m) { stamps_[m].store(tick(), std::memory_order_relaxed); }
   void clear_stamps()
   {
     for (auto& st : stamps_) st.store(0, std::memory_order_relaxed);
     clock_ = 0;
-    seeding_ = false;
+    sharing_ = false;
   }
 
   // A handle is never compared: a default-constructed one may be a singular iterator (d_ary_heap).
@@ -564,8 +563,8 @@ private:
   internal::Bucket_queue<Node> sweep_queue_; // sweep()'s, kept with its memory between sweeps
   std::vector<Node> sweep_nodes_;
   std::vector<std::atomic<std::uint32_t> > stamps_; // sweep()'s, allocated at its first call
-  std::uint32_t clock_ = 0, epoch_ = 0, seed_epoch_ = 0;
-  bool seeding_ = false; // seed_epoch_ is the current seeds' stamp
+  std::uint32_t clock_ = 0, shared_stamp_ = 0;
+  bool sharing_ = false; // shared_stamp_ is the stamp of the current seeds or parallel bucket
 };
 
 } // namespace Intrinsic_simplification
