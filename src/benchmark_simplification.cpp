@@ -39,6 +39,7 @@
 
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
+#include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -642,7 +643,7 @@ Method_result run_bruteforce(const std::vector<Point>& points, std::size_t M)
 // Quality
 // ------------------------------------------------------------------------------------------
 
-// Connected components of the band (breadth-first search along the grid axes), and the input
+// Connected components of the band (internal::label_components()), and the input
 // points of each: a sampling that misses a component has an infinite coverage radius.
 struct Components
 {
@@ -653,25 +654,7 @@ struct Components
 Components band_components(const Band& band)
 {
   Components c;
-  const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
-  c.of_node.assign(band.number_of_nodes(), none);
-  std::vector<Band::Node> queue;
-  std::size_t count = 0;
-  for (Band::Node s = 0; s < band.number_of_nodes(); ++s) {
-    if (c.of_node[s] != none) continue;
-    c.of_node[s] = std::uint32_t(count);
-    queue.assign(1, s);
-    for (std::size_t q = 0; q < queue.size(); ++q)
-      for (int d = 0; d < 6; ++d) {
-        const Band::Node m = band.neighbor(queue[q], d);
-        if (m != Band::null_node() && c.of_node[m] == none) {
-          c.of_node[m] = std::uint32_t(count);
-          queue.push_back(m);
-        }
-      }
-    ++count;
-  }
-  c.points.assign(count, 0);
+  c.points.assign(IS::internal::label_components(band, c.of_node).size(), 0);
   for (std::size_t i = 0; i < band.number_of_input_points(); ++i) ++c.points[c.of_node[band.home_node(i)]];
   return c;
 }

@@ -15,7 +15,39 @@ namespace Intrinsic_simplification {
 namespace internal {
 
 /*
-The connected components of a domain (breadth-first search over the node neighbours), the input
+Labels the nodes of a domain by connected component (breadth-first search over the axis
+neighbours; components numbered in the order of their smallest node) into `label`, and returns
+the number of nodes of each component.
+*/
+template <class Domain>
+std::vector<std::size_t> label_components(const Domain& domain, std::vector<std::uint32_t>& label)
+{
+  typedef typename Domain::Node Node;
+  const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
+  label.assign(domain.number_of_nodes(), none);
+  std::vector<std::size_t> size;
+  std::vector<Node> queue;
+  for (Node s = 0; s < label.size(); ++s) {
+    if (label[s] != none) continue;
+    const std::uint32_t c = std::uint32_t(size.size());
+    label[s] = c;
+    queue.assign(1, s);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      Node around[6];
+      domain.neighbors(queue[q], around);
+      for (const Node m : around)
+        if (m != Domain::null_node() && label[m] == none) {
+          label[m] = c;
+          queue.push_back(m);
+        }
+    }
+    size.push_back(queue.size());
+  }
+  return size;
+}
+
+/*
+The connected components of a domain (`label_components()`), the input
 points of each, and which of them hold a sample. Farthest point sampling gives every component a
 sample before any other: while one has none it is infinitely far, and the next sample is a random
 point of the largest such component (`take_unsampled()`). Shared by `Farthest_point_sampler_3`
@@ -28,27 +60,8 @@ class Point_components
 public:
   explicit Point_components(const Domain& domain)
   {
-    typedef typename Domain::Node Node;
-    const std::size_t n = domain.number_of_nodes();
-    const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
-    std::vector<std::uint32_t> component(n, none);
-    std::vector<Node> queue;
-    for (Node s = 0; s < n; ++s) {
-      if (component[s] != none) continue;
-      const std::uint32_t c = std::uint32_t(size_.size());
-      component[s] = c;
-      queue.assign(1, s);
-      for (std::size_t q = 0; q < queue.size(); ++q) {
-        Node around[6];
-        domain.neighbors(queue[q], around);
-        for (const Node m : around)
-          if (m != Domain::null_node() && component[m] == none) {
-            component[m] = c;
-            queue.push_back(m);
-          }
-      }
-      size_.push_back(queue.size());
-    }
+    std::vector<std::uint32_t> component;
+    size_ = label_components(domain, component);
     // Input points grouped by component (counting sort, input order within a component).
     const std::size_t np = domain.number_of_input_points();
     point_component_.resize(np);
