@@ -376,13 +376,19 @@ BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
   std::mt19937 random(7);
   std::vector<float> speed(pts.size());
   for (float& f : speed) f = std::uniform_real_distribution<float>(1.0f, 4.0f)(random);
+  typedef IS::Fast_marching_3<Band, IS::Radix_heap_selector> Bucketed;
+  // Largest |T_sweep - T_heap| / T_heap over the nodes.
+  auto max_relative_difference = [&](const Bucketed& swept, const Fmm& heap) {
+    double worst = 0;
+    for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
+      worst = std::max(worst, std::abs(swept.time(n) - heap.time(n)) / std::max(1e-12, heap.time(n)));
+    return worst;
+  };
   for (bool varying : {false, true}) {
     band.set_point_speeds(varying ? speed : std::vector<float>());
-    typedef IS::Fast_marching_3<Band, IS::Radix_heap_selector> Bucketed;
     Bucketed reused(band);
     reused.add_source(pts[100], 0);
     reused.sweep();
-    reused.reset();
     for (std::size_t source : {std::size_t(0), std::size_t(12345)}) {
       reused.reset();
       reused.add_source(pts[source], 0);
@@ -391,9 +397,7 @@ BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
       Fmm heap(band);
       heap.add_source(pts[source], 0);
       heap.propagate();
-      double worst = 0;
-      for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
-        worst = std::max(worst, std::abs(reused.time(n) - heap.time(n)) / std::max(1e-12, heap.time(n)));
+      const double worst = max_relative_difference(reused, heap);
       BOOST_TEST_MESSAGE((varying ? "varying" : "unit") << " speed, source " << source
                          << ": max relative |T_sweep - T_heap| after reset() " << worst);
       BOOST_TEST(worst <= 1e-5);
@@ -405,9 +409,7 @@ BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
     heap.add_source(pts[12345], 0);
     heap.add_source(pts[20000], 0);
     heap.propagate();
-    double worst = 0;
-    for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
-      worst = std::max(worst, std::abs(reused.time(n) - heap.time(n)) / std::max(1e-12, heap.time(n)));
+    const double worst = max_relative_difference(reused, heap);
     BOOST_TEST_MESSAGE((varying ? "varying" : "unit") << " speed, a second seed of label 0: max relative difference " << worst);
     BOOST_TEST(worst <= 1e-5);
   }
@@ -415,7 +417,7 @@ BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
   std::vector<std::size_t> sources;
   for (std::size_t k = 0; k < 300; ++k) sources.push_back(k * 97);
   Fmm batch(band);
-  IS::Fast_marching_3<Band, IS::Radix_heap_selector> mixed(band);
+  Bucketed mixed(band);
   for (std::size_t k = 0; k < sources.size(); ++k) {
     batch.add_source(pts[sources[k]], Fmm::Label(k));
     if (k < 290) mixed.add_source(pts[sources[k]], Fmm::Label(k));
