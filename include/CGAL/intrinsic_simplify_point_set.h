@@ -131,12 +131,12 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const bool has_target = has_size || has_percentage || !has_rho;
   double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
   if (has_rho) output_spacing = (std::min)(output_spacing, rho);
+  constexpr bool given_spacing = !is_default_parameter<NamedParameters, ip::grid_spacing_t>::value;
+  constexpr bool given_radius = !is_default_parameter<NamedParameters, ip::offset_radius_t>::value;
   Offset_band_parameters prm = simplification_band_parameters(
       s, output_spacing,
-      is_default_parameter<NamedParameters, ip::grid_spacing_t>::value
-          ? std::nullopt
-          : std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)));
-  if (!is_default_parameter<NamedParameters, ip::offset_radius_t>::value)
+      given_spacing ? std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)) : std::nullopt);
+  if (given_radius)
     prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
   prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
   // The band's own message names its parameters; say where they came from and what the caller can change.
@@ -144,11 +144,9 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     try {
       return Band(points, prm, point_map, ConcurrencyTag());
     } catch (const Band_size_exceeded& e) {
-      const bool default_band = is_default_parameter<NamedParameters, ip::grid_spacing_t>::value &&
-                                is_default_parameter<NamedParameters, ip::offset_radius_t>::value;
       throw Band_size_exceeded(
           std::string(e.what()) + " intrinsic_simplify_point_set(): " +
-              (default_band ? "for " + std::to_string(target) + " of " + std::to_string(n) +
+              (!given_spacing && !given_radius ? "for " + std::to_string(target) + " of " + std::to_string(n) +
                                   " points the default grid spacing is an eighth of the expected output spacing (" +
                                   std::to_string(output_spacing) + ") and the radius at least twice the average spacing (" +
                                   std::to_string(s) + "): keeping fewer points, or a larger grid_spacing, shrinks the band."
