@@ -71,6 +71,11 @@ public:
   /// them together (the band model fetches its stored x and y neighbours in one load).
   void neighbors(Node n, Node out[6]) const;
 
+  /// Optional: a hint that `neighbors(n)` will be called soon (for instance a prefetch of the
+  /// record it reads). `Fast_marching_3::sweep()` calls it a few nodes ahead of its visits when
+  /// the domain has it.
+  void prefetch(Node n) const;
+
   /// @}
 
   /// \name Metric and speed

@@ -7,6 +7,7 @@
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Bucket_queue.h>
+#include <CGAL/Intrinsic_simplification/internal/bits.h>
 
 #include <CGAL/tags.h>
 
@@ -181,7 +182,7 @@ public:
       throw Invalid_input("Fast_marching_3::seed(): time " + std::to_string(t) + " is not >= 0; arrival times are non-negative.");
     if (label != null_label() && label >= null_label_field)
       throw Invalid_input("Fast_marching_3::seed(): label " + std::to_string(label) + " is too large; labels are below 2^31 - 1.");
-    const Stored_time ts = Stored_time(t);
+    const Stored_time ts = Stored_time(t + 0.0); // -0 becomes +0: times compare as their bits
     if (!(ts < state(node).t)) return false;
     set_state(node, ts, label);
     if (!stamps_.empty()) stamps_[node].store(shared_stamp(), std::memory_order_relaxed);
@@ -254,9 +255,10 @@ public:
   /*!
   Marches the seeded fronts to completion like `propagate()`, for many fronts at once (a sweep
   from thousands of samples): the narrow band is taken in time buckets of half a spacing and,
-  within a bucket, in node order, a node being visited again whenever its time drops after a
-  visit (a label-correcting sweep). Visits in node order keep memory access local where the
-  heap order jumps from front to front, which is several times faster on large domains
+  within a bucket, in the order the nodes were queued, a node being visited again whenever its
+  time drops after a visit (a label-correcting sweep). A bucket is a list known in advance, so
+  the data of the nodes a few visits ahead is prefetched, and no heap operation is paid per
+  node: several times faster than the heap on large domains
   (`doc/Intrinsic_simplification/benchmarks.md`). Same fixed point of the first-order update
   as `propagate()`: from one source the same times; from several, the same up to ties near
   bisectors, where times may differ by less than one spacing (as between incremental and batch
@@ -307,6 +309,9 @@ public:
       while (queue.pop_bucket(nodes, bucket)) {
 #ifdef CGAL_LINKED_WITH_TBB
         if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
+          // In node order, so that the threads' chunks are compact regions.
+          std::sort(nodes.begin(), nodes.end());
+          nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
           // No skipping here: every lowering gets one shared stamp (read by visit<true>).
           shared_stamp();
           typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
@@ -316,7 +321,10 @@ public:
             Pushes& mine = pushes.local();
             std::size_t& c = count.local();
             auto push = [&](Node m, std::int64_t b) { mine.emplace_back(b, m); };
-            for (std::size_t i = range.begin(); i != range.end(); ++i) c += visit<true>(nodes[i], queue, push, on_lowered);
+            for (std::size_t i = range.begin(); i != range.end(); ++i) {
+              prefetch_ahead(nodes, i, range.end());
+              c += visit<true>(nodes[i], queue, push, on_lowered);
+            }
           });
           for (const Pushes& p : pushes)
             for (const auto& e : p) queue.push(e.second, e.first);
@@ -325,7 +333,10 @@ public:
         }
 #endif
         auto push = [&](Node m, std::int64_t b) { queue.push(m, b); };
-        for (const Node n : nodes) visits += visit<false>(n, queue, push, on_lowered);
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+          prefetch_ahead(nodes, i, nodes.size());
+          visits += visit<false>(nodes[i], queue, push, on_lowered);
+        }
       }
     } catch (...) {
       for (auto& w : state_) w.fetch_and(~queued_bit, std::memory_order_relaxed);
@@ -375,6 +386,7 @@ public:
 
 private:
   static constexpr Stored_time stored_infinity() { return std::numeric_limits<Stored_time>::infinity(); }
+  static constexpr std::uint32_t infinity_bits = 0x7F800000u; // of +infinity as a float
 
   // One visit of a sweep: n's queued bit is cleared before its state is read (so that a lowering
   // after the read queues n again), then every neighbour its front reaches earlier is lowered,
@@ -392,7 +404,7 @@ private:
     }
     if (!(w & queued_bit)) return false; // visited since it was queued
     on_lowered(n);
-    const State sn = unpack(w);
+    const std::uint32_t n_bits = std::uint32_t(w), field = std::uint32_t(w >> 32) & null_label_field;
     const std::uint32_t n_stamp = stamps_[n].load(std::memory_order_relaxed);
     Node around[6];
     domain_.neighbors(n, around);
@@ -400,17 +412,17 @@ private:
       const Node m = around[d];
       if (m == Domain::null_node()) continue;
       Word current = state_[m].load(std::memory_order_relaxed);
-      while (unpack(current).t > sn.t) {
-        const bool same_label = unpack(current).label == sn.label;
+      while (std::uint32_t(current) > n_bits) { // times as bits: later than n
+        const bool same_label = (std::uint32_t(current >> 32) & null_label_field) == field;
         // m was updated (or seeded) after n last changed: the update would not lower it.
         if (!concurrent && same_label && stamps_[m].load(std::memory_order_relaxed) > n_stamp) break;
-        const Stored_time t = Stored_time(solve(m, sn.label));
-        const Stored_time old = unpack(current).t;
+        const Stored_time t = Stored_time(solve_first_order_field(m, field));
+        const Stored_time old = time_of_bits(std::uint32_t(current));
         if (!(t < old)) {
           if (!concurrent && same_label) stamp(m);
           break;
         }
-        const Word lowered = pack(t, sn.label) | queued_bit;
+        const Word lowered = Word(bits_of(t)) | (Word(field) << 32) | queued_bit;
         if constexpr (concurrent) {
           if (!state_[m].compare_exchange_weak(current, lowered, std::memory_order_acq_rel)) continue; // solve again
           stamps_[m].store(shared_stamp_, std::memory_order_relaxed);
@@ -424,6 +436,26 @@ private:
       }
     }
     return true;
+  }
+
+  // A visit reads the states, stamps and neighbour records of a node and of its neighbours, which
+  // with many fronts lie all over the band: fetched ahead (16 and 8 visits), the misses overlap
+  // (1.35-1.6x faster sweeps from 10 and 1000 sources; doc/Intrinsic_simplification/benchmarks.md).
+  void prefetch_ahead(const std::vector<Node>& nodes, std::size_t i, std::size_t end) const
+  {
+    if (i + 16 < end) prefetch_node(nodes[i + 16]);
+    if (i + 8 < end) {
+      Node around[6];
+      domain_.neighbors(nodes[i + 8], around);
+      for (int d = 0; d < 6; ++d)
+        if (around[d] != Domain::null_node()) prefetch_node(around[d]);
+    }
+  }
+  void prefetch_node(Node n) const
+  {
+    internal::prefetch(&state_[n]);
+    internal::prefetch(&stamps_[n]);
+    if constexpr (internal::has_prefetch<Domain>::value) domain_.prefetch(n);
   }
 
   void push_or_decrease(Node n, Stored_time t)
@@ -526,16 +558,22 @@ private:
   // the sorting network are selects). The quadratic of solve() over one, two, three axes.
   Time solve_first_order(Node m, Label l) const
   {
+    return solve_first_order_field(m, l == null_label() ? null_label_field : std::uint32_t(l));
+  }
+  // Same on raw words: `field` is the label as stored. A missing neighbour reads m itself, whose
+  // label is not the front's when m is being updated by it (and its time is larger anyway).
+  Time solve_first_order_field(Node m, std::uint32_t field) const
+  {
     Node around[6];
     domain_.neighbors(m, around);
-    const Stored_time inf = stored_infinity();
-    auto time_of = [&](Node k) {
-      const State st = state(k == Domain::null_node() ? m : k); // m itself: a harmless load
-      return (k == Domain::null_node() || st.label != l) ? inf : st.t;
+    auto bits_toward = [&](Node k) -> std::uint32_t {
+      const Word w = state_[k == Domain::null_node() ? m : k].load(std::memory_order_relaxed);
+      return (k != Domain::null_node() && (std::uint32_t(w >> 32) & null_label_field) == field) ? std::uint32_t(w) : infinity_bits;
     };
-    Time a = Time((std::min)(time_of(around[0]), time_of(around[1])));
-    Time b = Time((std::min)(time_of(around[2]), time_of(around[3])));
-    Time c = Time((std::min)(time_of(around[4]), time_of(around[5])));
+    // Non-negative floats order as their bits: the minimum per axis on integers.
+    Time a = Time(time_of_bits((std::min)(bits_toward(around[0]), bits_toward(around[1]))));
+    Time b = Time(time_of_bits((std::min)(bits_toward(around[2]), bits_toward(around[3]))));
+    Time c = Time(time_of_bits((std::min)(bits_toward(around[4]), bits_toward(around[5]))));
     // Sort a <= b <= c.
     const Time lo = (std::min)(a, b), hi = (std::max)(a, b);
     b = (std::max)(lo, (std::min)(hi, c));

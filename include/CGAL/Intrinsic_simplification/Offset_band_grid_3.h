@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_OFFSET_BAND_GRID_3_H
 
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/bits.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
 #include <CGAL/assertions.h>
@@ -187,6 +188,9 @@ public:
     out[Z_MINUS] = (l[X_MINUS] & z_flag) ? n - 1 : null_node();
     out[Z_PLUS] = (l[X_PLUS] & z_flag) ? n + 1 : null_node();
   }
+
+  /// A hint that `neighbors(n)` will be asked soon: fetches its record into the cache.
+  void prefetch(Node n) const { internal::prefetch(&links_[n]); }
 
   /// Whether some axis neighbour of `n` is outside the band.
   bool is_on_boundary(Node n) const

@@ -16,7 +16,7 @@ namespace internal {
 
 /*
 A queue of nodes by time bucket (bucket k holds times in [k w, (k + 1) w)), taken one bucket at a
-time, its nodes sorted by index: the narrow band of `Fast_marching_3::sweep()`. Buckets ahead of
+time, its nodes in the order they were pushed: the narrow band of `Fast_marching_3::sweep()`. Buckets ahead of
 the current one by less than `window` live in a ring of vectors; farther ones (seeds far away,
 high speeds) wait in an overflow list that is redistributed when the ring reaches them.
 Pushes must not go below the current bucket (see `clamped_bucket_of()`). Duplicates are allowed:
@@ -58,7 +58,7 @@ public:
     }
   }
 
-  /// Moves the nodes of the lowest nonempty bucket, sorted and without duplicates, into `out`, and
+  /// Moves the nodes of the lowest nonempty bucket, in push order, into `out`, and
   /// returns true with `bucket` set to its index; returns false when the queue is empty.
   bool pop_bucket(std::vector<Node>& out, std::int64_t& bucket)
   {
@@ -74,8 +74,6 @@ public:
       current_ = b;
       out.clear();
       out.swap(ring_[std::size_t(b % window)]);
-      std::sort(out.begin(), out.end());
-      out.erase(std::unique(out.begin(), out.end()), out.end());
       bucket = b;
       return true;
     }

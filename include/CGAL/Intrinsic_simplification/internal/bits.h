@@ -8,7 +8,11 @@
 
 #if defined(_MSC_VER) && !defined(__clang__)
 #include <intrin.h>
+#include <xmmintrin.h>
 #endif
+
+#include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Intrinsic_simplification {
@@ -60,6 +64,25 @@ inline int count_leading_zeros64(std::uint64_t x)
   return n;
 #endif
 }
+
+// A hint that the cache line at `p` will be read soon (no effect where there is no intrinsic).
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#elif defined(_MSC_VER) && (defined(_M_X64) || defined(_M_IX86))
+  _mm_prefetch(static_cast<const char*>(p), _MM_HINT_T0);
+#else
+  (void)p;
+#endif
+}
+
+// Whether a domain has the optional `prefetch(Node)` of the FastMarchingDomain concept.
+template <class Domain, class = void>
+struct has_prefetch : std::false_type {};
+template <class Domain>
+struct has_prefetch<Domain, std::void_t<decltype(std::declval<const Domain&>().prefetch(std::declval<typename Domain::Node>()))> >
+  : std::true_type {};
 
 } // namespace internal
 } // namespace Intrinsic_simplification
