@@ -234,6 +234,67 @@ BOOST_AUTO_TEST_CASE(progressive_reproducible_and_interruptible)
   BOOST_TEST(dense.size() < pts.size());
 }
 
+// With CGAL::Parallel_tag the sampler marches the fronts of two samples at once where they cannot
+// meet: same samples, radii, times and labels as one thread, callback calls included.
+BOOST_AUTO_TEST_CASE(paired_insertions_give_the_sequential_result)
+{
+  typedef IS::Farthest_point_sampler_3<Band, IS::Radix_heap_selector> Sampler;
+  const std::vector<Point> kitten = read_data_points("points_3/kitten.xyz");
+  IS::Offset_band_parameters prm;
+  prm.spacing = 0.01;
+  prm.radius = 0.04;
+  const Band band(kitten, prm);
+  auto run = [&](auto tag, Sampler& sampler) {
+    sampler.insert_while<decltype(tag)>([&] { return sampler.samples().size() < 1500; });
+  };
+  Sampler one(band, [&](std::size_t i) { return kitten[i]; }, 5), two(band, [&](std::size_t i) { return kitten[i]; }, 5);
+  run(CGAL::Sequential_tag(), one);
+  run(CGAL::Parallel_tag(), two);
+  BOOST_REQUIRE_EQUAL(one.samples().size(), 1500u);
+  BOOST_REQUIRE_EQUAL(two.samples().size(), 1500u);
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < 1500; ++k)
+    same += one.samples()[k].point == two.samples()[k].point &&
+            one.samples()[k].insertion_radius == two.samples()[k].insertion_radius;
+  BOOST_TEST(same == 1500u);
+  BOOST_TEST((one.solver().times() == two.solver().times()));
+  std::size_t same_labels = 0;
+  for (Band::Node n = 0; n < Band::Node(band.number_of_nodes()); ++n) same_labels += one.solver().label(n) == two.solver().label(n);
+  BOOST_TEST(same_labels == band.number_of_nodes());
+  BOOST_TEST(one.number_of_paired_insertions() == 0u);
+#ifdef CGAL_LINKED_WITH_TBB
+  if (tbb::this_task_arena::max_concurrency() >= 2) BOOST_TEST(two.number_of_paired_insertions() > 1000u);
+#endif
+
+  // Through the function, on a scan of several components, with a callback that stops the run
+  // and with a density bound: the same output, and the callback asked the same questions.
+  const std::vector<Point> building = read_data_points("points_3/building.ply");
+  auto simplify = [&](auto tag, double rho, std::size_t stop_after, std::vector<double>& asked) {
+    std::vector<Point> out;
+    std::vector<double> radii;
+    auto common = CGAL::parameters::number_of_output_points(1000).random_seed(7).callback([&](double f) {
+      asked.push_back(f);
+      return asked.size() <= stop_after;
+    });
+    if (rho > 0)
+      CGAL::intrinsic_simplify_point_set<decltype(tag)>(building, std::back_inserter(out),
+          ISP::combine(ISP::density_bound(rho), ISP::insertion_radii(std::ref(radii)), common));
+    else
+      CGAL::intrinsic_simplify_point_set<decltype(tag)>(building, std::back_inserter(out),
+          ISP::combine(ISP::insertion_radii(std::ref(radii)), common));
+    return std::make_pair(out, radii);
+  };
+  for (const auto& [rho, stop_after] : {std::pair<double, std::size_t>(0, 5000), {0, 700}, {2.5, 5000}}) {
+    std::vector<double> asked_one, asked_two;
+    const auto a = simplify(CGAL::Sequential_tag(), rho, stop_after, asked_one);
+    const auto b = simplify(CGAL::Parallel_tag(), rho, stop_after, asked_two);
+    BOOST_TEST(!a.first.empty());
+    BOOST_TEST((a.first == b.first));
+    BOOST_TEST((a.second == b.second));
+    BOOST_TEST((asked_one == asked_two));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(in_place_on_point_set_3_keeps_properties)
 {
   Point_set ps;

@@ -246,13 +246,15 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     const Band level_band(level_points, lp, CGAL::Identity_property_map<const Point_3>(), ConcurrencyTag());
     Sampler sampler(level_band, [&](std::size_t k) { return level_points[k]; }, seed, order);
     sampler.add_samples(chosen, radii);
-    while (keep_going(indices.size())) {
+    const std::size_t before = indices.size();
+    sampler.template insert_while<ConcurrencyTag>([&] {
+      if (!keep_going(before + sampler.samples().size() - chosen.size())) return false;
       const double farthest = double(sampler.farthest_distance());
-      if (farthest < 8 * hl || (has_rho && farthest < rho)) break; // on to the finer level
-      const auto* sample = sampler.insert_next();
-      if (sample == nullptr) break;
-      indices.push_back(input[sample->point]);
-      radii.push_back(double(sample->insertion_radius));
+      return !(farthest < 8 * hl || (has_rho && farthest < rho)); // else on to the finer level
+    });
+    for (std::size_t k = chosen.size(); k < sampler.samples().size(); ++k) {
+      indices.push_back(input[sampler.samples()[k].point]);
+      radii.push_back(double(sampler.samples()[k].insertion_radius));
     }
   }
   double farthest = 0;
@@ -262,10 +264,10 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     sampler.add_samples(indices, radii);
     indices.clear();
     radii.clear();
-    while (keep_going(sampler.samples().size())) {
-      if (has_rho && sampler.farthest_distance() < rho) break;
-      if (sampler.insert_next() == nullptr) break; // the grid resolves no denser sampling
-    }
+    // Stops too where the grid resolves no denser sampling.
+    sampler.template insert_while<ConcurrencyTag>([&] {
+      return keep_going(sampler.samples().size()) && !(has_rho && sampler.farthest_distance() < rho);
+    });
     if (callback) callback(1.0);
     for (const auto& s : sampler.samples()) {
       indices.push_back(s.point);

@@ -9,12 +9,22 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 #include <CGAL/Intrinsic_simplification/internal/bits.h>
+#include <CGAL/Intrinsic_simplification/internal/Spinning_helper.h>
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <random>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -137,6 +147,45 @@ public:
   }
 
   /*!
+  Inserts samples while `go_on()` returns true (it is asked before every insertion) and the grid
+  resolves them, as a loop of `insert_next()` would, and returns how many it inserted.
+
+  With `CGAL::Parallel_tag` (and TBB, on two threads or more) the front of the next sample may be
+  marched together with the front of the sample after it, on another thread: the second sample is
+  taken among the next farthest points, far enough from the first that the two fronts cannot
+  meet (their distance, over the smallest speed, above 1.25 times the sum of how far each front
+  can reach, plus four spacings), its front is kept if its point is the farthest once the first
+  is inserted, and undone otherwise. The samples, their radii, the times and labels and the node
+  updates are the same as sequentially (tested), for cells many spacings wide about twice as fast.
+  `go_on()` is called on the calling thread, in the same order and on the same state as sequentially.
+  */
+  template <class ConcurrencyTag = CGAL::Sequential_tag, class Predicate>
+  std::size_t insert_while(Predicate go_on)
+  {
+    std::size_t inserted = 0;
+#ifdef CGAL_LINKED_WITH_TBB
+    internal::Spinning_helper helper(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value &&
+                                     tbb::this_task_arena::max_concurrency() >= 2);
+#endif
+    while (go_on()) {
+#ifdef CGAL_LINKED_WITH_TBB
+      if (helper.active()) {
+        const Pair_outcome outcome = insert_pair(go_on, helper);
+        inserted += outcome.inserted;
+        if (outcome.refused) break;
+        if (outcome.inserted > 0) continue;
+      }
+#endif
+      if (insert_next() == nullptr) break;
+      ++inserted;
+    }
+    return inserted;
+  }
+
+  /// How many samples were inserted with their front marched beside another one (see `insert_while()`).
+  std::size_t number_of_paired_insertions() const { return paired_insertions_; }
+
+  /*!
   Adds samples chosen elsewhere (for instance by a sampling of the same surface on a coarser
   grid): input points `points[k]` with insertion radii `radii[k]`, in this order after the
   current samples, all propagated in one sweep (`Fast_marching_3::sweep()`). Their components
@@ -184,23 +233,122 @@ private:
     fmm_.add_source(point_(s.point), typename Solver::Label(samples_.size() - 1));
   }
 
-  // The visitor of a march: marks the tile of every changed node.
-  auto mark_tile()
+
+#ifdef CGAL_LINKED_WITH_TBB
+  struct Pair_outcome
   {
-    return [this](Node n) {
+    std::size_t inserted; // 0: no pair tried
+    bool refused;         // go_on() refused the second sample
+  };
+
+  // Inserts the next sample A with, on another thread, the sample B the sampling would take next
+  // if A's insertion leaves it the farthest, when their fronts cannot meet; see insert_while().
+  template <class Predicate>
+  Pair_outcome insert_pair(Predicate& go_on, internal::Spinning_helper& helper)
+  {
+    if (!components_.all_sampled() || farthest_.size() < 2) return {0, false};
+    const Entry a = farthest_.top();
+    const Sample sa{home_point_[home_rank(a.home)], a.t};
+    if (is_sample_[sa.point] || !(a.t > 0)) return {0, false};
+    // How far a front can reach: its time stays below its radius plus a way from the nearest home
+    // node (at most a ball radius and a spacing, at the largest speed, twice for the first-order
+    // error); first-order times are at least the straight distance times the smallest speed.
+    if (!(speed_range_[0] > 0)) {
+      speed_range_[0] = std::numeric_limits<double>::infinity();
+      for (Node n = 0; n < Node(domain_.number_of_nodes()); ++n) {
+        const double f = double(domain_.speed(n));
+        speed_range_[0] = (std::min)(speed_range_[0], f);
+        speed_range_[1] = (std::max)(speed_range_[1], f);
+      }
+    }
+    const double h = double(domain_.spacing());
+    const double slack = 2 * speed_range_[1] * (double(domain_.max_radius()) + h);
+    auto reach = [&](Time t) { return 1.25 * (double(t) + slack) / speed_range_[0]; };
+    const Point_3 pa = point_(sa.point);
+    std::optional<Entry> b;
+    int looked = 0;
+    for (auto it = farthest_.ordered_begin(); it != farthest_.ordered_end() && looked < 16; ++it, ++looked) {
+      if (looked == 0) continue; // A
+      const Entry& e = *it;
+      if (!(e.t > 0) || is_sample_[home_point_[home_rank(e.home)]]) break;
+      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(pa, point_(home_point_[home_rank(e.home)]))));
+      if (d > reach(a.t) + reach(e.t) + 4 * h) {
+        b = e;
+        break;
+      }
+    }
+    if (!b) return {0, false};
+    const Sample sb{home_point_[home_rank(b->home)], b->t};
+
+    // B on another thread, A here; B marks its tiles in its own flags.
+    if (second_dirty_.size() != tile_dirty_.size()) second_dirty_.assign(tile_dirty_.size(), 0);
+    fmm_.open_separate_front(second_front_);
+    const typename Solver::Label label_b = typename Solver::Label(samples_.size() + 1);
+    const Point_3 pb = point_(sb.point);
+    helper.start([&] { fmm_.march_separate_front(second_front_, pb, label_b, mark_tile_in(second_dirty_, second_dirty_tiles_)); });
+    try {
+      add_source(sa);
+      fmm_.sweep(mark_tile());
+    } catch (...) {
+      try { helper.wait(); } catch (...) {}
+      fmm_.undo_separate_front(second_front_);
+      clear_marks(second_dirty_, second_dirty_tiles_);
+      throw;
+    }
+    helper.wait(); // rethrows B's exception, B undone
+    // A tile changed by both fronts (a tile may span 64 nodes of one column): B is undone first, so
+    // that A's tiles are re-scanned on A's times alone.
+    bool shared_tile = false;
+    for (std::size_t tile : dirty_tiles_) shared_tile = shared_tile || second_dirty_[tile];
+    if (shared_tile) {
+      fmm_.undo_separate_front(second_front_);
+      clear_marks(second_dirty_, second_dirty_tiles_);
+    }
+    refresh_dirty_tiles(tile_dirty_, dirty_tiles_);
+    if (shared_tile) return {1, false};
+    // The heap is now as after A alone (B's tiles are not re-scanned yet): B goes on if it is on top.
+    const Entry top = farthest_.top();
+    const bool b_is_next = top.t == b->t && top.home == b->home;
+    const bool refused = b_is_next && !go_on();
+    if (!b_is_next || refused) {
+      fmm_.undo_separate_front(second_front_);
+      clear_marks(second_dirty_, second_dirty_tiles_);
+      return {1, refused};
+    }
+    fmm_.close_separate_front(second_front_);
+    is_sample_[sb.point] = true;
+    samples_.push_back(sb);
+    refresh_dirty_tiles(second_dirty_, second_dirty_tiles_);
+    paired_insertions_ += 2;
+    return {2, false};
+  }
+#endif
+
+  auto mark_tile_in(std::vector<char>& flags, std::vector<std::size_t>& tiles)
+  {
+    return [&flags, &tiles](Node n) {
       const std::size_t tile = std::size_t(n) >> tile_shift;
-      if (!tile_dirty_[tile]) {
-        tile_dirty_[tile] = 1;
-        dirty_tiles_.push_back(tile);
+      if (!flags[tile]) {
+        flags[tile] = 1;
+        tiles.push_back(tile);
       }
     };
   }
+  // The visitor of a march: marks the tile of every changed node.
+  auto mark_tile() { return mark_tile_in(tile_dirty_, dirty_tiles_); }
+  static void clear_marks(std::vector<char>& flags, std::vector<std::size_t>& tiles)
+  {
+    for (std::size_t tile : tiles) flags[tile] = 0;
+    tiles.clear();
+  }
+
+  void refresh_dirty_tiles() { refresh_dirty_tiles(tile_dirty_, dirty_tiles_); }
 
   // Re-scans the marked tiles and moves them in the heap.
-  void refresh_dirty_tiles()
+  void refresh_dirty_tiles(std::vector<char>& flags, std::vector<std::size_t>& tiles)
   {
-    for (std::size_t tile : dirty_tiles_) {
-      tile_dirty_[tile] = 0;
+    for (std::size_t tile : tiles) {
+      flags[tile] = 0;
       if (tile_home_mask_[tile] == 0) continue;
       const Entry e = farthest_in_tile(tile);
       if (!tile_in_heap_[tile]) {
@@ -209,7 +357,7 @@ private:
       } else
         farthest_.decrease(tile_handle_[tile], e); // times only go down: away from the top
     }
-    dirty_tiles_.clear();
+    tiles.clear();
   }
 
   // Index of the home node n among the home nodes: the home nodes of the tiles before it and of its tile below it.
@@ -274,6 +422,12 @@ private:
   std::vector<std::uint32_t> tile_first_home_; // per tile: the number of home nodes before it
   std::vector<std::uint32_t> home_point_;  // per home node (in node order, see home_rank()): the input point nearest to it
   internal::Point_components<Domain> components_;
+  // insert_while() with CGAL::Parallel_tag: the second front, its tiles, the smallest and largest speeds.
+  typename Solver::Separate_front second_front_;
+  std::vector<char> second_dirty_;
+  std::vector<std::size_t> second_dirty_tiles_;
+  double speed_range_[2] = {0, 0};
+  std::size_t paired_insertions_ = 0;
 };
 
 } // namespace Intrinsic_simplification

@@ -282,20 +282,12 @@ public:
   std::size_t sweep(Visitor&& on_lowered)
   {
     if (order_ != Fmm_order::first) return propagate(on_lowered);
-    if (!(min_speed_ > 0)) {
-      double min_speed = std::numeric_limits<double>::infinity();
-      for (Node n = 0; n < Node(state_.size()); ++n) min_speed = (std::min)(min_speed, double(domain_.speed(n)));
-      min_speed_ = std::isfinite(min_speed) ? min_speed : 1.0;
-    }
+    prepare_sweep();
     internal::Bucket_queue<Node>& queue = sweep_queue_;
     queue.reset(0.5 * h_ * min_speed_);
     std::size_t visits = 0;
     std::vector<Node>& nodes = sweep_nodes_;
     std::int64_t bucket;
-    if (stamps_.size() != state_.size()) {
-      std::vector<std::atomic<std::uint32_t> >(state_.size()).swap(stamps_);
-      clear_stamps(); // zero: no update recorded, so nothing skipped
-    }
     try {
       while (!heap_.empty()) { // the seeds
         const Entry e = heap_.top();
@@ -312,7 +304,7 @@ public:
           // In node order, so that the threads' chunks are compact regions.
           std::sort(nodes.begin(), nodes.end());
           nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-          // No skipping here: every lowering gets one shared stamp (read by visit<true>).
+          // No skipping here: every lowering gets one shared stamp (read by visit()).
           shared_stamp();
           typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
           tbb::enumerable_thread_specific<Pushes> pushes;
@@ -323,7 +315,7 @@ public:
             auto push = [&](Node m, std::int64_t b) { mine.emplace_back(b, m); };
             for (std::size_t i = range.begin(); i != range.end(); ++i) {
               prefetch_ahead(nodes, i, range.end());
-              c += visit<true>(nodes[i], queue, push, on_lowered);
+              c += visit<Visit::concurrent>(nodes[i], queue, push, on_lowered);
             }
           });
           for (const Pushes& p : pushes)
@@ -335,7 +327,7 @@ public:
         auto push = [&](Node m, std::int64_t b) { queue.push(m, b); };
         for (std::size_t i = 0; i < nodes.size(); ++i) {
           prefetch_ahead(nodes, i, nodes.size());
-          visits += visit<false>(nodes[i], queue, push, on_lowered);
+          visits += visit<Visit::sequential>(nodes[i], queue, push, on_lowered);
         }
       }
     } catch (...) {
@@ -349,6 +341,89 @@ public:
   /// Same as `sweep(visitor)` with a visitor that does nothing.
   template <class ConcurrencyTag = CGAL::Sequential_tag>
   std::size_t sweep() { return sweep<ConcurrencyTag>([](Node) {}); }
+
+  /// \cond SKIP_IN_MANUAL
+  // A front marched on another thread beside sweep() (Farthest_point_sampler_3's concurrent
+  // insertions), on nodes that the sweep neither reads nor writes -- the caller's promise. It
+  // has its own queue, and keeps every word and stamp it overwrites, so that it can be undone.
+  class Separate_front
+  {
+    friend class Fast_marching_3;
+    struct Overwritten
+    {
+      Node node;
+      std::uint32_t stamp;
+      Word word;
+    };
+    internal::Bucket_queue<Node> queue_;
+    std::vector<Node> nodes_;
+    std::vector<Overwritten> overwritten_;
+    std::vector<std::pair<Node, typename Domain::FT> > seeds_;
+    std::size_t visits_ = 0;
+    std::uint32_t stamp_ = 0;
+
+  public:
+    std::size_t visits() const { return visits_; }
+  };
+
+  // Readies `front` before it and a sweep start (on this thread): all its lowerings share one
+  // stamp later than every stamp so far, and the clock is kept away from its wrap, which the
+  // sweep beside it must not reach (clearing the stamps under the other front).
+  void open_separate_front(Separate_front& front)
+  {
+    prepare_sweep();
+    if (clock_ >= (std::numeric_limits<std::uint32_t>::max)() / 2) clear_stamps();
+    front.stamp_ = tick();
+    front.queue_.reset(0.5 * h_ * min_speed_);
+    front.overwritten_.clear();
+    front.visits_ = 0;
+  }
+
+  // Seeds a source at `p` into `front` (as add_source()) and marches it to completion; any thread.
+  template <class Visitor>
+  void march_separate_front(Separate_front& front, const Point_3& p, Label label, Visitor&& on_lowered)
+  {
+    CGAL_precondition(label < null_label_field);
+    try {
+      front.seeds_.clear();
+      domain_.nodes_around(p, domain_.source_radius(), std::back_inserter(front.seeds_));
+      for (const auto& nd : front.seeds_) {
+        const Stored_time t = Stored_time(Time(nd.second) * Time(domain_.speed(nd.first)) + 0.0);
+        const Word w = state_[nd.first].load(std::memory_order_relaxed);
+        if (!(t < time_of_bits(std::uint32_t(w)))) continue;
+        overwrite(front, nd.first, w, pack(t, label) | queued_bit);
+        if (!(w & queued_bit)) front.queue_.push(nd.first, front.queue_.bucket_of(t));
+      }
+      std::int64_t bucket;
+      auto push = [&](Node m, std::int64_t b) { front.queue_.push(m, b); };
+      while (front.queue_.pop_bucket(front.nodes_, bucket))
+        for (std::size_t i = 0; i < front.nodes_.size(); ++i) {
+          prefetch_ahead(front.nodes_, i, front.nodes_.size());
+          front.visits_ += visit<Visit::separate>(front.nodes_[i], front.queue_, push, on_lowered, &front);
+        }
+    } catch (...) {
+      undo_separate_front(front);
+      throw;
+    }
+  }
+
+  // Restores every node `front` changed (on this thread, once it and the sweep beside it ended).
+  void undo_separate_front(Separate_front& front)
+  {
+    for (auto it = front.overwritten_.rbegin(); it != front.overwritten_.rend(); ++it) {
+      state_[it->node].store(it->word, std::memory_order_relaxed);
+      stamps_[it->node].store(it->stamp, std::memory_order_relaxed);
+    }
+    front.overwritten_.clear();
+  }
+
+  // Keeps what `front` did: its visits count as the sweep's.
+  void close_separate_front(Separate_front& front)
+  {
+    updates_ += front.visits_;
+    front.overwritten_.clear();
+  }
+  /// \endcond
 
   /// \name Access
   /// @{
@@ -388,13 +463,41 @@ private:
   static constexpr Stored_time stored_infinity() { return std::numeric_limits<Stored_time>::infinity(); }
   static constexpr std::uint32_t infinity_bits = 0x7F800000u; // of +infinity as a float
 
+  // The scans of the first sweep: the smallest speed (the bucket width) and the stamps.
+  void prepare_sweep()
+  {
+    if (!(min_speed_ > 0)) {
+      double min_speed = std::numeric_limits<double>::infinity();
+      for (Node n = 0; n < Node(state_.size()); ++n) min_speed = (std::min)(min_speed, double(domain_.speed(n)));
+      min_speed_ = std::isfinite(min_speed) ? min_speed : 1.0;
+    }
+    if (stamps_.size() != state_.size()) {
+      std::vector<std::atomic<std::uint32_t> >(state_.size()).swap(stamps_);
+      clear_stamps(); // zero: no update recorded, so nothing skipped
+    }
+  }
+
+  // How a visit reads and writes: alone (skipping repeated updates); with other threads on the
+  // same nodes (atomic read-modify-writes, one shared stamp); or as a separate front (alone on its
+  // nodes, one stamp, every overwritten word kept).
+  enum class Visit { sequential, concurrent, separate };
+
+  void overwrite(Separate_front& front, Node m, Word old, Word lowered)
+  {
+    front.overwritten_.push_back({m, stamps_[m].load(std::memory_order_relaxed), old});
+    state_[m].store(lowered, std::memory_order_relaxed);
+    stamps_[m].store(front.stamp_, std::memory_order_relaxed);
+  }
+
   // One visit of a sweep: n's queued bit is cleared before its state is read (so that a lowering
   // after the read queues n again), then every neighbour its front reaches earlier is lowered,
   // queued and pushed (to the bucket of its new time) unless already queued in that bucket.
-  // Concurrent: the bit and the lowerings are atomic read-modify-writes. Returns whether n was due.
-  template <bool concurrent, class Push, class Visitor>
-  bool visit(Node n, const internal::Bucket_queue<Node>& queue, Push& push, Visitor& on_lowered)
+  // Returns whether n was due.
+  template <Visit mode, class Push, class Visitor>
+  bool visit(Node n, const internal::Bucket_queue<Node>& queue, Push& push, Visitor& on_lowered,
+             Separate_front* front = nullptr)
   {
+    constexpr bool concurrent = mode == Visit::concurrent, skipping = mode == Visit::sequential;
     Word w;
     if constexpr (concurrent)
       w = state_[n].fetch_and(~queued_bit, std::memory_order_acq_rel);
@@ -415,18 +518,20 @@ private:
       while (std::uint32_t(current) > n_bits) { // times as bits: later than n
         const bool same_label = (std::uint32_t(current >> 32) & null_label_field) == field;
         // m was updated (or seeded) after n last changed: the update would not lower it.
-        if (!concurrent && same_label && stamps_[m].load(std::memory_order_relaxed) > n_stamp) break;
+        if (skipping && same_label && stamps_[m].load(std::memory_order_relaxed) > n_stamp) break;
         const Stored_time t = Stored_time(solve_first_order_field(m, field));
         const Stored_time old = time_of_bits(std::uint32_t(current));
         if (!(t < old)) {
-          if (!concurrent && same_label) stamp(m);
+          if (skipping && same_label) stamp(m);
           break;
         }
         const Word lowered = Word(bits_of(t)) | (Word(field) << 32) | queued_bit;
         if constexpr (concurrent) {
           if (!state_[m].compare_exchange_weak(current, lowered, std::memory_order_acq_rel)) continue; // solve again
           stamps_[m].store(shared_stamp_, std::memory_order_relaxed);
-        } else {
+        } else if constexpr (mode == Visit::separate)
+          overwrite(*front, m, current, lowered);
+        else {
           state_[m].store(lowered, std::memory_order_relaxed);
           stamp(m);
         }
