@@ -360,20 +360,23 @@ public:
     std::vector<Overwritten> overwritten_;
     std::vector<std::pair<Node, typename Domain::FT> > seeds_;
     std::size_t visits_ = 0;
-    std::uint32_t stamp_ = 0;
+    std::uint32_t clock_ = 0; // its own stamps, above the sweep's
 
   public:
     std::size_t visits() const { return visits_; }
   };
 
-  // Readies `front` before it and a sweep start (on this thread): all its lowerings share one
-  // stamp later than every stamp so far, and the clock is kept away from its wrap, which the
-  // sweep beside it must not reach (clearing the stamps under the other front).
+  // Readies `front` before it and a sweep start (on this thread). The front skips repeated
+  // updates as sweep() does, on a clock of its own started at the solver's, its seeds sharing the
+  // first stamp: the sweep beside it ticks the solver's clock through the same values, but a skip
+  // compares the stamps of two nodes of one label, so never a stamp of one march with one of the
+  // other; afterwards the solver's clock goes on above both. It is kept below 2^31, away from its
+  // wrap, which would clear the stamps under the other front.
   void open_separate_front(Separate_front& front)
   {
     prepare_sweep();
-    if (clock_ >= (std::numeric_limits<std::uint32_t>::max)() / 2) clear_stamps();
-    front.stamp_ = tick();
+    if (clock_ >= std::uint32_t(1) << 31) clear_stamps();
+    front.clock_ = tick();
     front.queue_.reset(0.5 * h_ * min_speed_);
     front.overwritten_.clear();
     front.visits_ = 0;
@@ -391,7 +394,7 @@ public:
         const Stored_time t = Stored_time(Time(nd.second) * Time(domain_.speed(nd.first)) + 0.0);
         const Word w = state_[nd.first].load(std::memory_order_relaxed);
         if (!(t < time_of_bits(std::uint32_t(w)))) continue;
-        overwrite(front, nd.first, w, pack(t, label) | queued_bit);
+        overwrite(front, nd.first, w, pack(t, label) | queued_bit, front.clock_);
         if (!(w & queued_bit)) front.queue_.push(nd.first, front.queue_.bucket_of(t));
       }
       std::int64_t bucket;
@@ -415,6 +418,8 @@ public:
       stamps_[it->node].store(it->stamp, std::memory_order_relaxed);
     }
     front.overwritten_.clear();
+    clock_ = (std::max)(clock_, front.clock_) + 1; // later than every stamp either march gave
+    sharing_ = false;
   }
 
   // Keeps what `front` did: its visits count as the sweep's.
@@ -422,6 +427,8 @@ public:
   {
     updates_ += front.visits_;
     front.overwritten_.clear();
+    clock_ = (std::max)(clock_, front.clock_) + 1;
+    sharing_ = false;
   }
   /// \endcond
 
@@ -478,15 +485,16 @@ private:
   }
 
   // How a visit reads and writes: alone (skipping repeated updates); with other threads on the
-  // same nodes (atomic read-modify-writes, one shared stamp); or as a separate front (alone on its
-  // nodes, one stamp, every overwritten word kept).
+  // same nodes (atomic read-modify-writes, one shared stamp, no skipping); or as a separate front
+  // (alone on its nodes, skipping on its own clock, every overwritten word and stamp kept).
   enum class Visit { sequential, concurrent, separate };
 
-  void overwrite(Separate_front& front, Node m, Word old, Word lowered)
+  // A separate front's write of a node's state and stamp, the old ones kept.
+  void overwrite(Separate_front& front, Node m, Word old, Word now, std::uint32_t stamp)
   {
     front.overwritten_.push_back({m, stamps_[m].load(std::memory_order_relaxed), old});
-    state_[m].store(lowered, std::memory_order_relaxed);
-    stamps_[m].store(front.stamp_, std::memory_order_relaxed);
+    state_[m].store(now, std::memory_order_relaxed);
+    stamps_[m].store(stamp, std::memory_order_relaxed);
   }
 
   // One visit of a sweep: n's queued bit is cleared before its state is read (so that a lowering
@@ -497,7 +505,7 @@ private:
   bool visit(Node n, const internal::Bucket_queue<Node>& queue, Push& push, Visitor& on_lowered,
              Separate_front* front = nullptr)
   {
-    constexpr bool concurrent = mode == Visit::concurrent, skipping = mode == Visit::sequential;
+    constexpr bool concurrent = mode == Visit::concurrent, skipping = !concurrent;
     Word w;
     if constexpr (concurrent)
       w = state_[n].fetch_and(~queued_bit, std::memory_order_acq_rel);
@@ -522,7 +530,10 @@ private:
         const Stored_time t = Stored_time(solve_first_order_field(m, field));
         const Stored_time old = time_of_bits(std::uint32_t(current));
         if (!(t < old)) {
-          if (skipping && same_label) stamp(m);
+          if constexpr (mode == Visit::separate) {
+            if (same_label) overwrite(*front, m, current, current, ++front->clock_);
+          } else if (skipping && same_label)
+            stamp(m);
           break;
         }
         const Word lowered = Word(bits_of(t)) | (Word(field) << 32) | queued_bit;
@@ -530,7 +541,7 @@ private:
           if (!state_[m].compare_exchange_weak(current, lowered, std::memory_order_acq_rel)) continue; // solve again
           stamps_[m].store(shared_stamp_, std::memory_order_relaxed);
         } else if constexpr (mode == Visit::separate)
-          overwrite(*front, m, current, lowered);
+          overwrite(*front, m, current, lowered, ++front->clock_);
         else {
           state_[m].store(lowered, std::memory_order_relaxed);
           stamp(m);
