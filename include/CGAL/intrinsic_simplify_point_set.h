@@ -309,7 +309,8 @@ kept points), the result satisfies, up to a few grid spacings (see `Fast_marchin
 kept points are at least `rho` apart, every point is within `rho` of a kept point, and
 neighbouring kept points are at most `2 rho` apart.
 
-\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (band construction)
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (band construction, and
+        two insertions at once where their fronts cannot meet; the same result either way)
 \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`, for instance
         `std::vector<Point_3>` or `CGAL::Point_set_3`
 

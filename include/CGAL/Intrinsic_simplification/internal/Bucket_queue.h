@@ -103,6 +103,27 @@ private:
   std::int64_t far_min_ = (std::numeric_limits<std::int64_t>::max)();
 };
 
+template <class Node>
+struct Block_order_scratch
+{
+  std::vector<std::size_t> first; // per block: where its nodes go
+  std::vector<Node> nodes;
+};
+
+// Reorders `nodes` (indices below `number_of_nodes`) by blocks of 2^shift consecutive indices,
+// keeping their order within a block: a counting sort, linear in the nodes and the blocks.
+template <class Node>
+void order_by_block(std::vector<Node>& nodes, std::size_t number_of_nodes, int shift, Block_order_scratch<Node>& scratch)
+{
+  const std::size_t blocks = (number_of_nodes >> shift) + 1;
+  scratch.first.assign(blocks + 1, 0);
+  for (const Node n : nodes) ++scratch.first[(std::size_t(n) >> shift) + 1];
+  for (std::size_t b = 1; b <= blocks; ++b) scratch.first[b] += scratch.first[b - 1];
+  scratch.nodes.resize(nodes.size());
+  for (const Node n : nodes) scratch.nodes[scratch.first[std::size_t(n) >> shift]++] = n;
+  nodes.swap(scratch.nodes);
+}
+
 } // namespace internal
 } // namespace Intrinsic_simplification
 } // namespace CGAL
