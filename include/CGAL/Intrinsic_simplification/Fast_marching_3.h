@@ -255,10 +255,11 @@ public:
   /*!
   Marches the seeded fronts to completion like `propagate()`, for many fronts at once (a sweep
   from thousands of samples): the narrow band is taken in time buckets of half a spacing and,
-  within a bucket, in the order the nodes were queued, a node being visited again whenever its
-  time drops after a visit (a label-correcting sweep). A bucket is a list known in advance, so
-  the data of the nodes a few visits ahead is prefetched, and no heap operation is paid per
-  node: several times faster than the heap on large domains
+  within a bucket, in the order the nodes were queued (a large bucket, many fronts at once, by
+  blocks of 4096 nodes), a node being visited again whenever its time drops after a visit (a
+  label-correcting sweep). A bucket is a list known in advance, so the data of the nodes a few
+  visits ahead is prefetched, and no heap operation is paid per node: several times faster than
+  the heap on large domains
   (`doc/Intrinsic_simplification/benchmarks.md`). Same fixed point of the first-order update
   as `propagate()`: from one source the same times; from several, the same up to ties near
   bisectors, where times may differ by less than one spacing (as between incremental and batch
