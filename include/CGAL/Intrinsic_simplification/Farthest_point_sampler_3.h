@@ -155,9 +155,10 @@ public:
   taken among the next farthest points, far enough from the first that the two fronts cannot
   meet (their distance, over the smallest speed, above 1.25 times the sum of how far each front
   can reach, plus four spacings), its front is kept if its point is the farthest once the first
-  is inserted, and undone otherwise. The samples, their radii, the times and labels and the node
-  updates are the same as sequentially (tested), for cells many spacings wide about twice as fast.
-  `go_on()` is called on the calling thread, in the same order and on the same state as sequentially.
+  is inserted, and undone otherwise. The samples, their radii, the times and the labels are the
+  same as sequentially (tested; the count of node updates may differ by a few per ten thousand);
+  measured 1.3 times faster at 1M points to 10,000 samples on 2 cores. `go_on()` is called on the
+  calling thread, in the same order and on the same state as sequentially.
   */
   template <class ConcurrencyTag = CGAL::Sequential_tag, class Predicate>
   std::size_t insert_while(Predicate go_on)
@@ -295,7 +296,13 @@ private:
       clear_marks(second_dirty_, second_dirty_tiles_);
       throw;
     }
-    helper.wait(); // rethrows B's exception, B undone
+    try {
+      helper.wait(); // rethrows B's exception (B undoes itself)
+    } catch (...) {
+      clear_marks(second_dirty_, second_dirty_tiles_);
+      refresh_dirty_tiles();
+      throw;
+    }
     // A tile changed by both fronts (a tile may span 64 nodes of one column): B is undone first, so
     // that A's tiles are re-scanned on A's times alone.
     bool shared_tile = false;
@@ -309,7 +316,14 @@ private:
     // The heap is now as after A alone (B's tiles are not re-scanned yet): B goes on if it is on top.
     const Entry top = farthest_.top();
     const bool b_is_next = top.t == b->t && top.home == b->home;
-    const bool refused = b_is_next && !go_on();
+    bool refused = false;
+    try {
+      refused = b_is_next && !go_on();
+    } catch (...) {
+      fmm_.undo_separate_front(second_front_);
+      clear_marks(second_dirty_, second_dirty_tiles_);
+      throw;
+    }
     if (!b_is_next || refused) {
       fmm_.undo_separate_front(second_front_);
       clear_marks(second_dirty_, second_dirty_tiles_);
