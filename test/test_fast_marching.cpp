@@ -15,6 +15,7 @@
 #include <CGAL/tags.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -464,6 +465,34 @@ BOOST_AUTO_TEST_CASE(bucketed_sweep_follows_the_speed)
 
 // The radix heap against std::priority_queue: monotone pushes (never below the last pop)
 // interleaved with pops, duplicates included, and a restart after it runs empty.
+// The order of a large sweep bucket: by blocks of 2^shift node indices, queue order kept within
+// a block, nothing lost or added (duplicates included).
+BOOST_AUTO_TEST_CASE(large_buckets_go_by_blocks_in_queue_order)
+{
+  std::mt19937 random(11);
+  std::uniform_int_distribution<std::uint32_t> node(0, 99999);
+  std::vector<std::uint32_t> nodes(20000);
+  for (auto& n : nodes) n = node(random);
+  nodes[5] = nodes[17]; // a duplicate
+  const std::vector<std::uint32_t> queued = nodes;
+  IS::internal::Block_order_scratch<std::uint32_t> scratch;
+  IS::internal::order_by_block(nodes, 100000, 12, scratch);
+  BOOST_REQUIRE_EQUAL(nodes.size(), queued.size());
+  std::vector<std::uint32_t> a = nodes, b = queued;
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  BOOST_TEST((a == b));
+  bool blocks_ascending = true;
+  for (std::size_t i = 1; i < nodes.size(); ++i) blocks_ascending = blocks_ascending && (nodes[i - 1] >> 12) <= (nodes[i] >> 12);
+  BOOST_TEST(blocks_ascending);
+  // Within a block, the order of the queue.
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t block = 0; block <= (99999u >> 12); ++block)
+    for (std::uint32_t n : queued)
+      if ((n >> 12) == block) expected.push_back(n);
+  BOOST_TEST((nodes == expected));
+}
+
 BOOST_AUTO_TEST_CASE(radix_heap_pops_in_key_order)
 {
   struct Item { std::uint64_t key; };
