@@ -17,12 +17,16 @@
 #include <CGAL/intrinsic_simplify_point_set.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <list>
 #include <map>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -284,6 +288,19 @@ BOOST_AUTO_TEST_CASE(paired_insertions_give_the_sequential_result)
           ISP::combine(ISP::insertion_radii(std::ref(radii)), common));
     return std::make_pair(out, radii);
   };
+  // Second order: insertions stay sequential (the second front is first order), same output.
+  {
+    std::vector<Point> a, b;
+    for (auto* out : {&a, &b}) {
+      auto np = ISP::combine(ISP::fmm_order(IS::Fmm_order::second), CGAL::parameters::number_of_output_points(300).random_seed(3));
+      if (out == &a)
+        CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(kitten, std::back_inserter(*out), np);
+      else
+        CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(kitten, std::back_inserter(*out), np);
+    }
+    BOOST_TEST(a.size() == 300u);
+    BOOST_TEST((a == b));
+  }
   for (const auto& [rho, stop_after] : {std::pair<double, std::size_t>(0, 5000), {0, 700}, {2.5, 5000}}) {
     std::vector<double> asked_one, asked_two;
     const auto a = simplify(CGAL::Sequential_tag(), rho, stop_after, asked_one);
@@ -293,6 +310,24 @@ BOOST_AUTO_TEST_CASE(paired_insertions_give_the_sequential_result)
     BOOST_TEST((a.second == b.second));
     BOOST_TEST((asked_one == asked_two));
   }
+}
+
+// The helper thread of the paired insertions ends cleanly with a job still running, and passes
+// a job's exception to wait().
+BOOST_AUTO_TEST_CASE(spinning_helper_ends_and_rethrows)
+{
+  std::atomic<int> done{0};
+  {
+    IS::internal::Spinning_helper helper(true);
+    BOOST_REQUIRE(helper.active());
+    helper.start([&] { throw std::runtime_error("job"); });
+    BOOST_CHECK_THROW(helper.wait(), std::runtime_error);
+    helper.start([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(30));
+      done = 1;
+    });
+  } // destroyed while the job runs: it finishes first
+  BOOST_TEST(done.load() == 1);
 }
 
 BOOST_AUTO_TEST_CASE(in_place_on_point_set_3_keeps_properties)

@@ -153,30 +153,38 @@ public:
   With `CGAL::Parallel_tag` (and TBB, on two threads or more) the front of the next sample may be
   marched together with the front of the sample after it, on another thread: the second sample is
   taken among the next farthest points, far enough from the first that the two fronts cannot
-  meet (their distance, over the smallest speed, above 1.25 times the sum of how far each front
-  can reach, plus four spacings), its front is kept if its point is the farthest once the first
+  meet (their distance above twice how far a front can reach, plus four spacings; see the user
+  manual), its front is kept if its point is the farthest once the first
   is inserted, and undone otherwise. The samples, their radii, the times and the labels are the
   same as sequentially (tested; the count of node updates may differ by a few per ten thousand);
   measured 1.3 times faster at 1M points to 10,000 samples on 2 cores. `go_on()` is called on the
-  calling thread, in the same order and on the same state as sequentially.
+  calling thread, in the same order as sequentially and with the same `samples()` and
+  `farthest_distance()` (the solver may hold the second front already). Pairs need
+  `Fmm_order::first` (otherwise the insertions are sequential) and, from `Domain`, `max_radius()`,
+  every node lying within that distance of an input point (as in `Offset_band_grid_3`).
   */
   template <class ConcurrencyTag = CGAL::Sequential_tag, class Predicate>
   std::size_t insert_while(Predicate go_on)
   {
     std::size_t inserted = 0;
 #ifdef CGAL_LINKED_WITH_TBB
-    internal::Spinning_helper helper(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value &&
-                                     tbb::this_task_arena::max_concurrency() >= 2);
+    if constexpr (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+      // Pairs need the first-order sweep on both threads (the second order is propagate()).
+      internal::Spinning_helper helper(fmm_.order() == Fmm_order::first && tbb::this_task_arena::max_concurrency() >= 2);
+      while (go_on()) {
+        if (helper.active()) {
+          const Pair_outcome outcome = insert_pair(go_on, helper);
+          inserted += outcome.inserted;
+          if (outcome.refused) break;
+          if (outcome.inserted > 0) continue;
+        }
+        if (insert_next() == nullptr) break;
+        ++inserted;
+      }
+      return inserted;
+    }
 #endif
     while (go_on()) {
-#ifdef CGAL_LINKED_WITH_TBB
-      if (helper.active()) {
-        const Pair_outcome outcome = insert_pair(go_on, helper);
-        inserted += outcome.inserted;
-        if (outcome.refused) break;
-        if (outcome.inserted > 0) continue;
-      }
-#endif
       if (insert_next() == nullptr) break;
       ++inserted;
     }
@@ -251,9 +259,10 @@ private:
     const Entry a = farthest_.top();
     const Sample sa{home_point_[home_rank(a.home)], a.t};
     if (is_sample_[sa.point] || !(a.t > 0)) return {0, false};
-    // How far a front can reach: its time stays below its radius plus a way from the nearest home
-    // node (at most a ball radius and a spacing, at the largest speed, twice for the first-order
-    // error); first-order times are at least the straight distance times the smallest speed.
+    // How far a front can reach: it lowers only nodes whose old time is above its own, and every
+    // old time is at most the farthest radius plus a way from the nearest home node (a ball radius
+    // and a spacing, at the largest speed, twice for the first-order error); first-order times are
+    // at least the straight distance times the smallest speed (1.25 for rounding).
     if (!(speed_range_[0] > 0)) {
       speed_range_[0] = std::numeric_limits<double>::infinity();
       for (Node n = 0; n < Node(domain_.number_of_nodes()); ++n) {
@@ -266,6 +275,10 @@ private:
     const double slack = 2 * speed_range_[1] * (double(domain_.max_radius()) + h);
     auto reach = [&](Time t) { return 1.25 * (double(t) + slack) / speed_range_[0]; };
     const Point_3 pa = point_(sa.point);
+    // B's front may lower a node only where its time stays below the old time there, itself below
+    // A's radius plus the slack (A's radius is the largest over home nodes, not B's): each front
+    // reaches at most reach(a.t).
+    const double apart = 2 * reach(a.t) + 4 * h;
     std::optional<Entry> b;
     int looked = 0;
     for (auto it = farthest_.ordered_begin(); it != farthest_.ordered_end() && looked < 16; ++it, ++looked) {
@@ -273,7 +286,7 @@ private:
       const Entry& e = *it;
       if (!(e.t > 0) || is_sample_[home_point_[home_rank(e.home)]]) break;
       const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(pa, point_(home_point_[home_rank(e.home)]))));
-      if (d > reach(a.t) + reach(e.t) + 4 * h) {
+      if (d > apart) {
         b = e;
         break;
       }
@@ -286,8 +299,8 @@ private:
     fmm_.open_separate_front(second_front_);
     const typename Solver::Label label_b = typename Solver::Label(samples_.size() + 1);
     const Point_3 pb = point_(sb.point);
-    helper.start([&] { fmm_.march_separate_front(second_front_, pb, label_b, mark_tile_in(second_dirty_, second_dirty_tiles_)); });
     try {
+      helper.start([&] { fmm_.march_separate_front(second_front_, pb, label_b, mark_tile_in(second_dirty_, second_dirty_tiles_)); });
       add_source(sa);
       fmm_.sweep(mark_tile());
     } catch (...) {
@@ -297,8 +310,9 @@ private:
       throw;
     }
     try {
-      helper.wait(); // rethrows B's exception (B undoes itself)
+      helper.wait(); // rethrows B's exception (B restored its nodes)
     } catch (...) {
+      fmm_.undo_separate_front(second_front_); // the clock, here, now that A is done
       clear_marks(second_dirty_, second_dirty_tiles_);
       refresh_dirty_tiles();
       throw;
@@ -329,9 +343,15 @@ private:
       clear_marks(second_dirty_, second_dirty_tiles_);
       return {1, refused};
     }
+    try {
+      samples_.push_back(sb);
+    } catch (...) {
+      fmm_.undo_separate_front(second_front_);
+      clear_marks(second_dirty_, second_dirty_tiles_);
+      throw;
+    }
     fmm_.close_separate_front(second_front_);
     is_sample_[sb.point] = true;
-    samples_.push_back(sb);
     refresh_dirty_tiles(second_dirty_, second_dirty_tiles_);
     paired_insertions_ += 2;
     return {2, false};

@@ -389,7 +389,7 @@ public:
   template <class Visitor>
   void march_separate_front(Separate_front& front, const Point_3& p, Label label, Visitor&& on_lowered)
   {
-    CGAL_precondition(label < null_label_field);
+    CGAL_precondition(label < null_label_field && order_ == Fmm_order::first);
     try {
       front.seeds_.clear();
       domain_.nodes_around(p, domain_.source_radius(), std::back_inserter(front.seeds_));
@@ -408,19 +408,16 @@ public:
           front.visits_ += visit<Visit::separate>(front.nodes_[i], front.queue_, push, on_lowered, &front);
         }
     } catch (...) {
-      undo_separate_front(front);
+      restore_overwritten(front); // its own nodes only: the clock is the sweep's, still running
       throw;
     }
   }
 
-  // Restores every node `front` changed (on this thread, once it and the sweep beside it ended).
+  // Restores every node `front` changed (on this thread, once it and the sweep beside it ended);
+  // does nothing more when it was undone already.
   void undo_separate_front(Separate_front& front)
   {
-    for (auto it = front.overwritten_.rbegin(); it != front.overwritten_.rend(); ++it) {
-      state_[it->node].store(it->word, std::memory_order_relaxed);
-      stamps_[it->node].store(it->stamp, std::memory_order_relaxed);
-    }
-    front.overwritten_.clear();
+    restore_overwritten(front);
     clock_ = (std::max)(clock_, front.clock_) + 1; // later than every stamp either march gave
     sharing_ = false;
   }
@@ -491,6 +488,15 @@ private:
   // same nodes (atomic read-modify-writes, one shared stamp, no skipping); or as a separate front
   // (alone on its nodes, skipping on its own clock, every overwritten word and stamp kept).
   enum class Visit { sequential, concurrent, separate };
+
+  void restore_overwritten(Separate_front& front)
+  {
+    for (auto it = front.overwritten_.rbegin(); it != front.overwritten_.rend(); ++it) {
+      state_[it->node].store(it->word, std::memory_order_relaxed);
+      stamps_[it->node].store(it->stamp, std::memory_order_relaxed);
+    }
+    front.overwritten_.clear();
+  }
 
   // A separate front's write of a node's state and stamp, the old ones kept.
   void overwrite(Separate_front& front, Node m, Word old, Word now, std::uint32_t stamp)

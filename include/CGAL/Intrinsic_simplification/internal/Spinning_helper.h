@@ -38,9 +38,10 @@ public:
   ~Spinning_helper()
   {
     if (thread_.joinable()) {
+      while (state_.load() != idle) pause(); // a job posted or running ends first
       {
         std::lock_guard<std::mutex> lock(mutex_);
-        state_.store(quit, std::memory_order_release);
+        quit_.store(true);
       }
       wake_.notify_one();
       thread_.join();
@@ -65,12 +66,16 @@ public:
   /// Waits for the job started last; rethrows what it threw.
   void wait()
   {
-    while (state_.load(std::memory_order_acquire) != idle) pause();
+    for (unsigned spins = 0; state_.load(std::memory_order_acquire) != idle; ++spins)
+      if (spins < 100000)
+        pause();
+      else
+        std::this_thread::yield(); // a long job, or a loaded machine
     if (error_) std::rethrow_exception(error_);
   }
 
 private:
-  enum State { idle, posted, quit };
+  enum State { idle, posted };
   static void pause()
   {
 #if defined(__x86_64__) || defined(__i386__) || defined(_M_X64) || defined(_M_IX86)
@@ -83,15 +88,15 @@ private:
   {
     for (int idle_rounds = 0;;) {
       const int s = state_.load(std::memory_order_acquire);
-      if (s == quit) return;
       if (s != posted) {
+        if (quit_.load()) return;
         if (++idle_rounds < 20000) { // pauses of tens of cycles: about a millisecond
           pause();
           continue;
         }
         std::unique_lock<std::mutex> lock(mutex_);
         sleeping_.store(true);
-        wake_.wait(lock, [this] { return state_.load() != idle; });
+        wake_.wait(lock, [this] { return state_.load() != idle || quit_.load(); });
         sleeping_.store(false);
         idle_rounds = 0;
         continue;
@@ -107,7 +112,7 @@ private:
   }
 
   std::atomic<int> state_{idle};
-  std::atomic<bool> sleeping_{false};
+  std::atomic<bool> sleeping_{false}, quit_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
   std::function<void()> job_;
