@@ -168,23 +168,22 @@ public:
   {
     std::size_t inserted = 0;
 #ifdef CGAL_LINKED_WITH_TBB
-    if constexpr (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
-      // Pairs need the first-order sweep on both threads (the second order is propagate()).
-      internal::Spinning_helper helper(fmm_.order() == Fmm_order::first && tbb::this_task_arena::max_concurrency() >= 2);
-      while (go_on()) {
+    // Pairs need the first-order sweep on both threads (the second order is propagate()).
+    constexpr bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+    internal::Spinning_helper helper(parallel && fmm_.order() == Fmm_order::first &&
+                                     tbb::this_task_arena::max_concurrency() >= 2);
+#endif
+    while (go_on()) {
+#ifdef CGAL_LINKED_WITH_TBB
+      if constexpr (parallel) { // insert_pair() is compiled for Parallel_tag only (it needs max_radius())
         if (helper.active()) {
           const Pair_outcome outcome = insert_pair(go_on, helper);
           inserted += outcome.inserted;
           if (outcome.refused) break;
           if (outcome.inserted > 0) continue;
         }
-        if (insert_next() == nullptr) break;
-        ++inserted;
       }
-      return inserted;
-    }
 #endif
-    while (go_on()) {
       if (insert_next() == nullptr) break;
       ++inserted;
     }
@@ -263,17 +262,10 @@ private:
     // old time is at most the farthest radius plus a way from the nearest home node (a ball radius
     // and a spacing, at the largest speed, twice for the first-order error); first-order times are
     // at least the straight distance times the smallest speed (1.25 for rounding).
-    if (!(speed_range_[0] > 0)) {
-      speed_range_[0] = std::numeric_limits<double>::infinity();
-      for (Node n = 0; n < Node(domain_.number_of_nodes()); ++n) {
-        const double f = double(domain_.speed(n));
-        speed_range_[0] = (std::min)(speed_range_[0], f);
-        speed_range_[1] = (std::max)(speed_range_[1], f);
-      }
-    }
+    const std::pair<double, double> speeds = fmm_.speed_range();
     const double h = double(domain_.spacing());
-    const double slack = 2 * speed_range_[1] * (double(domain_.max_radius()) + h);
-    auto reach = [&](Time t) { return 1.25 * (double(t) + slack) / speed_range_[0]; };
+    const double slack = 2 * speeds.second * (double(domain_.max_radius()) + h);
+    auto reach = [&](Time t) { return 1.25 * (double(t) + slack) / speeds.first; };
     const Point_3 pa = point_(sa.point);
     // B's front may lower a node only where its time stays below the old time there, itself below
     // A's radius plus the slack (A's radius is the largest over home nodes, not B's): each front
@@ -305,15 +297,13 @@ private:
       fmm_.sweep(mark_tile());
     } catch (...) {
       try { helper.wait(); } catch (...) {}
-      fmm_.undo_separate_front(second_front_);
-      clear_marks(second_dirty_, second_dirty_tiles_);
+      discard_second();
       throw;
     }
     try {
       helper.wait(); // rethrows B's exception (B restored its nodes)
     } catch (...) {
-      fmm_.undo_separate_front(second_front_); // the clock, here, now that A is done
-      clear_marks(second_dirty_, second_dirty_tiles_);
+      discard_second(); // the clock, here, now that A is done
       refresh_dirty_tiles();
       throw;
     }
@@ -322,8 +312,7 @@ private:
     bool shared_tile = false;
     for (std::size_t tile : dirty_tiles_) shared_tile = shared_tile || second_dirty_[tile];
     if (shared_tile) {
-      fmm_.undo_separate_front(second_front_);
-      clear_marks(second_dirty_, second_dirty_tiles_);
+      discard_second();
     }
     refresh_dirty_tiles(tile_dirty_, dirty_tiles_);
     if (shared_tile) return {1, false};
@@ -334,20 +323,17 @@ private:
     try {
       refused = b_is_next && !go_on();
     } catch (...) {
-      fmm_.undo_separate_front(second_front_);
-      clear_marks(second_dirty_, second_dirty_tiles_);
+      discard_second();
       throw;
     }
     if (!b_is_next || refused) {
-      fmm_.undo_separate_front(second_front_);
-      clear_marks(second_dirty_, second_dirty_tiles_);
+      discard_second();
       return {1, refused};
     }
     try {
       samples_.push_back(sb);
     } catch (...) {
-      fmm_.undo_separate_front(second_front_);
-      clear_marks(second_dirty_, second_dirty_tiles_);
+      discard_second();
       throw;
     }
     fmm_.close_separate_front(second_front_);
@@ -355,6 +341,15 @@ private:
     refresh_dirty_tiles(second_dirty_, second_dirty_tiles_);
     paired_insertions_ += 2;
     return {2, false};
+  }
+#endif
+
+#ifdef CGAL_LINKED_WITH_TBB
+  // Undoes the second front of a pair and forgets its tiles.
+  void discard_second()
+  {
+    fmm_.undo_separate_front(second_front_);
+    clear_marks(second_dirty_, second_dirty_tiles_);
   }
 #endif
 
@@ -456,11 +451,10 @@ private:
   std::vector<std::uint32_t> tile_first_home_; // per tile: the number of home nodes before it
   std::vector<std::uint32_t> home_point_;  // per home node (in node order, see home_rank()): the input point nearest to it
   internal::Point_components<Domain> components_;
-  // insert_while() with CGAL::Parallel_tag: the second front, its tiles, the smallest and largest speeds.
+  // insert_while() with CGAL::Parallel_tag: the second front and its tiles.
   typename Solver::Separate_front second_front_;
   std::vector<char> second_dirty_;
   std::vector<std::size_t> second_dirty_tiles_;
-  double speed_range_[2] = {0, 0};
   std::size_t paired_insertions_ = 0;
 };
 

@@ -182,7 +182,7 @@ public:
       throw Invalid_input("Fast_marching_3::seed(): time " + std::to_string(t) + " is not >= 0; arrival times are non-negative.");
     if (label != null_label() && label >= null_label_field)
       throw Invalid_input("Fast_marching_3::seed(): label " + std::to_string(label) + " is too large; labels are below 2^31 - 1.");
-    const Stored_time ts = Stored_time(t + 0.0); // -0 becomes +0: times compare as their bits
+    const Stored_time ts = stored_time(t);
     if (!(ts < state(node).t)) return false;
     set_state(node, ts, label);
     if (!stamps_.empty()) stamps_[node].store(shared_stamp(), std::memory_order_relaxed);
@@ -304,9 +304,9 @@ public:
         // 4096 nodes, in queue order within a block, its visits cross memory once (a sweep from
         // 10,000 sources 1.7 times faster than in queue order, 1.1 times than in node order); a
         // small one is left in queue order, closer to time order (10 % fewer visits).
-        if (nodes.size() >= 8192) internal::order_by_block(nodes, state_.size(), 12, sweep_blocks_);
+        if (nodes.size() >= large_bucket) internal::order_by_block(nodes, state_.size(), 12, sweep_blocks_);
 #ifdef CGAL_LINKED_WITH_TBB
-        if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= 8192) {
+        if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && nodes.size() >= large_bucket) {
           // No skipping here: every lowering gets one shared stamp (read by visit()).
           shared_stamp();
           typedef std::vector<std::pair<std::int64_t, Node> > Pushes;
@@ -363,10 +363,7 @@ public:
     std::vector<Overwritten> overwritten_;
     std::vector<std::pair<Node, typename Domain::FT> > seeds_;
     std::size_t visits_ = 0;
-    std::uint32_t clock_ = 0; // its own stamps, above the sweep's
-
-  public:
-    std::size_t visits() const { return visits_; }
+    std::uint32_t clock_ = 0; // its own stamps
   };
 
   // Readies `front` before it and a sweep start (on this thread). The front skips repeated
@@ -394,7 +391,7 @@ public:
       front.seeds_.clear();
       domain_.nodes_around(p, domain_.source_radius(), std::back_inserter(front.seeds_));
       for (const auto& nd : front.seeds_) {
-        const Stored_time t = Stored_time(Time(nd.second) * Time(domain_.speed(nd.first)) + 0.0);
+        const Stored_time t = stored_time(Time(nd.second) * Time(domain_.speed(nd.first)));
         const Word w = state_[nd.first].load(std::memory_order_relaxed);
         if (!(t < time_of_bits(std::uint32_t(w)))) continue;
         overwrite(front, nd.first, w, pack(t, label) | queued_bit, front.clock_);
@@ -418,8 +415,7 @@ public:
   void undo_separate_front(Separate_front& front)
   {
     restore_overwritten(front);
-    clock_ = (std::max)(clock_, front.clock_) + 1; // later than every stamp either march gave
-    sharing_ = false;
+    clock_after(front);
   }
 
   // Keeps what `front` did: its visits count as the sweep's.
@@ -427,8 +423,14 @@ public:
   {
     updates_ += front.visits_;
     front.overwritten_.clear();
-    clock_ = (std::max)(clock_, front.clock_) + 1;
-    sharing_ = false;
+    clock_after(front);
+  }
+
+  // The smallest and the largest speed of the domain (scanned once, again after reset()).
+  std::pair<double, double> speed_range()
+  {
+    prepare_sweep();
+    return {min_speed_, max_speed_};
   }
   /// \endcond
 
@@ -469,14 +471,22 @@ public:
 private:
   static constexpr Stored_time stored_infinity() { return std::numeric_limits<Stored_time>::infinity(); }
   static constexpr std::uint32_t infinity_bits = 0x7F800000u; // of +infinity as a float
+  // A sweep bucket of this many nodes or more goes by blocks, and on several threads with Parallel_tag.
+  static constexpr std::size_t large_bucket = 8192;
+  // Times are stored as floats, -0 as +0 (times compare as their bits).
+  static Stored_time stored_time(Time t) { return Stored_time(t + 0.0); }
 
-  // The scans of the first sweep: the smallest speed (the bucket width) and the stamps.
+  // The scans of the first sweep: the smallest speed (the bucket width), the largest, and the stamps.
   void prepare_sweep()
   {
     if (!(min_speed_ > 0)) {
-      double min_speed = std::numeric_limits<double>::infinity();
-      for (Node n = 0; n < Node(state_.size()); ++n) min_speed = (std::min)(min_speed, double(domain_.speed(n)));
+      double min_speed = std::numeric_limits<double>::infinity(), max_speed = 0;
+      for (Node n = 0; n < Node(state_.size()); ++n) {
+        min_speed = (std::min)(min_speed, double(domain_.speed(n)));
+        max_speed = (std::max)(max_speed, double(domain_.speed(n)));
+      }
       min_speed_ = std::isfinite(min_speed) ? min_speed : 1.0;
+      max_speed_ = max_speed > 0 ? max_speed : 1.0;
     }
     if (stamps_.size() != state_.size()) {
       std::vector<std::atomic<std::uint32_t> >(state_.size()).swap(stamps_);
@@ -488,6 +498,13 @@ private:
   // same nodes (atomic read-modify-writes, one shared stamp, no skipping); or as a separate front
   // (alone on its nodes, skipping on its own clock, every overwritten word and stamp kept).
   enum class Visit { sequential, concurrent, separate };
+
+  // After a separate front and the sweep beside it: the clock goes on later than every stamp either gave.
+  void clock_after(const Separate_front& front)
+  {
+    clock_ = (std::max)(clock_, front.clock_) + 1;
+    sharing_ = false;
+  }
 
   void restore_overwritten(Separate_front& front)
   {
@@ -722,7 +739,7 @@ private:
   Heap heap_;
   std::vector<std::pair<Node, typename Domain::FT> > scratch_;
   std::size_t updates_ = 0;
-  double min_speed_ = 0; // the smallest speed of the domain, scanned at the first sweep
+  double min_speed_ = 0, max_speed_ = 0; // the domain's smallest and largest speeds, scanned at the first sweep
   internal::Bucket_queue<Node> sweep_queue_; // sweep()'s, kept with its memory between sweeps
   std::vector<Node> sweep_nodes_;
   internal::Block_order_scratch<Node> sweep_blocks_; // order_by_block()'s, kept between sweeps
