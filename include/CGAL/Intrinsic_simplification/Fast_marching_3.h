@@ -8,6 +8,7 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Bucket_queue.h>
 #include <CGAL/Intrinsic_simplification/internal/bits.h>
+#include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
 #include <CGAL/tags.h>
 
@@ -489,7 +490,7 @@ private:
       max_speed_ = max_speed > 0 ? max_speed : 1.0;
     }
     if (stamps_.size() != state_.size()) {
-      std::vector<std::atomic<std::uint32_t> >(state_.size()).swap(stamps_);
+      internal::Large_vector<std::atomic<std::uint32_t> >(state_.size()).swap(stamps_);
       clear_stamps(); // zero: no update recorded, so nothing skipped
     }
   }
@@ -733,7 +734,7 @@ private:
   const Domain& domain_;
   Fmm_order order_;
   double h_;
-  std::vector<std::atomic<Word> > state_;
+  internal::Large_vector<std::atomic<Word> > state_;
   std::vector<Handle> handle_;
   std::vector<bool> in_heap_; // one bit per node
   Heap heap_;
@@ -743,7 +744,7 @@ private:
   internal::Bucket_queue<Node> sweep_queue_; // sweep()'s, kept with its memory between sweeps
   std::vector<Node> sweep_nodes_;
   internal::Block_order_scratch<Node> sweep_blocks_; // order_by_block()'s, kept between sweeps
-  std::vector<std::atomic<std::uint32_t> > stamps_; // sweep()'s, allocated at its first call
+  internal::Large_vector<std::atomic<std::uint32_t> > stamps_; // sweep()'s, allocated at its first call
   std::uint32_t clock_ = 0, shared_stamp_ = 0;
   bool sharing_ = false; // shared_stamp_ is the stamp of the current seeds or parallel bucket
 };

@@ -13,8 +13,15 @@
 #include <type_traits>
 #include <utility>
 
+#include <cstdlib>
+#include <limits>
+#include <vector>
+
 #if defined(__GLIBC__)
 #include <malloc.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
 #endif
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -63,10 +70,59 @@ private:
 #endif
 };
 
-/// A `std::allocator` whose `construct()` default-initialises: `resize()` of a vector of integers
+/// The allocator of the large per-node and per-point arrays: on Linux, an array of 4 MiB or more
+/// is aligned on 2 MiB and advised to transparent huge pages (`madvise(MADV_HUGEPAGE)`, which
+/// Debian's default THP mode "madvise" honours): its first touch then costs a page fault per 2 MiB
+/// instead of per 4 KiB, and its random reads fewer TLB misses (measured: system time of a 1M-point
+/// simplification halved, the call 1.1x faster; doc/Intrinsic_simplification/benchmarks.md).
+/// Smaller arrays, and other systems, get `std::allocator`.
+template <class T>
+struct Huge_page_allocator : std::allocator<T>
+{
+  template <class U> struct rebind { typedef Huge_page_allocator<U> other; };
+  Huge_page_allocator() = default;
+  template <class U> Huge_page_allocator(const Huge_page_allocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n)
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (n >= huge_threshold / sizeof(T)) {
+      if (n > (std::numeric_limits<std::size_t>::max)() / sizeof(T) - huge_page) throw std::bad_alloc();
+      void* p = nullptr;
+      if (posix_memalign(&p, huge_page, rounded(n)) != 0) throw std::bad_alloc();
+      madvise(p, rounded(n), MADV_HUGEPAGE); // advice only: without THP, ordinary pages
+      return static_cast<T*>(p);
+    }
+#endif
+    return std::allocator<T>::allocate(n);
+  }
+  void deallocate(T* p, std::size_t n) noexcept
+  {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (n >= huge_threshold / sizeof(T)) {
+      std::free(p);
+      return;
+    }
+#endif
+    std::allocator<T>::deallocate(p, n);
+  }
+
+private:
+  static constexpr std::size_t huge_page = std::size_t(1) << 21, huge_threshold = std::size_t(1) << 22;
+  static std::size_t rounded(std::size_t n) { return (n * sizeof(T) + huge_page - 1) & ~(huge_page - 1); }
+};
+template <class T, class U>
+bool operator==(const Huge_page_allocator<T>&, const Huge_page_allocator<U>&) noexcept { return true; }
+template <class T, class U>
+bool operator!=(const Huge_page_allocator<T>&, const Huge_page_allocator<U>&) noexcept { return false; }
+
+/// A large array (`Huge_page_allocator`).
+template <class T> using Large_vector = std::vector<T, Huge_page_allocator<T> >;
+
+/// A `Huge_page_allocator` whose `construct()` default-initialises: `resize()` of a vector of integers
 /// leaves the new elements unwritten, so that a parallel loop writes (and first touches) them once.
 template <class T>
-struct Default_init_allocator : std::allocator<T>
+struct Default_init_allocator : Huge_page_allocator<T>
 {
   template <class U> struct rebind { typedef Default_init_allocator<U> other; };
   Default_init_allocator() = default;
