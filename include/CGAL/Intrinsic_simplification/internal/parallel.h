@@ -13,7 +13,7 @@
 #include <type_traits>
 #include <utility>
 
-#include <cstdlib>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -71,11 +71,12 @@ private:
 };
 
 /// The allocator of the large per-node and per-point arrays: on Linux, an array of 4 MiB or more
-/// is aligned on 2 MiB and advised to transparent huge pages (`madvise(MADV_HUGEPAGE)`, which
-/// Debian's default THP mode "madvise" honours): its first touch then costs a page fault per 2 MiB
-/// instead of per 4 KiB, and its random reads fewer TLB misses (measured: system time of a 1M-point
-/// simplification halved, the call 1.1x faster; doc/Intrinsic_simplification/benchmarks.md).
-/// Smaller arrays, and other systems, get `std::allocator`.
+/// is mapped on its own (`mmap`), aligned on 2 MiB and advised to transparent huge pages
+/// (`madvise(MADV_HUGEPAGE)`, which Debian's default THP mode "madvise" honours): its first touch
+/// costs a page fault per 2 MiB instead of per 4 KiB, its random reads fewer TLB misses, and its
+/// memory goes back to the system when it is freed (measured: page faults of a 1M-point
+/// simplification 95k -> 41k; doc/Intrinsic_simplification/benchmarks.md). Smaller arrays, and
+/// other systems, get `std::allocator`.
 template <class T>
 struct Huge_page_allocator : std::allocator<T>
 {
@@ -87,11 +88,17 @@ struct Huge_page_allocator : std::allocator<T>
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (n >= huge_threshold / sizeof(T)) {
-      if (n > (std::numeric_limits<std::size_t>::max)() / sizeof(T) - huge_page) throw std::bad_alloc();
-      void* p = nullptr;
-      if (posix_memalign(&p, huge_page, rounded(n)) != 0) throw std::bad_alloc();
-      madvise(p, rounded(n), MADV_HUGEPAGE); // advice only: without THP, ordinary pages
-      return static_cast<T*>(p);
+      if (n > ((std::numeric_limits<std::size_t>::max)() - 2 * huge_page) / sizeof(T)) throw std::bad_alloc();
+      // Map one huge page more than needed, then unmap what lies outside the aligned range.
+      const std::size_t bytes = mapped_bytes(n);
+      void* p = mmap(nullptr, bytes + huge_page, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      char* const begin = static_cast<char*>(p);
+      char* const aligned = begin + ((huge_page - reinterpret_cast<std::uintptr_t>(begin) % huge_page) % huge_page);
+      if (aligned != begin) munmap(begin, std::size_t(aligned - begin));
+      if (aligned + bytes != begin + bytes + huge_page) munmap(aligned + bytes, std::size_t(begin + huge_page - aligned));
+      madvise(aligned, bytes, MADV_HUGEPAGE); // advice only: without THP, ordinary pages
+      return reinterpret_cast<T*>(aligned);
     }
 #endif
     return std::allocator<T>::allocate(n);
@@ -100,7 +107,7 @@ struct Huge_page_allocator : std::allocator<T>
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
     if (n >= huge_threshold / sizeof(T)) {
-      std::free(p);
+      munmap(p, mapped_bytes(n));
       return;
     }
 #endif
@@ -109,7 +116,7 @@ struct Huge_page_allocator : std::allocator<T>
 
 private:
   static constexpr std::size_t huge_page = std::size_t(1) << 21, huge_threshold = std::size_t(1) << 22;
-  static std::size_t rounded(std::size_t n) { return (n * sizeof(T) + huge_page - 1) & ~(huge_page - 1); }
+  static std::size_t mapped_bytes(std::size_t n) { return (n * sizeof(T) + huge_page - 1) & ~(huge_page - 1); }
 };
 template <class T, class U>
 bool operator==(const Huge_page_allocator<T>&, const Huge_page_allocator<U>&) noexcept { return true; }
