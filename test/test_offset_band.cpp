@@ -11,8 +11,10 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
+#include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <random>
@@ -273,4 +275,74 @@ BOOST_AUTO_TEST_CASE(sampled_average_spacing_matches_cgal)
       IS::internal::average_spacing<CGAL::Sequential_tag>(pts, CGAL::Identity_property_map<const Point>(), pts.size());
   BOOST_TEST_MESSAGE("average spacing: CGAL " << full << ", sampled " << sampled);
   BOOST_TEST(std::abs(sampled - full) <= 0.01 * full);
+}
+
+// Components by union-find (internal::label_components) against a breadth-first search written
+// here: the same labels (numbered in the order of their smallest node) and sizes, on a band with
+// many components (scattered clusters, several of one point) and on a connected sphere.
+BOOST_AUTO_TEST_CASE(component_labels_match_a_breadth_first_search)
+{
+  std::vector<Point> clusters;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.0, 10.0), jitter(-0.05, 0.05);
+  for (int c = 0; c < 40; ++c) {
+    const Point centre(coordinate(random), coordinate(random), coordinate(random));
+    for (int k = 0; k < 1 + c % 7 * 30; ++k)
+      clusters.push_back(centre + K::Vector_3(jitter(random), jitter(random), jitter(random)));
+  }
+  IS::Offset_band_parameters prm;
+  prm.spacing = 0.02;
+  prm.radius = 0.05;
+  const std::vector<Band> bands = {Band(clusters, prm), Band(analytic::sphere<Point>(20000, 1.0, 3), IS::default_offset_band_parameters(analytic::sphere<Point>(20000, 1.0, 3)))};
+  for (const Band& band : bands) {
+    std::vector<std::uint32_t> label;
+    const std::vector<std::size_t> size = IS::internal::label_components(band, label);
+    const std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> expected(band.number_of_nodes(), none);
+    std::vector<std::size_t> expected_size;
+    for (Band::Node s = 0; s < band.number_of_nodes(); ++s) {
+      if (expected[s] != none) continue;
+      const std::uint32_t c = std::uint32_t(expected_size.size());
+      std::queue<Band::Node> q;
+      q.push(s);
+      expected[s] = c;
+      std::size_t count = 0;
+      while (!q.empty()) {
+        const Band::Node n = q.front();
+        q.pop();
+        ++count;
+        for (int d = 0; d < 6; ++d) {
+          const Band::Node m = band.neighbor(n, d);
+          if (m != Band::null_node() && expected[m] == none) { expected[m] = c; q.push(m); }
+        }
+      }
+      expected_size.push_back(count);
+    }
+    BOOST_TEST_MESSAGE(expected_size.size() << " components over " << band.number_of_nodes() << " nodes");
+    BOOST_TEST(size.size() == expected_size.size());
+    BOOST_TEST((size == expected_size));
+    BOOST_TEST((label == expected));
+  }
+  BOOST_TEST(count_components(bands[0]) >= 30u); // the clusters are mostly apart
+}
+
+// The large arrays' allocator: contents kept through growth and copies, and on Linux an array of
+// 4 MiB or more starts on a 2 MiB boundary (its own mapping, advised to huge pages).
+BOOST_AUTO_TEST_CASE(huge_page_arrays_keep_their_contents)
+{
+  IS::internal::Large_vector<std::uint64_t> big;
+  for (std::uint64_t i = 0; i < 3000000; ++i) big.push_back(i * 2654435761u); // grows through small and large capacities
+  bool same = true;
+  for (std::uint64_t i = 0; i < big.size(); ++i) same = same && big[i] == i * 2654435761u;
+  BOOST_TEST(same);
+#if defined(__linux__)
+  BOOST_TEST(reinterpret_cast<std::uintptr_t>(big.data()) % (std::uintptr_t(1) << 21) == 0u);
+#endif
+  IS::internal::Large_vector<std::uint64_t> copy(big);
+  big.clear();
+  big.shrink_to_fit();
+  BOOST_TEST(copy.size() == 3000000u);
+  BOOST_TEST(copy[2999999] == std::uint64_t(2999999) * 2654435761u);
+  IS::internal::Large_vector<std::uint32_t> small(100, 7u); // below the threshold: std::allocator
+  BOOST_TEST(small[99] == 7u);
 }

@@ -96,7 +96,7 @@ struct Huge_page_allocator : std::allocator<T>
       char* const begin = static_cast<char*>(p);
       char* const aligned = begin + ((huge_page - reinterpret_cast<std::uintptr_t>(begin) % huge_page) % huge_page);
       if (aligned != begin) munmap(begin, std::size_t(aligned - begin));
-      if (aligned + bytes != begin + bytes + huge_page) munmap(aligned + bytes, std::size_t(begin + huge_page - aligned));
+      munmap(aligned + bytes, std::size_t(begin + huge_page - aligned)); // never empty: aligned < begin + huge_page
       madvise(aligned, bytes, MADV_HUGEPAGE); // advice only: without THP, ordinary pages
       return reinterpret_cast<T*>(aligned);
     }
