@@ -90,7 +90,7 @@ public:
   /// @}
 
   /// The value returned by `neighbor()` at the band boundary.
-  static constexpr Node null_node() { return (std::numeric_limits<Node>::max)(); }
+  static constexpr Node null_node() { return Node(0x7FFFFFFFu); } // no node has this index (the build refuses 2^31 - 1 nodes)
 
 private:
   // Storage key: (x / B, y / B, x % B, y % B, z) packed so that integer order is storage order.
@@ -101,11 +101,9 @@ private:
   // neighbour query reads one 16-byte record.
   typedef std::array<std::uint32_t, 4> Linked_node;
   static constexpr std::uint32_t z_flag = 0x80000000u, index_mask = 0x7FFFFFFFu;
-  static Node unlink(std::uint32_t link)
-  {
-    const std::uint32_t i = link & index_mask;
-    return i == index_mask ? null_node() : Node(i);
-  }
+  static_assert(null_node() == index_mask, "a missing link decodes to null_node()");
+  // A missing link holds index_mask, which is null_node(): decoding is one mask.
+  static Node unlink(std::uint32_t link) { return Node(link & index_mask); }
   static constexpr int coordinate_bits = 21;
   static constexpr std::int64_t max_cells_per_axis = (std::int64_t(1) << coordinate_bits) - 2;
 

@@ -51,7 +51,7 @@ public:
   void push(Node n, std::int64_t bucket)
   {
     if (bucket < current_ + window)
-      ring_[std::size_t(bucket % window)].push_back(n);
+      ring_[slot(bucket)].push_back(n);
     else {
       far_.emplace_back(bucket, n);
       far_min_ = (std::min)(far_min_, bucket);
@@ -64,7 +64,7 @@ public:
   {
     for (;;) {
       std::int64_t b = current_;
-      while (b < current_ + window && ring_[std::size_t(b % window)].empty()) ++b;
+      while (b < current_ + window && ring_[slot(b)].empty()) ++b;
       if (!far_.empty() && (far_min_ <= b || b == current_ + window)) { // the overflow comes first: slide the ring to it
         current_ = far_min_;
         redistribute();
@@ -73,14 +73,16 @@ public:
       if (b == current_ + window) return false;
       current_ = b;
       out.clear();
-      out.swap(ring_[std::size_t(b % window)]);
+      out.swap(ring_[slot(b)]);
       bucket = b;
       return true;
     }
   }
 
 private:
-  static constexpr std::int64_t window = 64;
+  static constexpr std::int64_t window = 64; // a power of two
+  // Buckets are >= 0: the ring slot is a mask, not a signed remainder.
+  static std::size_t slot(std::int64_t bucket) { return std::size_t(bucket) & std::size_t(window - 1); }
 
   void redistribute()
   {
@@ -88,7 +90,7 @@ private:
     far_min_ = (std::numeric_limits<std::int64_t>::max)();
     for (const auto& e : far_)
       if (e.first < current_ + window)
-        ring_[std::size_t(e.first % window)].push_back(e.second);
+        ring_[slot(e.first)].push_back(e.second);
       else {
         rest.push_back(e);
         far_min_ = (std::min)(far_min_, e.first);
