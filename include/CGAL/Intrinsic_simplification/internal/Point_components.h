@@ -42,8 +42,8 @@ std::vector<std::size_t> label_components(const Domain& domain, std::vector<std:
       if (a != b) parent[(std::max)(a, b)] = (std::min)(a, b);
     }
   }
-  // In node order a parent is smaller than its node, and already points at its root: one pass
-  // turns parents into component numbers.
+  // A parent is smaller than its node, so in node order its entry already holds its component
+  // number (whether or not it is the root): one pass turns parents into component numbers.
   std::vector<std::size_t> size;
   for (std::size_t i = 0; i < n; ++i) {
     if (parent[i] == i) {
