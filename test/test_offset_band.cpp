@@ -28,27 +28,40 @@ typedef IS::Offset_band_grid_3<K> Band;
 
 namespace {
 
-std::size_t count_components(const Band& band)
+// Reference components by breadth-first search: per node its component (numbered in the order of
+// their smallest node), and the size of each.
+struct Reference_components
 {
-  std::vector<char> seen(band.number_of_nodes(), 0);
-  std::size_t components = 0;
+  std::vector<std::uint32_t> label;
+  std::vector<std::size_t> size;
+};
+Reference_components reference_components(const Band& band)
+{
+  const std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  Reference_components rc;
+  rc.label.assign(band.number_of_nodes(), none);
   for (Band::Node s = 0; s < band.number_of_nodes(); ++s) {
-    if (seen[s]) continue;
-    ++components;
+    if (rc.label[s] != none) continue;
+    const std::uint32_t c = std::uint32_t(rc.size.size());
     std::queue<Band::Node> q;
     q.push(s);
-    seen[s] = 1;
+    rc.label[s] = c;
+    std::size_t count = 0;
     while (!q.empty()) {
       const Band::Node n = q.front();
       q.pop();
+      ++count;
       for (int d = 0; d < 6; ++d) {
         const Band::Node m = band.neighbor(n, d);
-        if (m != Band::null_node() && !seen[m]) { seen[m] = 1; q.push(m); }
+        if (m != Band::null_node() && rc.label[m] == none) { rc.label[m] = c; q.push(m); }
       }
     }
+    rc.size.push_back(count);
   }
-  return components;
+  return rc;
 }
+
+std::size_t count_components(const Band& band) { return reference_components(band).size.size(); }
 
 double dist(const Point& a, const Point& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
 
@@ -293,35 +306,16 @@ BOOST_AUTO_TEST_CASE(component_labels_match_a_breadth_first_search)
   IS::Offset_band_parameters prm;
   prm.spacing = 0.02;
   prm.radius = 0.05;
-  const std::vector<Band> bands = {Band(clusters, prm), Band(analytic::sphere<Point>(20000, 1.0, 3), IS::default_offset_band_parameters(analytic::sphere<Point>(20000, 1.0, 3)))};
+  const std::vector<Point> sphere = analytic::sphere<Point>(20000, 1.0, 3);
+  const std::vector<Band> bands = {Band(clusters, prm), Band(sphere, IS::default_offset_band_parameters(sphere))};
   for (const Band& band : bands) {
     std::vector<std::uint32_t> label;
     const std::vector<std::size_t> size = IS::internal::label_components(band, label);
-    const std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-    std::vector<std::uint32_t> expected(band.number_of_nodes(), none);
-    std::vector<std::size_t> expected_size;
-    for (Band::Node s = 0; s < band.number_of_nodes(); ++s) {
-      if (expected[s] != none) continue;
-      const std::uint32_t c = std::uint32_t(expected_size.size());
-      std::queue<Band::Node> q;
-      q.push(s);
-      expected[s] = c;
-      std::size_t count = 0;
-      while (!q.empty()) {
-        const Band::Node n = q.front();
-        q.pop();
-        ++count;
-        for (int d = 0; d < 6; ++d) {
-          const Band::Node m = band.neighbor(n, d);
-          if (m != Band::null_node() && expected[m] == none) { expected[m] = c; q.push(m); }
-        }
-      }
-      expected_size.push_back(count);
-    }
-    BOOST_TEST_MESSAGE(expected_size.size() << " components over " << band.number_of_nodes() << " nodes");
-    BOOST_TEST(size.size() == expected_size.size());
-    BOOST_TEST((size == expected_size));
-    BOOST_TEST((label == expected));
+    const Reference_components expected = reference_components(band);
+    BOOST_TEST_MESSAGE(expected.size.size() << " components over " << band.number_of_nodes() << " nodes");
+    BOOST_TEST(size.size() == expected.size.size());
+    BOOST_TEST((size == expected.size));
+    BOOST_TEST((label == expected.label));
   }
   BOOST_TEST(count_components(bands[0]) >= 30u); // the clusters are mostly apart
 }

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -28,7 +29,7 @@ std::vector<std::size_t> label_components(const Domain& domain, std::vector<std:
   const std::size_t n = domain.number_of_nodes();
   std::vector<std::uint32_t>& parent = label;
   parent.resize(n);
-  for (std::size_t i = 0; i < n; ++i) parent[i] = std::uint32_t(i);
+  std::iota(parent.begin(), parent.end(), std::uint32_t(0));
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;

@@ -8,13 +8,12 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <new>
 #include <type_traits>
 #include <utility>
-
-#include <cstdint>
-#include <limits>
 #include <vector>
 
 #if defined(__GLIBC__)
@@ -87,7 +86,7 @@ struct Huge_page_allocator : std::allocator<T>
   T* allocate(std::size_t n)
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (n >= huge_threshold / sizeof(T)) {
+    if (mapped(n)) {
       if (n > ((std::numeric_limits<std::size_t>::max)() - 2 * huge_page) / sizeof(T)) throw std::bad_alloc();
       // Map one huge page more than needed, then unmap what lies outside the aligned range.
       const std::size_t bytes = mapped_bytes(n);
@@ -106,7 +105,7 @@ struct Huge_page_allocator : std::allocator<T>
   void deallocate(T* p, std::size_t n) noexcept
   {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-    if (n >= huge_threshold / sizeof(T)) {
+    if (mapped(n)) {
       munmap(p, mapped_bytes(n));
       return;
     }
@@ -116,6 +115,8 @@ struct Huge_page_allocator : std::allocator<T>
 
 private:
   static constexpr std::size_t huge_page = std::size_t(1) << 21, huge_threshold = std::size_t(1) << 22;
+  // Whether an array of n elements has its own mapping (allocate() and deallocate() agree on it).
+  static bool mapped(std::size_t n) { return n >= huge_threshold / sizeof(T); }
   static std::size_t mapped_bytes(std::size_t n) { return (n * sizeof(T) + huge_page - 1) & ~(huge_page - 1); }
 };
 template <class T, class U>
