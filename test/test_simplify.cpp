@@ -135,6 +135,66 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
   }
 }
 
+// The guarantee in exact geodesic distances, not in the solver's: on a sphere and on a narrow
+// open cylinder (its circumference about 16 output spacings, so that the band's curvature
+// matters), every insertion radius is the sample's true distance to the samples before it, the
+// samples are rho apart and every input point lies within rho of a sample, all within the
+// checker's documented tolerance 3h (the density report gives it, h the grid spacing used). An
+// early radius spans much of the surface, where the first-order solver's relative error shows (at
+// most 6.2 % of a distance on a sphere, doc/Intrinsic_simplification/benchmarks.md, "Band radius
+// study"): a radius may be off by the tolerance plus 7 % of the distance.
+BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
+{
+  struct Analytic_case
+  {
+    std::string name;
+    std::vector<Point> pts;
+    std::function<double(const Point&, const Point&)> geodesic;
+  };
+  const double R = 0.3;
+  std::vector<Analytic_case> cases;
+  cases.push_back({"sphere", analytic::sphere<Point>(40000, 1.0),
+                   [](const Point& a, const Point& b) { return analytic::sphere_geodesic(a, b, 1.0); }});
+  cases.push_back({"cylinder", analytic::cylinder<Point>(40000, R, 6.0),
+                   [R](const Point& a, const Point& b) { return analytic::cylinder_geodesic(a, b, R); }});
+  const std::size_t M = 800;
+  for (const Analytic_case& c : cases) {
+    std::vector<double> radii;
+    IS::Density_report report;
+    std::vector<Point> out;
+    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+        c.pts, std::back_inserter(out),
+        ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)),
+                     CGAL::parameters::number_of_output_points(M)));
+    BOOST_REQUIRE(out.size() == M);
+    const double rho = radii.back(), tol = report.tolerance;
+    BOOST_TEST(tol > 0);
+    BOOST_TEST(tol < 0.5 * rho); // the tolerance is small against the output spacing (3h = 3 rho / 8 nominally)
+    // Insertion radius k against the exact distance to samples 0..k-1; the separation on the way.
+    double worst_radius_error = 0, worst_radius_excess = -1, separation = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 1; k < M; ++k) {
+      double d = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < k; ++j) d = (std::min)(d, c.geodesic(out[k], out[j]));
+      separation = (std::min)(separation, d);
+      worst_radius_error = (std::max)(worst_radius_error, std::abs(radii[k] - d));
+      worst_radius_excess = (std::max)(worst_radius_excess, std::abs(radii[k] - d) - (tol + 0.07 * d));
+    }
+    // Coverage: the largest exact distance from an input point to its nearest sample.
+    double coverage = 0;
+    for (const Point& p : c.pts) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const Point& q : out) d = (std::min)(d, c.geodesic(p, q));
+      coverage = (std::max)(coverage, d);
+    }
+    BOOST_TEST_MESSAGE(c.name << ": rho " << rho << ", tolerance " << tol << ", exact separation " << separation
+                              << ", exact coverage " << coverage << " (ratio " << coverage / separation
+                              << "), largest insertion radius error " << worst_radius_error);
+    BOOST_TEST(worst_radius_excess <= 0, c.name << ": an insertion radius is off by " << worst_radius_excess << " more than allowed");
+    BOOST_TEST(separation >= rho - tol, c.name << ": samples " << separation << " apart, rho " << rho);
+    BOOST_TEST(coverage <= rho + tol, c.name << ": a point lies " << coverage << " from the samples, rho " << rho);
+  }
+}
+
 // Coarse to fine: the same guarantee and about the same final quality as one grid; reproducible,
 // interruptible; every component gets its first sample first, as on one grid; the radii rise only
 // at level changes (at most one per coarse level), on a connected surface by at most a quarter
