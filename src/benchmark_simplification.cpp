@@ -248,17 +248,21 @@ struct Options
   bool large = false;
   bool skip_bruteforce = false;
   bool scaling = false;
+  std::vector<double> resolutions; // --grid-resolutions: extra rows of ours on coarser (or finer) grids
 };
 
 void usage(const char* argv0)
 {
   std::printf("usage: %s [--cases building,armadillo1m] [--large] [--skip-bruteforce] [--scaling]\n"
+              "          [--grid-resolutions K1,K2,...]\n"
               "  --cases            comma-separated among building (100k -> 1000 and -> 10000), armadillo1m\n"
               "                     (1M -> 10k), armadillo4m (4M -> 40k); default building,armadillo1m\n"
               "  --large            adds armadillo4m\n"
               "  --skip-bruteforce  no brute-force farthest point sampling\n"
               "  --scaling          time of ours against output size and input size (figure 7); alone, it\n"
-              "                     runs only this section (give --cases to run the cases too)\n",
+              "                     runs only this section (give --cases to run the cases too)\n"
+              "  --grid-resolutions one more row of ours per K, with the grid spacing h = S/K (S the ideal\n"
+              "                     output spacing s_avg sqrt(N/M); the default is K = 8): the speed/quality trade\n",
               argv0);
 }
 
@@ -289,6 +293,23 @@ Options parse(int argc, char** argv)
       o.skip_bruteforce = true;
     else if (a == "--scaling")
       o.scaling = true;
+    else if (a == "--grid-resolutions") {
+      if (i + 1 >= argc) throw std::invalid_argument("--grid-resolutions needs a comma-separated list of numbers");
+      std::stringstream ss(argv[++i]);
+      std::string tok;
+      while (std::getline(ss, tok, ',')) {
+        std::size_t used = 0;
+        double k = 0;
+        try {
+          k = std::stod(tok, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != tok.size() || !(k >= 1 && k <= 64))
+          throw std::invalid_argument("--grid-resolutions: '" + tok + "' is not a number in [1, 64]");
+        o.resolutions.push_back(k);
+      }
+    }
     else if (a == "--help" || a == "-h") {
       usage(argv[0]);
       std::exit(0);
@@ -384,12 +405,14 @@ struct Method_result
   std::string note;
 };
 
-// Ours, timed, without or with the density report, on one grid or coarse to fine.
+// Ours, timed, without or with the density report, on one grid or coarse to fine; `resolution`
+// > 0 sets the grid spacing to the ideal output spacing over it (the default is 8).
 Method_result run_ours(const std::vector<Point>& points, std::size_t M, bool with_report, IS::Density_report* report,
-                       bool coarse_to_fine = false)
+                       bool coarse_to_fine = false, double resolution = 0, double output_spacing = 0)
 {
   Method_result r;
   r.name = with_report ? "ours + density_report" : coarse_to_fine ? "ours, coarse_to_fine" : "ours";
+  if (resolution > 0) r.name = fmt("ours, h = S/%g", resolution);
   std::vector<Point> out;
   out.reserve(M);
   const Stage st = begin_stage();
@@ -398,6 +421,10 @@ Method_result run_ours(const std::vector<Point>& points, std::size_t M, bool wit
     CGAL::intrinsic_simplify_point_set<Fast_tag>(
         points, std::back_inserter(out),
         ISP::combine(ISP::density_report(std::ref(*report)), CGAL::parameters::number_of_output_points(M)));
+  else if (resolution > 0)
+    CGAL::intrinsic_simplify_point_set<Fast_tag>(
+        points, std::back_inserter(out),
+        ISP::combine(ISP::grid_spacing(output_spacing / resolution), CGAL::parameters::number_of_output_points(M)));
   else
     CGAL::intrinsic_simplify_point_set<Fast_tag>(
         points, std::back_inserter(out),
@@ -750,6 +777,10 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   results[1].has_samples = false; // same output as "ours"
   std::printf(", ours coarse_to_fine"); std::fflush(stdout);
   results.push_back(run_ours(points, M, false, nullptr, true));
+  for (double k : opt.resolutions) {
+    std::printf(" (%.2f s), ours h = S/%g", results.back().time_s, k); std::fflush(stdout);
+    results.push_back(run_ours(points, M, false, nullptr, false, k, s * std::sqrt(double(N) / double(M))));
+  }
   std::printf(" (%.2f s), grid", results.back().time_s); std::fflush(stdout);
   results.push_back(run_grid(points, M, s));
   std::printf(" (%.2f s tuning), hierarchy", results.back().tuning_s); std::fflush(stdout);
