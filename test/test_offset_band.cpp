@@ -13,12 +13,15 @@
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -288,6 +291,50 @@ BOOST_AUTO_TEST_CASE(sampled_average_spacing_matches_cgal)
       IS::internal::average_spacing<CGAL::Sequential_tag>(pts, CGAL::Identity_property_map<const Point>(), pts.size());
   BOOST_TEST_MESSAGE("average spacing: CGAL " << full << ", sampled " << sampled);
   BOOST_TEST(std::abs(sampled - full) <= 0.01 * full);
+}
+
+// The sampled spacing on a grid of cells (internal::mean_neighbor_distance_by_grid) is the kd-tree's
+// bit for bit: on a sphere (cells by x slab), on the same points shuffled (one sort of all), with
+// isolated points far away (queries the grid refuses, answered over every point), and it declines
+// a pile of points in one cell rather than scan it.
+BOOST_AUTO_TEST_CASE(grid_spacing_estimate_equals_the_kd_tree_one)
+{
+  typedef IS::internal::Large_vector<Point> Points;
+  auto sorted_distinct = [](std::vector<Point> pts) {
+    Points d(pts.begin(), pts.end());
+    std::sort(d.begin(), d.end(), K::Less_xyz_3());
+    d.erase(std::unique(d.begin(), d.end()), d.end());
+    return d;
+  };
+  const std::size_t queries = 100000;
+  auto compare = [&](const std::string& name, const Points& d, bool grid_expected) {
+    const std::size_t stride = d.size() / queries;
+    const double tree = IS::internal::mean_neighbor_distance_by_tree<CGAL::Sequential_tag>(d, stride, queries);
+    const std::optional<double> grid = IS::internal::mean_neighbor_distance_by_grid<CGAL::Sequential_tag>(d, stride, queries);
+    BOOST_TEST_MESSAGE(name << ": kd-tree " << tree << ", grid " << (grid ? std::to_string(*grid) : "declined"));
+    BOOST_TEST(bool(grid) == grid_expected, name);
+    if (grid) BOOST_TEST(*grid == tree, name); // exactly: the same neighbours, summed in the same order
+  };
+  std::vector<Point> sphere = analytic::sphere<Point>(300000, 1.0, 6);
+  const Points on_sphere = sorted_distinct(sphere);
+  compare("sphere", on_sphere, true);
+
+  Points shuffled = on_sphere;
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(4));
+  compare("sphere, shuffled", shuffled, true);
+
+  // 60 points 5 apart on a line far from the sphere, first in xyz order: a third of them are
+  // queries, each with its 6 neighbours beyond the grid's shells.
+  std::vector<Point> with_outliers = sphere;
+  for (int k = 0; k < 60; ++k) with_outliers.emplace_back(-100 - 5 * k, 0, 0);
+  compare("sphere and far points", sorted_distinct(with_outliers), true);
+
+  // Half the points in a ball 1e-4 wide: thousands in one cell.
+  std::vector<Point> piled = sphere;
+  std::mt19937 gen(8);
+  std::uniform_real_distribution<double> u(-5e-5, 5e-5);
+  for (int k = 0; k < 300000; ++k) piled.emplace_back(2 + u(gen), u(gen), u(gen));
+  compare("sphere and a pile", sorted_distinct(piled), false);
 }
 
 // Components by union-find (internal::label_components) against a breadth-first search written

@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_OFFSET_BAND_GRID_3_H
 
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Cell_grid_neighbors.h>
 #include <CGAL/Intrinsic_simplification/internal/bits.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
@@ -22,6 +23,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -777,12 +779,95 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
 
 namespace internal {
 
+// The mean, over the query points `distinct[q * stride]` (q < `queries`), of the average distance
+// from the query to its 7 nearest points (itself, at distance 0, and 6 neighbours, as CGAL's
+// compute_average_spacing()), summed in ascending order. By a kd-tree over every point:
+template <class ConcurrencyTag, class Point>
+double mean_neighbor_distance_by_tree(const Large_vector<Point>& distinct, std::size_t stride, std::size_t queries)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  typedef CGAL::Search_traits_3<Kernel> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  // Leaves of 40 points instead of 10: the same neighbours, a 1.3 times faster build (1M points).
+  typename Search::Tree tree(distinct.begin(), distinct.end(), typename Search::Splitter(40));
+  tree.template build<ConcurrencyTag>();
+  std::vector<double> sums(queries, 0);
+  for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
+    Search search(tree, distinct[q * stride], 7);
+    double sum = 0;
+    int count = 0;
+    for (auto it = search.begin(); it != search.end(); ++it, ++count) sum += std::sqrt(CGAL::to_double(it->second));
+    sums[q] = count > 0 ? sum / count : 0;
+  });
+  double total = 0;
+  for (double v : sums) total += v;
+  return total / double(queries);
+}
+
+// The same mean, bit for bit, on a grid of cells (Cell_grid_neighbors): one sort instead of a
+// kd-tree build, 4 times cheaper at 1M points and 8 times at 4M (benchmarks.md, session 8).
+// The cell side is 2.5 times the spacing a sample of 20,000 points predicts for a surface; only
+// the speed depends on it. Returns nullopt when the grid does not suit the data (a cell of more
+// than 4096 points, or more than 32 queries without their neighbours within its shells).
+template <class ConcurrencyTag, class Point>
+std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& distinct, std::size_t stride,
+                                                     std::size_t queries)
+{
+  const std::size_t m = distinct.size(), sample_stride = (std::max)(std::size_t(1), m / 20000);
+  std::vector<Point> sample;
+  for (std::size_t i = 0; i < m; i += sample_stride) sample.push_back(distinct[i]);
+  const double sample_spacing = CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(sample, 6));
+  const double cell = 2.5 * sample_spacing * std::sqrt(double(sample.size()) / double(m));
+  if (!(cell > 0) || !std::isfinite(cell)) return std::nullopt;
+  auto point_at = [&](std::size_t i) {
+    return Cell_grid_neighbors::Point{CGAL::to_double(distinct[i].x()), CGAL::to_double(distinct[i].y()),
+                                      CGAL::to_double(distinct[i].z())};
+  };
+  const Cell_grid_neighbors grid = Cell_grid_neighbors::build<ConcurrencyTag>(m, point_at, cell);
+  if (grid.largest_cell() > 4096) return std::nullopt;
+  std::vector<double> sums(queries, 0);
+  std::vector<char> refused(queries, 0);
+  for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
+    double d2[7];
+    if (!grid.nearest(point_at(q * stride), 7, d2)) {
+      refused[q] = 1;
+      return;
+    }
+    double sum = 0;
+    for (double d : d2) sum += std::sqrt(d);
+    sums[q] = sum / 7;
+  });
+  const std::size_t hard = std::size_t(std::count(refused.begin(), refused.end(), 1));
+  if (hard > 32) return std::nullopt;
+  for (std::size_t q = 0; q < queries; ++q)
+    if (refused[q]) { // far from the others: every point, in one pass
+      double d2[7];
+      int found = 0;
+      const auto p = point_at(q * stride);
+      for (std::size_t i = 0; i < m; ++i) {
+        const auto o = point_at(i);
+        const double dx = p[0] - o[0], dy = p[1] - o[1], dz = p[2] - o[2], d = dx * dx + dy * dy + dz * dz;
+        if (found == 7 && !(d < d2[6])) continue;
+        int j = found < 7 ? found++ : 6;
+        for (; j > 0 && d2[j - 1] > d; --j) d2[j] = d2[j - 1];
+        d2[j] = d;
+      }
+      double sum = 0;
+      for (double d : d2) sum += std::sqrt(d);
+      sums[q] = sum / 7;
+    }
+  double total = 0;
+  for (double v : sums) total += v;
+  return total / double(queries);
+}
+
 // CGAL's average spacing over 6 neighbours, of the distinct positions: exact duplicates (merged
 // scans have many) would pull the estimate to 0, and a kd-tree cannot split a pile of identical
 // points (CGAL's recursion overflows the stack on 100k copies of one point). Above 200,000
 // distinct points the average is taken over 100,000 query points evenly spread in sorted order
-// (the kd-tree still holds every point): the same estimator on a sample, where querying every
-// point costs seconds per million. Returns 0 when fewer than 7 positions are distinct.
+// (among every point): the same estimator on a sample, where querying every point costs seconds
+// per million; on a grid of cells, or a kd-tree where the grid does not suit the data.
+// Returns 0 when fewer than 7 positions are distinct.
 template <class ConcurrencyTag, class PointRange, class PointMap>
 double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
 {
@@ -798,24 +883,10 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
   const std::size_t sample_threshold = 200000, queries = 100000;
   if (m <= sample_threshold)
     return CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(distinct, 6));
-  typedef CGAL::Search_traits_3<Kernel> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  // Leaves of 40 points instead of 10: the same neighbours, a 1.3 times faster build (1M points).
-  typename Search::Tree tree(distinct.begin(), distinct.end(), typename Search::Splitter(40));
-  tree.template build<ConcurrencyTag>();
   const std::size_t stride = m / queries;
-  std::vector<double> sums(queries, 0);
-  for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
-    // As CGAL's estimator: the query itself (distance 0) and its 6 neighbours, averaged over the 7.
-    Search search(tree, distinct[q * stride], 7);
-    double sum = 0;
-    int count = 0;
-    for (auto it = search.begin(); it != search.end(); ++it, ++count) sum += std::sqrt(CGAL::to_double(it->second));
-    sums[q] = count > 0 ? sum / count : 0;
-  });
-  double total = 0;
-  for (double v : sums) total += v;
-  return total / double(queries);
+  if (const std::optional<double> by_grid = mean_neighbor_distance_by_grid<ConcurrencyTag>(distinct, stride, queries))
+    return *by_grid;
+  return mean_neighbor_distance_by_tree<ConcurrencyTag>(distinct, stride, queries);
 }
 
 } // namespace internal
