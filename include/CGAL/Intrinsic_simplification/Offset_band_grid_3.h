@@ -808,12 +808,14 @@ double mean_neighbor_distance_by_tree(const Large_vector<Point>& distinct, std::
 // kd-tree build, 4 times cheaper at 1M points and 8 times at 4M (benchmarks.md, session 8).
 // The cell side is 2.5 times the spacing a sample of 20,000 points predicts for a surface; only
 // the speed depends on it. Returns nullopt when the grid does not suit the data (a cell of more
-// than 4096 points, or more than 32 queries without their neighbours within its shells).
+// than 4096 points, or more than 32 queries without their neighbours within its shells; those up
+// to 32 are answered over every point).
 template <class ConcurrencyTag, class Point>
 std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& distinct, std::size_t stride,
                                                      std::size_t queries)
 {
   const std::size_t m = distinct.size(), sample_stride = (std::max)(std::size_t(1), m / 20000);
+  if (m >= (std::numeric_limits<std::uint32_t>::max)()) return std::nullopt; // the grid numbers points in 32 bits
   std::vector<Point> sample;
   for (std::size_t i = 0; i < m; i += sample_stride) sample.push_back(distinct[i]);
   const double sample_spacing = CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(sample, 6));
@@ -827,34 +829,24 @@ std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& 
   if (grid.largest_cell() > 4096) return std::nullopt;
   std::vector<double> sums(queries, 0);
   std::vector<char> refused(queries, 0);
+  auto mean_distance = [](const double* d2) {
+    double sum = 0;
+    for (int j = 0; j < 7; ++j) sum += std::sqrt(d2[j]);
+    return sum / 7;
+  };
   for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
     double d2[7];
-    if (!grid.nearest(point_at(q * stride), 7, d2)) {
+    if (grid.nearest(point_at(q * stride), 7, d2))
+      sums[q] = mean_distance(d2);
+    else
       refused[q] = 1;
-      return;
-    }
-    double sum = 0;
-    for (double d : d2) sum += std::sqrt(d);
-    sums[q] = sum / 7;
   });
-  const std::size_t hard = std::size_t(std::count(refused.begin(), refused.end(), 1));
-  if (hard > 32) return std::nullopt;
+  if (std::count(refused.begin(), refused.end(), 1) > 32) return std::nullopt;
   for (std::size_t q = 0; q < queries; ++q)
-    if (refused[q]) { // far from the others: every point, in one pass
+    if (refused[q]) { // far from the others: over every point
       double d2[7];
-      int found = 0;
-      const auto p = point_at(q * stride);
-      for (std::size_t i = 0; i < m; ++i) {
-        const auto o = point_at(i);
-        const double dx = p[0] - o[0], dy = p[1] - o[1], dz = p[2] - o[2], d = dx * dx + dy * dy + dz * dz;
-        if (found == 7 && !(d < d2[6])) continue;
-        int j = found < 7 ? found++ : 6;
-        for (; j > 0 && d2[j - 1] > d; --j) d2[j] = d2[j - 1];
-        d2[j] = d;
-      }
-      double sum = 0;
-      for (double d : d2) sum += std::sqrt(d);
-      sums[q] = sum / 7;
+      grid.nearest_by_scan(point_at(q * stride), 7, d2);
+      sums[q] = mean_distance(d2);
     }
   double total = 0;
   for (double v : sums) total += v;

@@ -59,12 +59,7 @@ public:
       to_face = (std::min)(to_face, cell_ * (std::min)(u - double(c[a]), double(c[a] + 1) - u));
     }
     int found = 0;
-    auto offer = [&](double d2) {
-      if (found == k && !(d2 < out[k - 1])) return;
-      int i = found < k ? found++ : k - 1;
-      for (; i > 0 && out[i - 1] > d2; --i) out[i] = out[i - 1];
-      out[i] = d2;
-    };
+    auto offer = [&](double d2) { keep_smallest(d2, k, out, found); };
     auto scan = [&](std::int64_t x, std::int64_t y, std::int64_t z) {
       if (x < 0 || y < 0 || z < 0 || x > max_coordinate || y > max_coordinate || z > max_coordinate) return;
       const std::uint64_t key = (std::uint64_t(x) << 42) | (std::uint64_t(y) << 21) | std::uint64_t(z);
@@ -92,7 +87,29 @@ public:
     return false;
   }
 
+  /// Same as `nearest()`, over every point (for the queries it refuses).
+  bool nearest_by_scan(const Point& q, int k, double* out) const
+  {
+    if (k < 1 || k > max_k || std::size_t(k) > count_) return false;
+    int found = 0;
+    for (std::size_t j = 0; j < count_; ++j) {
+      const double* p = &xyz_[3 * j];
+      const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      keep_smallest(dx * dx + dy * dy + dz * dz, k, out, found);
+    }
+    return true;
+  }
+
 private:
+  // The k smallest values offered so far, ascending, in out[0, found).
+  static void keep_smallest(double d2, int k, double* out, int& found)
+  {
+    if (found == k && !(d2 < out[k - 1])) return;
+    int i = found < k ? found++ : k - 1;
+    for (; i > 0 && out[i - 1] > d2; --i) out[i] = out[i - 1];
+    out[i] = d2;
+  }
+
   static constexpr std::int64_t max_coordinate = (std::int64_t(1) << 21) - 1;
   struct Keyed_point // trivial, so that the array is not zeroed before its parallel fill
   {
