@@ -295,7 +295,9 @@ Options parse(int argc, char** argv)
       o.scaling = true;
     else if (a == "--grid-resolutions") {
       if (i + 1 >= argc) throw std::invalid_argument("--grid-resolutions needs a comma-separated list of numbers");
-      std::stringstream ss(argv[++i]);
+      const std::string list = argv[++i];
+      if (list.empty() || list.back() == ',') throw std::invalid_argument("--grid-resolutions: empty entry in '" + list + "'");
+      std::stringstream ss(list);
       std::string tok;
       while (std::getline(ss, tok, ',')) {
         std::size_t used = 0;
@@ -305,8 +307,8 @@ Options parse(int argc, char** argv)
         } catch (const std::exception&) {
           used = 0;
         }
-        if (used != tok.size() || !(k >= 1 && k <= 64))
-          throw std::invalid_argument("--grid-resolutions: '" + tok + "' is not a number in [1, 64]");
+        if (tok.empty() || used != tok.size() || !(k >= 1 && k <= 16))
+          throw std::invalid_argument("--grid-resolutions: '" + tok + "' is not a number in [1, 16]");
         o.resolutions.push_back(k);
       }
     }

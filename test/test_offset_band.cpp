@@ -294,9 +294,9 @@ BOOST_AUTO_TEST_CASE(sampled_average_spacing_matches_cgal)
 }
 
 // The sampled spacing on a grid of cells (internal::mean_neighbor_distance_by_grid) is the kd-tree's
-// bit for bit: on a sphere (cells by x slab), on the same points shuffled (one sort of all), with
-// isolated points far away (queries the grid refuses, answered over every point), and it declines
-// a pile of points in one cell rather than scan it.
+// bit for bit, sequentially and in parallel: on a sphere (cells by x slab), on the same points
+// shuffled (one sort of all), with isolated points far away (queries the grid refuses, answered
+// over every point); and it declines thousands of refused queries, and a pile of points in one cell.
 BOOST_AUTO_TEST_CASE(grid_spacing_estimate_equals_the_kd_tree_one)
 {
   typedef IS::internal::Large_vector<Point> Points;
@@ -314,6 +314,9 @@ BOOST_AUTO_TEST_CASE(grid_spacing_estimate_equals_the_kd_tree_one)
     BOOST_TEST_MESSAGE(name << ": kd-tree " << tree << ", grid " << (grid ? std::to_string(*grid) : "declined"));
     BOOST_TEST(bool(grid) == grid_expected, name);
     if (grid) BOOST_TEST(*grid == tree, name); // exactly: the same neighbours, summed in the same order
+    const std::optional<double> parallel = IS::internal::mean_neighbor_distance_by_grid<CGAL::Parallel_tag>(d, stride, queries);
+    BOOST_TEST(bool(parallel) == grid_expected, name << ", Parallel_tag");
+    if (parallel) BOOST_TEST(*parallel == tree, name << ", Parallel_tag");
   };
   std::vector<Point> sphere = analytic::sphere<Point>(300000, 1.0, 6);
   const Points on_sphere = sorted_distinct(sphere);
@@ -328,6 +331,19 @@ BOOST_AUTO_TEST_CASE(grid_spacing_estimate_equals_the_kd_tree_one)
   std::vector<Point> with_outliers = sphere;
   for (int k = 0; k < 60; ++k) with_outliers.emplace_back(-100 - 5 * k, 0, 0);
   compare("sphere and far points", sorted_distinct(with_outliers), true);
+
+  // Every 20th point (in x order) on a dense line, the others scattered in a slab 200 wide: the
+  // grid's cells come from the spacing of a sample of every 20th point, so they are far too small
+  // for the scattered queries, which it refuses by the thousand (declined after 32).
+  std::vector<Point> blind;
+  std::uniform_real_distribution<double> wide(-100, 100);
+  std::mt19937 blind_gen(9);
+  for (int i = 0; i < 400000; ++i)
+    if (i % 20 == 0)
+      blind.emplace_back(i * 1e-6, 0, 0);
+    else
+      blind.emplace_back(i * 1e-6, wide(blind_gen), wide(blind_gen));
+  compare("line and scattered points", sorted_distinct(blind), false);
 
   // Half the points in a ball 1e-4 wide: thousands in one cell.
   std::vector<Point> piled = sphere;

@@ -829,19 +829,26 @@ std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& 
   if (grid.largest_cell() > 4096) return std::nullopt;
   std::vector<double> sums(queries, 0);
   std::vector<char> refused(queries, 0);
+  // Past 32 refusals the grid is declined: the other queries stop at once (a refused one has
+  // searched thousands of cells).
+  const std::size_t most_refused = 32;
+  std::atomic<std::size_t> refusals(0);
   auto mean_distance = [](const double* d2) {
     double sum = 0;
     for (int j = 0; j < 7; ++j) sum += std::sqrt(d2[j]);
     return sum / 7;
   };
   for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
+    if (refusals.load(std::memory_order_relaxed) > most_refused) return;
     double d2[7];
     if (grid.nearest(point_at(q * stride), 7, d2))
       sums[q] = mean_distance(d2);
-    else
+    else {
       refused[q] = 1;
+      refusals.fetch_add(1, std::memory_order_relaxed);
+    }
   });
-  if (std::count(refused.begin(), refused.end(), 1) > 32) return std::nullopt;
+  if (refusals.load() > most_refused) return std::nullopt;
   for (std::size_t q = 0; q < queries; ++q)
     if (refused[q]) { // far from the others: over every point
       double d2[7];

@@ -79,9 +79,10 @@ public:
           for (std::int64_t dz = -r; dz <= r; dz += (side || r == 0) ? 1 : 2 * r)
             scan(c[0] + dx, c[1] + dy, c[2] + dz);
         }
-      // Every point beyond shell r is at least r cells and the way to q's own cell face away (less
-      // a hair, for a point rounded into the next cell).
-      const double beyond = (std::max)(0.0, double(r) * cell_ + to_face - 1e-9 * cell_);
+      // Every point beyond shell r is at least r cells and the way to q's own cell face away, less
+      // the rounding of the cell coordinates of q and of that point: u = (x - origin) / cell is at
+      // most 2^21 (the cell is widened to make it so), so each is off by at most 2^21 ulps of 1.
+      const double beyond = (std::max)(0.0, double(r) * cell_ + to_face - rounding_margin * cell_);
       if (found == k && out[k - 1] <= beyond * beyond) return true;
     }
     return false;
@@ -111,6 +112,8 @@ private:
   }
 
   static constexpr std::int64_t max_coordinate = (std::int64_t(1) << 21) - 1;
+  // Twice the rounding of two cell coordinates below 2^21 (in cells).
+  static constexpr double rounding_margin = 4 * double(max_coordinate + 1) * std::numeric_limits<double>::epsilon();
   struct Keyed_point // trivial, so that the array is not zeroed before its parallel fill
   {
     std::uint64_t key;
@@ -137,6 +140,10 @@ private:
     for (int a = 0; a < 3; ++a) {
       origin_[a] = n > 0 ? lo[a] : 0;
       if (n > 0) cell_ = (std::max)(cell_, (hi[a] - lo[a]) / double(max_coordinate - 1));
+    }
+    if (!std::isfinite(cell_)) { // an extent beyond the doubles: one cell, which callers decline
+      count_ = largest_cell_ = n;
+      return;
     }
     Keyed_points keyed(n); // not zeroed: every entry is written below
     for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
