@@ -300,11 +300,9 @@ BOOST_AUTO_TEST_CASE(sampled_average_spacing_matches_cgal)
 BOOST_AUTO_TEST_CASE(grid_spacing_estimate_equals_the_kd_tree_one)
 {
   typedef IS::internal::Large_vector<Point> Points;
-  auto sorted_distinct = [](std::vector<Point> pts) {
-    Points d(pts.begin(), pts.end());
-    std::sort(d.begin(), d.end(), K::Less_xyz_3());
-    d.erase(std::unique(d.begin(), d.end()), d.end());
-    return d;
+  auto sorted_distinct = [](const std::vector<Point>& pts) {
+    return IS::internal::sorted_distinct_points<CGAL::Sequential_tag>(pts, CGAL::Identity_property_map<const Point>(),
+                                                                       pts.size());
   };
   const std::size_t queries = 100000;
   auto compare = [&](const std::string& name, const Points& d, bool grid_expected) {

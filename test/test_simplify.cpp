@@ -49,6 +49,23 @@ std::vector<Point> read_data_points(const std::string& name)
 // A point set and the output size to simplify it to.
 struct Sized_case { std::string name; std::vector<Point> pts; std::size_t size; };
 
+// The default simplification of `pts` to `size` points, with its insertion radii and density report.
+struct Reported_result
+{
+  std::vector<Point> out;
+  std::vector<double> radii;
+  IS::Density_report report;
+};
+Reported_result simplify_with_report(const std::vector<Point>& pts, std::size_t size)
+{
+  Reported_result r;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      pts, std::back_inserter(r.out),
+      ISP::combine(ISP::insertion_radii(std::ref(r.radii)), ISP::density_report(std::ref(r.report)),
+                   CGAL::parameters::number_of_output_points(size)));
+  return r;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(matches_brute_force_farthest_point_sampling)
@@ -116,13 +133,10 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
   cases.push_back({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
   cases.push_back({"building 2000", read_data_points("points_3/building.ply"), 2000});
   for (const Sized_case& c : cases) {
-    std::vector<double> radii;
-    IS::Density_report report;
-    std::vector<Point> out;
-    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-        c.pts, std::back_inserter(out),
-        ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)),
-                     CGAL::parameters::number_of_output_points(c.size)));
+    const Reported_result r = simplify_with_report(c.pts, c.size);
+    const std::vector<Point>& out = r.out;
+    const std::vector<double>& radii = r.radii;
+    const IS::Density_report& report = r.report;
     BOOST_TEST_MESSAGE(c.name << ": " << report.to_json());
     BOOST_TEST(out.size() == c.size);
     BOOST_TEST(radii.size() == c.size);
@@ -159,15 +173,11 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
                    [R](const Point& a, const Point& b) { return analytic::cylinder_geodesic(a, b, R); }});
   const std::size_t M = 800;
   for (const Analytic_case& c : cases) {
-    std::vector<double> radii;
-    IS::Density_report report;
-    std::vector<Point> out;
-    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-        c.pts, std::back_inserter(out),
-        ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)),
-                     CGAL::parameters::number_of_output_points(M)));
+    const Reported_result r = simplify_with_report(c.pts, M);
+    const std::vector<Point>& out = r.out;
+    const std::vector<double>& radii = r.radii;
     BOOST_REQUIRE(out.size() == M);
-    const double rho = radii.back(), tol = report.tolerance;
+    const double rho = radii.back(), tol = r.report.tolerance;
     BOOST_TEST(tol > 0);
     BOOST_TEST(tol < 0.5 * rho); // the tolerance is small against the output spacing (3h = 3 rho / 8 nominally)
     // Insertion radius k against the exact distance to samples 0..k-1; the separation on the way.

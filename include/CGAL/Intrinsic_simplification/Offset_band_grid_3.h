@@ -860,6 +860,21 @@ std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& 
   return total / double(queries);
 }
 
+// The distinct positions of the `n` points, in Less_xyz_3 order: what the spacing estimates read.
+template <class ConcurrencyTag, class PointRange, class PointMap>
+Large_vector<typename boost::property_traits<PointMap>::value_type>
+sorted_distinct_points(const PointRange& points, PointMap point_map, std::size_t n)
+{
+  typedef typename boost::property_traits<PointMap>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  Large_vector<Point> distinct;
+  distinct.reserve(n);
+  for (const auto& item : points) distinct.push_back(get(point_map, item));
+  internal::sort<ConcurrencyTag>(distinct.begin(), distinct.end(), typename Kernel::Less_xyz_3());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  return distinct;
+}
+
 // CGAL's average spacing over 6 neighbours, of the distinct positions: exact duplicates (merged
 // scans have many) would pull the estimate to 0, and a kd-tree cannot split a pile of identical
 // points (CGAL's recursion overflows the stack on 100k copies of one point). Above 200,000
@@ -870,13 +885,7 @@ std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& 
 template <class ConcurrencyTag, class PointRange, class PointMap>
 double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
 {
-  typedef typename boost::property_traits<PointMap>::value_type Point;
-  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
-  internal::Large_vector<Point> distinct;
-  distinct.reserve(n);
-  for (const auto& item : points) distinct.push_back(get(point_map, item));
-  internal::sort<ConcurrencyTag>(distinct.begin(), distinct.end(), typename Kernel::Less_xyz_3());
-  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const auto distinct = sorted_distinct_points<ConcurrencyTag>(points, point_map, n);
   const std::size_t m = distinct.size();
   if (m < 7) return 0;
   const std::size_t sample_threshold = 200000, queries = 100000;

@@ -43,7 +43,6 @@ public:
   }
 
   std::size_t largest_cell() const { return largest_cell_; }
-  double cell_size() const { return cell_; }
 
   /// The `k` smallest squared distances from `q` to the points, ascending, in `out` (at most
   /// `max_k`); false when they are not all within `max_shells` shells, or fewer than `k` points exist.
