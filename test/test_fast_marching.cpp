@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Intrinsic_simplification developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Fast Marching in the offset band against surfaces with known geodesics (plane, sphere,
-// cylinder), against itself (incremental vs multi-source), and against the Eikonal equation's
-// scaling with the speed.
+// The source-aware front propagation in the offset band against distances no one here computed:
+// straight segments (Euclidean distances, exact up to single precision), bends around a fold
+// (unrolled distances on a dihedral and a cylinder), great circles on a sphere; against itself
+// (incremental vs multi-source, buckets vs heap, every heap), and against the speed's scaling.
 
 #define BOOST_TEST_MODULE fast_marching
 #include <boost/test/included/unit_test.hpp>
@@ -12,7 +13,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
-#include <CGAL/tags.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 
 #include <algorithm>
@@ -31,45 +31,6 @@ typedef IS::Fast_marching_3<Band> Fmm;
 
 namespace {
 
-// Arrival time at an arbitrary point of the band: trilinear interpolation of the node times.
-double time_at(const Band& band, const Fmm& fmm, const Point& p)
-{
-  std::vector<std::pair<Band::Node, double> > w;
-  band.interpolation_weights(p, std::back_inserter(w));
-  double t = 0;
-  for (const auto& nw : w) t += nw.second * fmm.time(nw.first);
-  return t;
-}
-
-struct Errors
-{
-  double max_relative = 0, mean_relative = 0, mean_absolute = 0;
-  std::size_t count = 0;
-};
-
-// Errors of T from `source` against `geodesic` at the points whose geodesic distance is at least `min_distance`.
-Errors measure(const Band& band, IS::Fmm_order order, const std::vector<Point>& pts, std::size_t source,
-               const std::function<double(const Point&, const Point&)>& geodesic, double min_distance,
-               double max_distance = std::numeric_limits<double>::infinity())
-{
-  Fmm fmm(band, order);
-  fmm.add_source(pts[source], 0);
-  fmm.propagate();
-  Errors e;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const double g = geodesic(pts[source], pts[i]);
-    if (g < min_distance || g > max_distance) continue;
-    const double err = std::abs(time_at(band, fmm, pts[i]) - g);
-    e.max_relative = std::max(e.max_relative, err / g);
-    e.mean_relative += err / g;
-    e.mean_absolute += err;
-    ++e.count;
-  }
-  e.mean_relative /= double(e.count);
-  e.mean_absolute /= double(e.count);
-  return e;
-}
-
 double euclidean(const Point& a, const Point& b) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b))); }
 
 // A rotation to a generic orientation, so that a planar band is not aligned with the grid.
@@ -87,6 +48,12 @@ std::vector<Point> tilted_plane(std::size_t n)
   return pts;
 }
 
+// The band the simplification uses by default: spacing s (the average spacing), radius 2 s.
+Band default_band(const std::vector<Point>& pts)
+{
+  return Band(pts, IS::default_offset_band_parameters(pts, CGAL::Identity_property_map<Point>(), 1.0, 2.0, 0));
+}
+
 std::size_t closest_to(const std::vector<Point>& pts, const Point& q)
 {
   std::size_t best = 0;
@@ -95,64 +62,233 @@ std::size_t closest_to(const std::vector<Point>& pts, const Point& q)
   return best;
 }
 
+// Relative errors of the solver's distances at the input points against `reference`, over the
+// points whose reference distance lies in [lo, hi].
+struct Errors
+{
+  double max_over = 0, max_under = 0, mean = 0; // (t - ref) / ref: largest above, largest below, mean
+  double min_over_euclidean = std::numeric_limits<double>::infinity(); // smallest t / |p - source|
+  std::size_t count = 0;
+};
+Errors measure(const Band& band, const Fmm& fmm, const std::vector<Point>& pts, const Point& source,
+               const std::function<double(const Point&)>& reference, double lo, double hi)
+{
+  Errors e;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double g = reference(pts[i]);
+    const double t = fmm.time_at(pts[i], band.home_node(i));
+    const double d = euclidean(pts[i], source);
+    if (d > 0) e.min_over_euclidean = std::min(e.min_over_euclidean, t / d);
+    if (g < lo || g > hi) continue;
+    const double rel = (t - g) / g;
+    e.max_over = std::max(e.max_over, rel);
+    e.max_under = std::max(e.max_under, -rel);
+    e.mean += rel;
+    ++e.count;
+  }
+  e.mean /= double(std::max<std::size_t>(1, e.count));
+  return e;
+}
+
 } // namespace
 
-BOOST_AUTO_TEST_CASE(plane_error_bound_and_convergence)
+// Wherever the straight segment from the source stays in the band (a plane patch, tilted against
+// the grid), the distance is the Euclidean distance to the nearest source, up to single precision:
+// several sources, inserted one by one, by sweep() and by propagate(). The band's cells are a
+// staircase of its smooth boundary: a segment cutting a corner of it by more than half a spacing
+// counts as leaving the band, and the path bends there, so nodes on the boundary (and, rarely,
+// nodes in the shadow of a bump of it: measured 1 in 10,000 input points, by 0.17 %) may arrive
+// later, by less than two spacings (measured 1.63). Never earlier than the straight segment.
+struct Straight_errors
 {
-  const std::vector<Point> pts = tilted_plane(60000);
-  // Source near the middle of the patch; distances up to 0.35 stay inside it.
-  const std::size_t centre = closest_to(pts, tilt(Point(0.5, 0.5, 0)));
-  const IS::Offset_band_parameters coarse = IS::default_offset_band_parameters(pts);
-  // Convergence: halve h at the same radius (the band gets twice as many nodes thick). Halving both
-  // does not converge: Memoli and Sapiro's bound needs h/r -> 0.
-  IS::Offset_band_parameters fine = coarse;
-  fine.spacing /= 2;
-  const Band band_coarse(pts, coarse), band_fine(pts, fine);
-  const auto geodesic = [](const Point& a, const Point& b) { return euclidean(a, b); };
-  for (IS::Fmm_order order : {IS::Fmm_order::first, IS::Fmm_order::second}) {
-    const Errors ec = measure(band_coarse, order, pts, centre, geodesic, 0.1, 0.35);
-    const Errors ef = measure(band_fine, order, pts, centre, geodesic, 0.1, 0.35);
-    BOOST_TEST_MESSAGE("plane order " << int(order) + 1 << ": h=" << coarse.spacing << " max " << ec.max_relative
-                       << " mean " << ec.mean_relative << " | h=" << fine.spacing << " max " << ef.max_relative
-                       << " mean " << ef.mean_relative);
-    // Measured: first order 4.1% max, 2.1% mean at >= 29 h from the source; second order 0.7%, 0.26%.
-    BOOST_TEST(ec.max_relative < (order == IS::Fmm_order::first ? 0.05 : 0.01));
-    BOOST_TEST(ef.mean_absolute < 0.75 * ec.mean_absolute);
+  double worst_point = 0, below = 0, worst_boundary = 0; // relative, relative, absolute / h
+  std::size_t points_off = 0, interior_off = 0, points = 0, interior = 0;
+};
+template <class Nearest>
+Straight_errors straight_errors(const Band& band, const Fmm& fmm, const std::vector<Point>& pts, const Nearest& nearest)
+{
+  Straight_errors e;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double g = nearest(pts[i]);
+    if (g == 0) continue;
+    // From the anchors of the home node and its neighbours, as the sampler evaluates a point (a
+    // point next to a bisector may be nearer to the source of the cell across).
+    const Band::Node home = band.home_node(i);
+    double t = fmm.time_at(pts[i], home);
+    for (int d = 0; d < 6; ++d)
+      if (band.neighbor(home, d) != Band::null_node()) t = std::min(t, fmm.time_at_from(pts[i], band.neighbor(home, d)));
+    const double rel = std::abs(t - g) / g;
+    e.worst_point = std::max(e.worst_point, rel);
+    e.points_off += rel > 1e-6;
+    ++e.points;
+  }
+  for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
+    const double g = nearest(band.position(n)), rel = (fmm.time(n) - g) / std::max(g, 1e-300);
+    e.below = std::max(e.below, -rel);
+    if (band.is_on_boundary(n))
+      e.worst_boundary = std::max(e.worst_boundary, (fmm.time(n) - g) / band.spacing());
+    else {
+      e.interior_off += std::abs(rel) > 1e-6;
+      ++e.interior;
+    }
+  }
+  return e;
+}
+
+BOOST_AUTO_TEST_CASE(straight_segments_give_euclidean_distances)
+{
+  const std::vector<Point> pts = tilted_plane(20000);
+  const Band band = default_band(pts);
+  const std::vector<std::size_t> sources = {0, 7001, 12345, 19999, 4242};
+  for (bool by_sweep : {true, false}) {
+    Fmm fmm(band);
+    std::vector<Point> seeded;
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      fmm.add_source(pts[sources[k]], Fmm::Label(k));
+      seeded.push_back(pts[sources[k]]);
+      if (by_sweep) fmm.sweep(); else fmm.propagate();
+      const Straight_errors e = straight_errors(band, fmm, pts, [&](const Point& p) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const Point& s : seeded) d = std::min(d, euclidean(p, s));
+        return d;
+      });
+      BOOST_TEST_MESSAGE((by_sweep ? "sweep" : "propagate") << ", " << k + 1 << " sources: input points off by more than 1e-6: "
+                         << e.points_off << " of " << e.points << " (worst " << e.worst_point << "), interior nodes off: "
+                         << e.interior_off << " of " << e.interior << ", boundary nodes late by at most " << e.worst_boundary
+                         << " h, largest shortfall " << e.below << ", bends " << fmm.number_of_bends());
+      BOOST_TEST(e.below <= 1e-6); // never shorter than the straight segment
+      BOOST_TEST(e.points_off <= e.points / 2000);
+      BOOST_TEST(e.worst_point <= 0.005);
+      BOOST_TEST(e.interior_off <= e.interior / 100);
+      BOOST_TEST(e.worst_boundary <= 2.0);
+    }
   }
 }
 
-BOOST_AUTO_TEST_CASE(sphere_great_circle_distances)
+// Inside a convex band (a solid ball of points) every straight segment stays in.
+BOOST_AUTO_TEST_CASE(convex_band_is_exact_inside)
 {
-  const std::vector<Point> pts = analytic::sphere<Point>(200000, 1.0);
-  const IS::Offset_band_parameters prm = IS::default_offset_band_parameters(pts);
-  const Band band(pts, prm);
-  const auto geodesic = [](const Point& a, const Point& b) { return analytic::sphere_geodesic(a, b, 1.0); };
-  const Errors e1 = measure(band, IS::Fmm_order::first, pts, 0, geodesic, 0.2);
-  const Errors e2 = measure(band, IS::Fmm_order::second, pts, 0, geodesic, 0.2);
-  BOOST_TEST_MESSAGE("sphere h=" << prm.spacing << " r=" << prm.radius << " nodes=" << band.number_of_nodes()
-                     << ": first order max " << e1.max_relative << " mean " << e1.mean_relative
-                     << "; second order max " << e2.max_relative << " mean " << e2.mean_relative);
-  BOOST_TEST(e1.count > 150000u);
-  BOOST_TEST(e1.max_relative <= 0.03);
-  BOOST_TEST(e1.mean_relative <= 0.015);
-  BOOST_TEST(e2.max_relative <= 0.6 * e1.max_relative);
-  BOOST_TEST(e2.mean_relative <= 0.015);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point> pts;
+  while (pts.size() < 30000) {
+    const Point p(u(random), u(random), u(random));
+    if (p.x() * p.x() + p.y() * p.y() + p.z() * p.z() <= 1) pts.push_back(p);
+  }
+  const Band band = default_band(pts);
+  Fmm fmm(band);
+  fmm.add_source(pts[0], 0);
+  fmm.add_source(pts[1], 1);
+  fmm.sweep();
+  const Straight_errors e = straight_errors(band, fmm, pts, [&](const Point& p) { return std::min(euclidean(p, pts[0]), euclidean(p, pts[1])); });
+  BOOST_TEST_MESSAGE("solid ball: interior nodes off by more than 1e-6: " << e.interior_off << " of " << e.interior
+                     << ", boundary nodes late by at most " << e.worst_boundary << " h, input points off " << e.points_off
+                     << " (worst " << e.worst_point << ")");
+  BOOST_TEST(e.interior_off == 0u);
+  BOOST_TEST(e.points_off == 0u);
+  BOOST_TEST(e.below <= 1e-6);
+  BOOST_TEST(e.worst_boundary <= 2.0);
 }
 
-BOOST_AUTO_TEST_CASE(cylinder_geodesics_unroll_to_straight_lines)
+// Around a fold the path bends: on two half-planes meeting at an angle (90 and 30 degrees), the
+// distance to a point of the other face is the unfolded one; the solver's polyline is never
+// shorter than the straight segment and within a few percent of the unfolded distance.
+BOOST_AUTO_TEST_CASE(dihedral_bends_follow_the_unfolded_distance)
 {
-  const double R = 1.0, H = 3.0;
-  const std::vector<Point> pts = analytic::cylinder<Point>(150000, R, H);
-  const std::size_t source = closest_to(pts, Point(R, 0, H / 2));
-  const Band band(pts, IS::default_offset_band_parameters(pts));
-  const auto geodesic = [R](const Point& a, const Point& b) { return analytic::cylinder_geodesic(a, b, R); };
-  // Up to 1.4: the geodesics stay on the open cylinder (away from its ends at z = 0 and z = H).
-  const Errors e1 = measure(band, IS::Fmm_order::first, pts, source, geodesic, 0.3, 1.4);
-  const Errors e2 = measure(band, IS::Fmm_order::second, pts, source, geodesic, 0.3, 1.4);
-  BOOST_TEST_MESSAGE("cylinder: first order max " << e1.max_relative << " mean " << e1.mean_relative
-                     << "; second order max " << e2.max_relative << " mean " << e2.mean_relative);
-  BOOST_TEST(e1.max_relative <= 0.03);
-  BOOST_TEST(e2.max_relative <= 0.02);
+  for (double degrees : {90.0, 30.0}) {
+    const double a = degrees * analytic::pi / 180;
+    // Face 0: y = 0, x in [0, 1]; face 1: the same rotated by a about the z axis; z in [0, 1].
+    std::mt19937 random(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Point> pts;
+    std::vector<int> face;
+    for (int i = 0; i < 40000; ++i) {
+      const double r = u(random), z = u(random);
+      const int f = i % 2;
+      pts.push_back(f == 0 ? Point(r, 0, z) : Point(r * std::cos(a), r * std::sin(a), z));
+      face.push_back(f);
+    }
+    const Band band = default_band(pts);
+    const Point source(0.5, 0, 0.5); // on face 0
+    pts.push_back(source);
+    face.push_back(0);
+    const Band band_with_source = default_band(pts);
+    Fmm fmm(band_with_source);
+    fmm.add_source(source, 0);
+    fmm.sweep();
+    // Unfolded: face 1 rotated onto the extension of face 0 beyond the edge (x < 0).
+    auto unfolded = [&](const Point& p) {
+      const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
+      return std::sqrt((0.5 + r) * (0.5 + r) + (p.z() - 0.5) * (p.z() - 0.5));
+    };
+    double worst_over = 0, worst_under = 0, min_over_euclidean = std::numeric_limits<double>::infinity();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const double t = fmm.time_at(pts[i], band_with_source.home_node(i));
+      min_over_euclidean = std::min(min_over_euclidean, t / std::max(1e-300, euclidean(pts[i], source)));
+      const double r = std::sqrt(pts[i].x() * pts[i].x() + pts[i].y() * pts[i].y());
+      if (face[i] != 1 || r < 0.1) continue; // away from the edge, where both faces' bands merge
+      const double g = unfolded(pts[i]);
+      worst_over = std::max(worst_over, (t - g) / g);
+      worst_under = std::max(worst_under, (g - t) / g);
+      ++count;
+    }
+    const double h = band_with_source.spacing();
+    BOOST_TEST_MESSAGE(degrees << " degrees: " << count << " points on the far face, time / unfolded - 1 in [" << -worst_under
+                       << ", " << worst_over << "], h = " << h << ", smallest time / Euclidean " << min_over_euclidean
+                       << ", bends " << fmm.number_of_bends());
+    BOOST_TEST(count > 10000u);
+    BOOST_TEST(min_over_euclidean >= 1 - 1e-6);
+    BOOST_TEST(worst_over <= 0.01);
+    // Near the edge the bands of the two faces merge, within r / sin(a / 2) of it, and the path cuts
+    // across: shorter by at most twice that, over unfolded distances of at least 0.6.
+    BOOST_TEST(worst_under <= 2 * band_with_source.max_radius() / std::sin(a / 2) / 0.6);
+    (void)band;
+  }
+}
+
+// A cylinder unrolls to a plane: geodesics are straight there, curved in space; the band's
+// distance cuts inside the curve by at most its thickness.
+BOOST_AUTO_TEST_CASE(cylinder_and_sphere_geodesics)
+{
+  {
+    const double R = 0.3;
+    const std::vector<Point> pts = analytic::cylinder<Point>(60000, R, 2.0);
+    const Band band = default_band(pts);
+    const std::size_t source = closest_to(pts, Point(R, 0, 1.0));
+    Fmm fmm(band);
+    fmm.add_source(pts[source], 0);
+    fmm.sweep();
+    const Errors e = measure(band, fmm, pts, pts[source],
+                             [&](const Point& p) { return analytic::cylinder_geodesic(p, pts[source], R); }, 0.1, 0.9);
+    const double r = band.max_radius();
+    BOOST_TEST_MESSAGE("cylinder R = " << R << ": time / geodesic - 1 in [" << -e.max_under << ", " << e.max_over
+                       << "], mean " << e.mean << ", band radius / R " << r / R << ", smallest time / Euclidean " << e.min_over_euclidean);
+    BOOST_TEST(e.count > 10000u);
+    BOOST_TEST(e.min_over_euclidean >= 1 - 1e-6);
+    // Segments from anchors on a curved wall may be sent around the staircase (bends): later by up
+    // to 1.1 % measured. The inner wall of the band is at R - r, its cells reach sqrt(3) h / 2
+    // deeper: shorter by at most that, relative to R.
+    BOOST_TEST(e.max_over <= 0.02);
+    BOOST_TEST(e.max_under <= (r + band.spacing()) / R);
+  }
+  {
+    const std::vector<Point> pts = analytic::sphere<Point>(40000, 1.0);
+    const Band band = default_band(pts);
+    Fmm fmm(band);
+    fmm.add_source(pts[0], 0);
+    fmm.sweep();
+    const Errors e = measure(band, fmm, pts, pts[0], [&](const Point& p) { return analytic::sphere_geodesic(p, pts[0], 1.0); },
+                             0.05, 3.0);
+    const double r = band.max_radius();
+    BOOST_TEST_MESSAGE("sphere: time / great circle - 1 in [" << -e.max_under << ", " << e.max_over << "], mean " << e.mean
+                       << ", band radius " << r << ", smallest time / chord " << e.min_over_euclidean);
+    BOOST_TEST(e.min_over_euclidean >= 1 - 1e-6);
+    BOOST_TEST(e.max_over <= 0.01);
+    // As on the cylinder, and the polyline's segments between anchors on the inner wall dip below
+    // it by up to a cell: shorter by at most r + 2 h (measured 5.8 % with r + 2 h = 6.4 %).
+    BOOST_TEST(e.max_under <= r + 2 * band.spacing());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(no_leak_between_sheets_farther_apart_than_the_band)
@@ -178,70 +314,67 @@ BOOST_AUTO_TEST_CASE(no_leak_between_sheets_farther_apart_than_the_band)
   BOOST_TEST(unreached_bottom == 0u);
 }
 
+// Inserting sources one by one gives the multi-source result: the same times and labels up to
+// ties at bisectors; a new source changes exactly its own Voronoi cell.
 BOOST_AUTO_TEST_CASE(incremental_insertion_equals_multi_source_run)
 {
   const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
-  const Band band(pts, IS::default_offset_band_parameters(pts));
+  const Band band = default_band(pts);
   const std::vector<std::size_t> sources = {0, 5000, 10000, 15000, 20000, 25000, 29999, 123, 4567};
-  // Each source marched by propagate() (heap order), by sweep() (buckets; it skips updates that
-  // would repeat an earlier one, by stamps kept from sweep to sweep), or by sweeps alternately
-  // sequential and parallel (whose lowerings share one stamp).
-  enum Method { by_propagate, by_sweep, by_alternating_sweeps };
-  for (auto [order, method] : {std::make_pair(IS::Fmm_order::first, by_propagate), std::make_pair(IS::Fmm_order::second, by_propagate),
-                               std::make_pair(IS::Fmm_order::first, by_sweep), std::make_pair(IS::Fmm_order::first, by_alternating_sweeps)}) {
-    Fmm batch(band, order), incremental(band, order);
+  for (bool by_sweep : {true, false}) {
+    Fmm batch(band), incremental(band);
     for (std::size_t k = 0; k < sources.size(); ++k) batch.add_source(pts[sources[k]], Fmm::Label(k));
-    batch.propagate();
-    std::size_t changed_total = 0;
+    if (by_sweep) batch.sweep(); else batch.propagate();
     for (std::size_t k = 0; k < sources.size(); ++k) {
       const std::vector<double> before = incremental.times();
       incremental.add_source(pts[sources[k]], Fmm::Label(k));
-      if (method == by_propagate)
-        incremental.propagate();
-      else if (method == by_sweep || k % 2 == 0)
-        incremental.sweep();
-      else
-        incremental.sweep<CGAL::Parallel_tag>();
-      std::size_t changed = 0;
-      for (Band::Node n = 0; n < band.number_of_nodes(); ++n) changed += incremental.time(n) < before[n];
-      // A new source changes exactly its own Voronoi cell.
-      std::size_t cell = 0;
-      for (Band::Node n = 0; n < band.number_of_nodes(); ++n) cell += incremental.label(n) == Fmm::Label(k);
+      if (by_sweep) incremental.sweep(); else incremental.propagate();
+      std::size_t changed = 0, cell = 0;
+      for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
+        changed += incremental.time(n) < before[n];
+        cell += incremental.label(n) == Fmm::Label(k);
+      }
       BOOST_TEST(changed == cell);
-      changed_total += changed;
     }
-    // Tolerance. A front only uses nodes of its own label, so a node next to a bisector may keep a
-    // time computed while a neighbour still had its label: times agree within one spacing (mean
-    // 0.5% of it), labels everywhere but at ties: nodes equidistant, within one spacing, from the two
-    // sources, by the single-source distances.
-    std::vector<std::vector<double> > single;
-    for (std::size_t k = 0; k < sources.size(); ++k) {
-      Fmm one(band, order);
-      one.add_source(pts[sources[k]], 0);
-      one.propagate();
-      single.push_back(one.times());
-    }
-    double max_diff = 0, sum_diff = 0;
-    std::size_t label_diff = 0, label_diff_off_bisector = 0;
+    double max_diff = 0;
+    std::size_t label_diff = 0;
     for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
-      const double diff = std::abs(batch.time(n) - incremental.time(n));
-      max_diff = std::max(max_diff, diff);
-      sum_diff += diff;
-      if (batch.label(n) == incremental.label(n)) continue;
-      ++label_diff;
-      // A tie: the node is (within one spacing) as far from the incremental label's source as from the batch one's.
-      const bool on_bisector =
-          std::abs(single[incremental.label(n)][n] - single[batch.label(n)][n]) <= band.spacing();
-      label_diff_off_bisector += !on_bisector;
+      max_diff = std::max(max_diff, std::abs(batch.time(n) - incremental.time(n)));
+      label_diff += batch.label(n) != incremental.label(n);
     }
-    BOOST_TEST_MESSAGE("order " << int(order) + 1 << ", method " << int(method) << ": max |T_incremental - T_batch| = " << max_diff
-                       << " (h = " << band.spacing() << "), mean " << sum_diff / double(band.number_of_nodes())
-                       << ", label differences " << label_diff << " of " << band.number_of_nodes()
-                       << ", nodes changed in all " << changed_total);
-    BOOST_TEST(max_diff <= band.spacing());
-    BOOST_TEST(sum_diff / double(band.number_of_nodes()) <= 5e-3 * band.spacing());
-    BOOST_TEST(label_diff <= band.number_of_nodes() / 100);
-    BOOST_TEST(label_diff_off_bisector == 0u);
+    BOOST_TEST_MESSAGE((by_sweep ? "sweep" : "propagate") << ": max |T_incremental - T_batch| = " << max_diff << " (h = "
+                       << band.spacing() << "), label differences " << label_diff << " of " << band.number_of_nodes());
+    BOOST_TEST(max_diff <= 0.5 * band.spacing());
+    BOOST_TEST(label_diff <= band.number_of_nodes() / 200);
+  }
+}
+
+// The bucketed sweep against the heap-ordered march: labels differ at ties only.
+BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
+  const Band band = default_band(pts);
+  for (std::size_t count : {1, 50}) {
+    Fmm heap(band), buckets(band);
+    for (std::size_t k = 0; k < count; ++k) {
+      heap.add_source(pts[k * 599], Fmm::Label(k));
+      buckets.add_source(pts[k * 599], Fmm::Label(k));
+    }
+    heap.propagate();
+    buckets.sweep();
+    double worst = 0, worst_absolute = 0;
+    std::size_t label_diff = 0;
+    for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
+      worst = std::max(worst, std::abs(heap.time(n) - buckets.time(n)) / std::max(1e-300, heap.time(n)));
+      worst_absolute = std::max(worst_absolute, std::abs(heap.time(n) - buckets.time(n)));
+      label_diff += heap.label(n) != buckets.label(n);
+    }
+    BOOST_TEST_MESSAGE(count << " sources: largest relative time difference " << worst << ", label differences " << label_diff);
+    // The order of the visits decides which of two equal candidates a node takes, and so where a
+    // path bends along the staircase of the boundary: times differ there, by less than the two spacings
+// a boundary node may arrive late (see straight_segments_give_euclidean_distances).
+    BOOST_TEST(worst_absolute <= 2 * band.spacing());
+    BOOST_TEST(label_diff <= band.number_of_nodes() / 200);
   }
 }
 
@@ -276,7 +409,7 @@ BOOST_AUTO_TEST_CASE(speed_scales_arrival_times)
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const Point& p = pts[i];
     if (std::abs(p.y() - 0.5) > 0.01 || p.x() < 0.6 || p.x() > 0.95) continue;
-    const double predicted = 0.3 + 2 * (p.x() - 0.5), t = time_at(band, slow, p);
+    const double predicted = 0.3 + 2 * (p.x() - 0.5), t = slow.time_at(p, band.home_node(i));
     ++checked;
     if (std::abs(t - predicted) > 0.03 * predicted + 4 * prm.spacing) ++bad;
     BOOST_TEST(t > euclidean(p, pts[source]) + 0.5 * (p.x() - 0.5)); // clearly slower than the unit speed
@@ -302,7 +435,6 @@ BOOST_AUTO_TEST_CASE(all_heaps_give_the_same_times)
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Fibonacci_heap_selector>(band)) == ref));
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<2> >(band)) == ref));
   BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Lazy_d_ary_heap_selector<4> >(band)) == ref));
-  BOOST_TEST((run(IS::Fast_marching_3<Band, IS::Radix_heap_selector>(band)) == ref));
 
   // Incremental insertions: every march starts from an empty narrow band again.
   auto run_incremental = [&](auto fmm) {
@@ -313,213 +445,6 @@ BOOST_AUTO_TEST_CASE(all_heaps_give_the_same_times)
     return fmm.times();
   };
   const std::vector<double> ref_incremental = run_incremental(IS::Fast_marching_3<Band, IS::D_ary_heap_selector<4> >(band));
-  BOOST_TEST((run_incremental(IS::Fast_marching_3<Band, IS::Radix_heap_selector>(band)) == ref_incremental));
+  BOOST_TEST((run_incremental(IS::Fast_marching_3<Band, IS::Lazy_d_ary_heap_selector<4> >(band)) == ref_incremental));
 }
 
-// The bucketed sweep against the heap-ordered march: one source (no bisector: the same fixed
-// point, up to float rounding), many sources (labels differ at ties only, times within the
-// bisector tolerance of the incremental test), and seeds farther apart in time than the bucket
-// ring (64 buckets of h/2), which wait in its overflow. Sequential and parallel (threads visit
-// the nodes of a bucket concurrently: the order of ties varies, the tolerances do not).
-BOOST_AUTO_TEST_CASE(bucketed_sweep_equals_heap_order)
-{
-  const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
-  const Band band(pts, IS::default_offset_band_parameters(pts));
-  const double h = band.spacing();
-  auto compare = [&](const std::vector<std::size_t>& sources, double time_offset_step, double max_allowed,
-                     std::size_t max_label_diff, bool parallel) {
-    Fmm heap(band), bucketed(band);
-    for (std::size_t k = 0; k < sources.size(); ++k)
-      for (Fmm* f : {&heap, &bucketed}) {
-        std::vector<std::pair<Band::Node, double> > around;
-        band.nodes_around(pts[sources[k]], band.source_radius(), std::back_inserter(around));
-        for (const auto& nd : around) f->seed(nd.first, nd.second + double(k) * time_offset_step, Fmm::Label(k));
-      }
-    heap.propagate();
-    const std::size_t visits = parallel ? bucketed.sweep<CGAL::Parallel_tag>() : bucketed.sweep();
-    double max_diff = 0;
-    std::size_t label_diff = 0;
-    for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
-      BOOST_REQUIRE(std::isfinite(bucketed.time(n)));
-      max_diff = std::max(max_diff, std::abs(heap.time(n) - bucketed.time(n)));
-      label_diff += heap.label(n) != bucketed.label(n);
-    }
-    BOOST_TEST_MESSAGE((parallel ? "parallel, " : "") << sources.size() << " sources, offset " << time_offset_step << ": max |T_sweep - T_heap| = " << max_diff
-                       << " (h = " << h << "), label differences " << label_diff << ", visits per node "
-                       << double(visits) / double(band.number_of_nodes()));
-    BOOST_TEST(max_diff <= max_allowed);
-    BOOST_TEST(label_diff <= max_label_diff);
-    BOOST_TEST(visits >= band.number_of_nodes());
-    BOOST_TEST(visits <= 2 * band.number_of_nodes());
-  };
-  std::vector<std::size_t> many;
-  for (std::size_t k = 0; k < 200; ++k) many.push_back(k * 149);
-  for (bool parallel : {false, true}) {
-    compare({0}, 0, 1e-5, 0, parallel);
-    compare(many, 0, h, band.number_of_nodes() / 100, parallel);
-    // Staggered seeds: source k starts 40 h after source k - 1 (the ring spans 32 h).
-    compare({0, 7000, 14000, 21000}, 40 * h, h, band.number_of_nodes() / 100, parallel);
-  }
-}
-
-// The sweep's skipped updates (stamps kept from sweep to sweep) lose nothing. From one source the
-// fixed point is unique, so a sweep on a solver that already swept (after reset(), and again
-// without it, from a seed of an existing label) must give exactly the heap order's times, also
-// with a speed varying inside the source ball (where a seed's exact time can exceed what a
-// neighbouring seed's update gives, so that a seed must not count as already updated), and with
-// the stamps' clock wrapping around in the middle of a sweep. Then a
-// parallel sweep from many sources (buckets large enough for the concurrent visits, whose
-// lowerings share one stamp) followed by sequential insertions agrees with a batch run.
-BOOST_AUTO_TEST_CASE(sweep_skips_only_updates_that_repeat)
-{
-  const std::vector<Point> pts = analytic::sphere<Point>(30000, 1.0);
-  Band band(pts, IS::default_offset_band_parameters(pts));
-  std::mt19937 random(7);
-  std::vector<float> speed(pts.size());
-  for (float& f : speed) f = std::uniform_real_distribution<float>(1.0f, 4.0f)(random);
-  typedef IS::Fast_marching_3<Band, IS::Radix_heap_selector> Bucketed;
-  // Largest |T_sweep - T_heap| / T_heap over the nodes.
-  auto max_relative_difference = [&](const Bucketed& swept, const Fmm& heap) {
-    double worst = 0;
-    for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
-      worst = std::max(worst, std::abs(swept.time(n) - heap.time(n)) / std::max(1e-12, heap.time(n)));
-    return worst;
-  };
-  for (bool varying : {false, true}) {
-    band.set_point_speeds(varying ? speed : std::vector<float>());
-    Bucketed reused(band);
-    reused.add_source(pts[100], 0);
-    reused.sweep();
-    for (std::size_t source : {std::size_t(0), std::size_t(12345)}) {
-      reused.reset();
-      reused.add_source(pts[source], 0);
-      if (source != 0) reused.advance_stamp_clock(100000); // the clock wraps during this sweep (all stamps cleared)
-      reused.sweep();
-      Fmm heap(band);
-      heap.add_source(pts[source], 0);
-      heap.propagate();
-      const double worst = max_relative_difference(reused, heap);
-      BOOST_TEST_MESSAGE((varying ? "varying" : "unit") << " speed, source " << source
-                         << ": max relative |T_sweep - T_heap| after reset() " << worst);
-      BOOST_TEST(worst <= 1e-5);
-    }
-    // A second source of the same label on the swept solver: the union of the two fronts.
-    reused.add_source(pts[20000], 0);
-    reused.sweep();
-    Fmm heap(band);
-    heap.add_source(pts[12345], 0);
-    heap.add_source(pts[20000], 0);
-    heap.propagate();
-    const double worst = max_relative_difference(reused, heap);
-    BOOST_TEST_MESSAGE((varying ? "varying" : "unit") << " speed, a second seed of label 0: max relative difference " << worst);
-    BOOST_TEST(worst <= 1e-5);
-  }
-  band.set_point_speeds({});
-  std::vector<std::size_t> sources;
-  for (std::size_t k = 0; k < 300; ++k) sources.push_back(k * 97);
-  Fmm batch(band);
-  Bucketed mixed(band);
-  for (std::size_t k = 0; k < sources.size(); ++k) {
-    batch.add_source(pts[sources[k]], Fmm::Label(k));
-    if (k < 290) mixed.add_source(pts[sources[k]], Fmm::Label(k));
-  }
-  batch.propagate();
-  mixed.sweep<CGAL::Parallel_tag>();
-  for (std::size_t k = 290; k < sources.size(); ++k) {
-    mixed.add_source(pts[sources[k]], Fmm::Label(k));
-    mixed.sweep();
-  }
-  double max_diff = 0;
-  std::size_t label_diff = 0;
-  for (Band::Node n = 0; n < band.number_of_nodes(); ++n) {
-    max_diff = std::max(max_diff, std::abs(batch.time(n) - mixed.time(n)));
-    label_diff += batch.label(n) != mixed.label(n);
-  }
-  BOOST_TEST_MESSAGE("300 sources, 290 by a parallel sweep then 10 by sequential ones: max |dT| " << max_diff
-                     << " (h = " << band.spacing() << "), label differences " << label_diff);
-  BOOST_TEST(max_diff <= band.spacing());
-  BOOST_TEST(label_diff <= band.number_of_nodes() / 100);
-}
-
-// Buckets follow the speed (half a spacing times the smallest speed): a slow band is swept with
-// as few visits as a unit-speed one, and a negative time is refused.
-BOOST_AUTO_TEST_CASE(bucketed_sweep_follows_the_speed)
-{
-  const std::vector<Point> pts = analytic::sphere<Point>(10000, 1.0);
-  Band band(pts, IS::default_offset_band_parameters(pts));
-  band.set_point_speeds(std::vector<float>(pts.size(), 0.01f));
-  Fmm heap(band), bucketed(band);
-  heap.add_source(pts[0], 0);
-  bucketed.add_source(pts[0], 0);
-  heap.propagate();
-  const std::size_t visits = bucketed.sweep();
-  double max_rel = 0;
-  for (Band::Node n = 0; n < band.number_of_nodes(); ++n)
-    if (heap.time(n) > 0) max_rel = std::max(max_rel, std::abs(heap.time(n) - bucketed.time(n)) / heap.time(n));
-  BOOST_TEST_MESSAGE("speed 0.01: visits per node " << double(visits) / double(band.number_of_nodes()) << ", max rel diff " << max_rel);
-  BOOST_TEST(max_rel <= 1e-6);
-  BOOST_TEST(visits <= 2 * band.number_of_nodes());
-  BOOST_CHECK_THROW(bucketed.seed(0, -1.0, 0), IS::Invalid_input);
-  BOOST_CHECK_THROW(bucketed.seed(0, std::numeric_limits<double>::quiet_NaN(), 0), IS::Invalid_input);
-}
-
-// The radix heap against std::priority_queue: monotone pushes (never below the last pop)
-// interleaved with pops, duplicates included, and a restart after it runs empty.
-// The order of a large sweep bucket: by blocks of 2^shift node indices, queue order kept within
-// a block, nothing lost or added (duplicates included).
-BOOST_AUTO_TEST_CASE(large_buckets_go_by_blocks_in_queue_order)
-{
-  std::mt19937 random(11);
-  std::uniform_int_distribution<std::uint32_t> node(0, 99999);
-  std::vector<std::uint32_t> nodes(20000);
-  for (auto& n : nodes) n = node(random);
-  nodes[5] = nodes[17]; // a duplicate
-  const std::vector<std::uint32_t> queued = nodes;
-  IS::internal::Block_order_scratch<std::uint32_t> scratch;
-  IS::internal::order_by_block(nodes, 100000, 12, scratch);
-  BOOST_REQUIRE_EQUAL(nodes.size(), queued.size());
-  std::vector<std::uint32_t> a = nodes, b = queued;
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  BOOST_TEST((a == b));
-  bool blocks_ascending = true;
-  for (std::size_t i = 1; i < nodes.size(); ++i) blocks_ascending = blocks_ascending && (nodes[i - 1] >> 12) <= (nodes[i] >> 12);
-  BOOST_TEST(blocks_ascending);
-  // Within a block, the order of the queue.
-  std::vector<std::uint32_t> expected;
-  for (std::uint32_t block = 0; block <= (99999u >> 12); ++block)
-    for (std::uint32_t n : queued)
-      if ((n >> 12) == block) expected.push_back(n);
-  BOOST_TEST((nodes == expected));
-}
-
-BOOST_AUTO_TEST_CASE(radix_heap_pops_in_key_order)
-{
-  struct Item { std::uint64_t key; };
-  IS::Radix_heap_selector::heap<Item, void> heap;
-  std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<std::uint64_t> > reference;
-  std::mt19937_64 random(7);
-  for (int round = 0; round < 2; ++round) {
-    std::uint64_t last = 0;
-    for (int step = 0; step < 20000; ++step) {
-      if (reference.empty() || random() % 3 != 0) {
-        const std::uint64_t key = last + (random() % 4 == 0 ? 0 : random() >> (24 + random() % 40));
-        heap.push(Item{key});
-        reference.push(key);
-      } else {
-        BOOST_REQUIRE(!heap.empty());
-        BOOST_TEST(heap.top().key == reference.top());
-        last = reference.top();
-        heap.pop();
-        reference.pop();
-      }
-      BOOST_TEST(heap.size() == reference.size());
-    }
-    while (!reference.empty()) {
-      BOOST_TEST(heap.top().key == reference.top());
-      heap.pop();
-      reference.pop();
-    }
-    BOOST_TEST(heap.empty());
-  }
-}

@@ -17,8 +17,6 @@ enum density_bound_t { density_bound };
 enum grid_spacing_t { grid_spacing };
 enum offset_radius_t { offset_radius };
 enum max_band_nodes_t { max_band_nodes };
-enum fmm_order_t { fmm_order };
-enum coarse_to_fine_t { coarse_to_fine };
 enum insertion_radii_t { insertion_radii };
 enum voronoi_cells_t { voronoi_cells };
 enum density_report_t { density_report };
@@ -51,10 +49,6 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(grid_spacing)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(offset_radius)
 /// Refuse bands of more nodes (default 10^8).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_band_nodes)
-/// `Fmm_order::first` (default) or `Fmm_order::second`.
-CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fmm_order)
-/// `true`: sample on coarser grids first (faster; radii may rise at a level change), see `intrinsic_simplify_point_set()`. Default `false`.
-CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(coarse_to_fine)
 /// Output: `std::vector<double>&` receiving the insertion radius of every sample, in output order.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(insertion_radii)
 /// Output: `std::vector<std::size_t>&` receiving, per input point (input order), the output rank of the sample whose Voronoi cell holds it.
