@@ -6,6 +6,7 @@
 #include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 
+#include <algorithm>
 #include <iostream>
 #include <vector>
 
@@ -29,11 +30,16 @@ int main(int argc, char** argv)
   fmm.add_source(points.back(), 1);
   fmm.propagate();
 
-  // The geodesic distance at an input point is the arrival time at its nearest band node.
+  // The distance at an input point, evaluated at the point from its nearest node's anchor (the
+  // point the front saw that node from in a straight line); the label says which source is nearer.
   std::size_t in_cell_0 = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
+  double farthest = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
     in_cell_0 += fmm.label(band.home_node(i)) == 0;
+    farthest = (std::max)(farthest, fmm.time_at(points[i], band.home_node(i)));
+  }
   std::cout << band.number_of_nodes() << " band nodes; " << in_cell_0 << " of " << points.size()
-            << " points are geodesically nearer to the first point than to the last.\n";
+            << " points are geodesically nearer to the first point than to the last; the farthest point lies "
+            << farthest << " from its nearer source.\n";
   return 0;
 }

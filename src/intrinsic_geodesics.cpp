@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Intrinsic_simplification developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// intrinsic_geodesics [INPUT] [-o OUTPUT.ply] [--second-order]
+// intrinsic_geodesics [INPUT] [-o OUTPUT.ply]
 //
 // Geodesic distances on a point cloud from one of its points, by Fast Marching in the offset
 // band. Without INPUT it runs on CGAL's kitten scan. Prints what it computed; with -o writes the
@@ -41,13 +41,11 @@ static double seconds_since(std::chrono::steady_clock::time_point t0)
 int main(int argc, char** argv)
 {
   std::string input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/kitten.xyz", output;
-  IS::Fmm_order order = IS::Fmm_order::first;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "-o" && i + 1 < argc) output = argv[++i];
-    else if (a == "--second-order") order = IS::Fmm_order::second;
     else if (a == "-h" || a == "--help") {
-      std::cout << "usage: intrinsic_geodesics [INPUT.{ply,xyz,off}] [-o OUTPUT.ply] [--second-order]\n";
+      std::cout << "usage: intrinsic_geodesics [INPUT.{ply,xyz,off}] [-o OUTPUT.ply]\n";
       return 0;
     } else if (!a.empty() && a[0] == '-') {
       std::cerr << "intrinsic_geodesics: unknown option '" << a << "' (see --help)\n";
@@ -70,26 +68,21 @@ int main(int argc, char** argv)
               << " per point, " << double(band.memory_bytes()) / double(band.number_of_nodes())
               << " bytes per node), built in " << seconds_since(t0) << " s\n";
 
-    IS::Fast_marching_3<Band> fmm(band, order);
+    IS::Fast_marching_3<Band> fmm(band);
     const Point source = points.point(*points.begin());
     t0 = std::chrono::steady_clock::now();
     fmm.add_source(source, 0);
     const std::size_t accepted = fmm.propagate();
     const double t_fmm = seconds_since(t0);
-    std::cout << "fast marching    " << (order == IS::Fmm_order::first ? "first" : "second") << " order, "
-              << accepted << " nodes in " << t_fmm << " s (" << double(accepted) / t_fmm / 1e6
+    std::cout << "front            " << accepted << " nodes in " << t_fmm << " s (" << double(accepted) / t_fmm / 1e6
               << " M nodes/s)\n";
 
-    // Geodesic distance at every input point: trilinear interpolation of T at the point.
+    // Geodesic distance at every input point, evaluated at the point from its home node's anchor.
     auto distance_map = points.add_property_map<double>("geodesic_distance", 0).first;
-    std::vector<std::pair<Band::Node, double> > w;
     double far_geodesic = -1, far_euclidean = 0, sum = 0;
-    std::size_t unreached = 0;
-    for (auto it = points.begin(); it != points.end(); ++it) {
-      w.clear();
-      band.interpolation_weights(points.point(*it), std::back_inserter(w));
-      double t = 0;
-      for (const auto& nw : w) t += nw.second * fmm.time(nw.first);
+    std::size_t unreached = 0, i = 0;
+    for (auto it = points.begin(); it != points.end(); ++it, ++i) {
+      const double t = fmm.time_at(points.point(*it), band.home_node(i));
       distance_map[*it] = t;
       if (!std::isfinite(t)) { ++unreached; continue; }
       sum += t;

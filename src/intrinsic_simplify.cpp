@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Intrinsic_simplification developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P | --rho R] [--seed S] [--coarse-to-fine] [--report FILE]
+// intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P | --rho R] [--seed S] [--report FILE]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
 // property survives): the kept points in progressive order, each with its insertion radius, and a
@@ -35,10 +35,8 @@ static int usage(const std::string& error)
 {
   if (!error.empty()) std::cerr << "intrinsic_simplify: " << error << '\n';
   std::cerr << "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
-               "         [--size N | --percent P] [--rho R] [--seed S] [--coarse-to-fine] [--report REPORT.json]\n"
-               "  default INPUT: CGAL's points_3/building.ply; default size: 1% of the input\n"
-               "  --coarse-to-fine: first samples on coarser grids (faster on large reductions; the\n"
-               "                    insertion radii may rise at a level change)\n";
+               "         [--size N | --percent P] [--rho R] [--seed S] [--report REPORT.json]\n"
+               "  default INPUT: CGAL's points_3/building.ply; default size: 1% of the input\n";
   return 2;
 }
 
@@ -47,7 +45,6 @@ int main(int argc, char** argv)
   std::string input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply", output, report_file;
   double size = 0, percent = 0, rho = 0;
   unsigned int seed = 42;
-  bool coarse_to_fine = false;
   auto number = [&](int& i, const std::string& name, double& value) {
     if (i + 1 >= argc) return false;
     char* end = nullptr;
@@ -67,7 +64,6 @@ int main(int argc, char** argv)
     else if (a == "--percent") { if (!number(i, a, percent)) return usage(""); }
     else if (a == "--rho") { if (!number(i, a, rho)) return usage(""); }
     else if (a == "--seed") { if (!number(i, a, v) || v < 0) return usage("--seed takes a non-negative integer"); seed = unsigned(v); }
-    else if (a == "--coarse-to-fine") coarse_to_fine = true;
     else if (a == "-h" || a == "--help") return usage("");
     else if (!a.empty() && a[0] == '-') return usage("unknown option '" + a + "'");
     else input = a;
@@ -96,8 +92,7 @@ int main(int argc, char** argv)
       return true;
     };
     auto common = CGAL::parameters::point_map(points.point_map()).random_seed(seed).callback(std::function<bool(double)>(progress));
-    auto outputs = ISP::combine(ISP::coarse_to_fine(coarse_to_fine), ISP::insertion_radii(std::ref(radii)),
-                                ISP::density_report(std::ref(report)));
+    auto outputs = ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)));
     Point_set::iterator first_removed;
     if (rho > 0 && size == 0 && percent == 0)
       first_removed = CGAL::intrinsic_simplify_point_set<Concurrency_tag>(

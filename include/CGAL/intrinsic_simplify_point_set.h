@@ -44,17 +44,23 @@ void assign_output(const NP& np, Tag tag, const T& value)
     get_parameter(np, tag).get() = value;
 }
 
-/// The default band of points of average spacing `s`: a grid of spacing `s` and balls of radius
-/// `2 s`, so that the balls of neighbouring points overlap and the band is about four nodes thick
-/// (about four nodes per input point on a surface sampled evenly). Distances do not depend on the
-/// grid (`Fast_marching_3` measures straight segments exactly), so the grid only has to keep the
-/// band's shape: connected where the scan is, apart where the surface is. A given `spacing`
-/// replaces `s`, and the radius follows it (at least `2 s`).
-inline Offset_band_parameters simplification_band_parameters(double s, std::optional<double> spacing = std::nullopt)
+/// The default band of points of average spacing `s` simplified to an expected output spacing
+/// `output_spacing`: balls of radius `2.5 s`, so that the balls of neighbouring points overlap,
+/// on a grid of spacing `output_spacing / 4`, but no finer than `0.8 s` and no coarser than
+/// `1.5 s`. Distances do not depend on the grid where segments are straight (`Fast_marching_3`),
+/// so the grid serves the band's shape (connected where the scan is, apart where the surface is:
+/// at most 1.5 s, then at least 2.5 nodes across); but a bend or a cell boundary costs up to about
+/// a spacing, so at small reductions, where the output spacing is a few input spacings, the grid
+/// follows it (measured on CGAL's kitten scan at 10 %: minimum separation / coverage 0.81 at 1.5 s,
+/// 0.91 at s, 0.95 at 0.75 s). Nodes per input point: about 2 at 1.5 s, 6 at s, 11-13 at 0.8 s
+/// (armadillo, kitten and building scans). A given `spacing` replaces the grid's, and the radius is
+/// then at least `2.5 / 1.5` of it.
+inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing,
+                                                             std::optional<double> spacing = std::nullopt)
 {
   Offset_band_parameters prm;
-  prm.spacing = spacing ? *spacing : s;
-  prm.radius = (std::max)(2 * prm.spacing, 2 * s);
+  prm.spacing = spacing ? *spacing : (std::min)(1.5 * s, (std::max)(0.8 * s, output_spacing / 4));
+  prm.radius = (std::max)(prm.spacing * 2.5 / 1.5, 2.5 * s);
   return prm;
 }
 
@@ -104,8 +110,12 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const double s = default_offset_band_parameters<ConcurrencyTag>(points, point_map, 1.0, 2.0, 0).spacing;
   constexpr bool given_spacing = !is_default_parameter<NamedParameters, ip::grid_spacing_t>::value;
   constexpr bool given_radius = !is_default_parameter<NamedParameters, ip::offset_radius_t>::value;
+  // The expected output spacing: s times the square root of the size ratio, or rho.
+  const bool has_target = has_size || has_percentage || !has_rho;
+  double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
+  if (has_rho) output_spacing = (std::min)(output_spacing, rho);
   Offset_band_parameters prm = simplification_band_parameters(
-      s, given_spacing ? std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)) : std::nullopt);
+      s, output_spacing, given_spacing ? std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)) : std::nullopt);
   if (given_radius)
     prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
   prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
@@ -116,8 +126,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     } catch (const Band_size_exceeded& e) {
       throw Band_size_exceeded(
           std::string(e.what()) + " intrinsic_simplify_point_set(): " +
-              (!given_spacing && !given_radius ? "the default grid spacing is the average spacing of the points (" +
-                                                     std::to_string(s) + ") and the radius twice that: split the input, or give a larger max_band_nodes."
+              (!given_spacing && !given_radius ? "the default grid spacing is 0.8 to 1.5 times the average spacing of the points (" +
+                                                     std::to_string(s) + "), the radius 2.5 times: give a larger grid_spacing or max_band_nodes, or split the input."
                                                : std::string("a larger grid_spacing or a smaller offset_radius shrinks the band.")),
           e.estimated_nodes, e.node_limit);
     }
@@ -170,7 +180,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     std::vector<Point_3> sample_points;
     for (std::size_t i : indices) sample_points.push_back(point_at(i));
     get_parameter(np, ip::density_report).get() =
-        Neighbor_graph_density_checker<Kernel>(points, point_map)(sample_points, farthest_distance);
+        Neighbor_graph_density_checker<Kernel>(points, point_map, Neighbor_graph_density_checker<Kernel>::default_k,
+                                               ConcurrencyTag())(sample_points, farthest_distance);
   }
   return indices;
 }
@@ -188,13 +199,16 @@ coarser farthest-point sampling), the others after them in their original order,
 iterator to the first removed point (erase-remove idiom, as `grid_simplify_point_set()`). All
 properties of the kept points are kept. On an exception the range is left untouched.
 
-With `rho` the final farthest distance (the largest geodesic distance from the surface to the
-kept points), the result satisfies, up to a few grid spacings (see `Fast_marching_density_checker`):
-kept points are at least `rho` apart, every point is within `rho` of a kept point, and
-neighbouring kept points are at most `2 rho` apart.
+Distances are measured in the offset band of the points, from virtual sources
+(`Fast_marching_3`): Euclidean wherever the straight segment stays in the band, polylines inside
+it where the surface bends; every input point's distance is evaluated at the point itself, and
+the next sample is the farthest input point. With `rho` the final farthest distance, kept points
+are at least `rho` apart, every input point is within `rho` of a kept point, and neighbouring kept
+points are at most `2 rho` apart; `density_report` checks this in metrics that share nothing with
+the band (`Neighbor_graph_density_checker`).
 
-\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (band construction, and
-        two insertions at once where their fronts cannot meet; the same result either way)
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the spacing estimate, the
+        band construction and the density report on all cores; the same result either way)
 \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`, for instance
         `std::vector<Point_3>` or `CGAL::Point_set_3`
 
@@ -208,7 +222,7 @@ neighbouring kept points are at most `2 rho` apart.
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the grid spacing is the average spacing `s` of the points, the radius `2 s`; distances do not depend on the grid) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing a quarter of the expected output spacing within [0.8 s, 1.5 s]) \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

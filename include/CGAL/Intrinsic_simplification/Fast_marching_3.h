@@ -257,7 +257,8 @@ public:
     std::int64_t bucket;
     try {
       while (queue_.pop_bucket(bucket_nodes_, bucket))
-        for (const Node n : bucket_nodes_) {
+        for (std::size_t i = 0; i < bucket_nodes_.size(); ++i) {
+          const Node n = bucket_nodes_[i];
           State& s = state_[n];
           if (!(s.label & queued_bit)) continue; // visited since it was queued
           s.label &= ~queued_bit;

@@ -905,13 +905,10 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
 Band parameters derived from the data. The grid spacing is `spacing_factor` times CGAL's
 average spacing `s` of the distinct point positions (`compute_average_spacing()` over 6
 neighbours, exact duplicates ignored; above 200,000 distinct points, averaged over 100,000 evenly
-spread query points), but no finer
-than the bounding-box diagonal divided by `cells_per_diagonal` (0: no limit), since a finer grid
-costs memory without improving geodesics at the scale of the object. The radius is
-`radius_factor` times the spacing. With the defaults (`r = 4h`) the band is eight nodes thick,
-which keeps first-order Fast Marching within 3% of the great-circle distance on a 200k-point
-sphere (4% on a tilted plane) beyond 30 spacings from the source; a thinner band makes
-first-order errors grow (see the user manual).
+spread query points), but no finer than the bounding-box diagonal divided by `cells_per_diagonal`
+(0: no limit). The radius is `radius_factor` times the spacing. With the defaults (`h = s`,
+`r = 2.5 h`) the balls of neighbouring points overlap and the band is five nodes thick; since
+`Fast_marching_3` measures straight segments exactly, the grid only has to keep the band's shape.
 
 \throws Invalid_input when the set has fewer than 7 distinct points or a non-finite point.
 */
@@ -919,7 +916,7 @@ template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange,
           class PointMap = CGAL::Identity_property_map<const typename std::iterator_traits<
               typename PointRange::const_iterator>::value_type> >
 Offset_band_parameters default_offset_band_parameters(const PointRange& points, PointMap point_map = PointMap(),
-                                                      double spacing_factor = 1.0, double radius_factor = 4.0,
+                                                      double spacing_factor = 1.0, double radius_factor = 2.5,
                                                       double cells_per_diagonal = 1000)
 {
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));

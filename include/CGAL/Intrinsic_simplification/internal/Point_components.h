@@ -61,9 +61,7 @@ std::vector<std::size_t> label_components(const Domain& domain, std::vector<std:
 The connected components of a domain (`label_components()`), the input
 points of each, and which of them hold a sample. Farthest point sampling gives every component a
 sample before any other: while one has none it is infinitely far, and the next sample is a random
-point of the largest such component (`take_unsampled()`). Shared by `Farthest_point_sampler_3`
-and the coarse-to-fine driver, which draws these first samples on the final band before its
-coarse levels, so that both draw the same ones.
+point of the largest such component (`take_unsampled()`), as `Farthest_point_sampler_3` does.
 */
 template <class Domain>
 class Point_components
@@ -88,12 +86,6 @@ public:
 
   std::size_t number_of_components() const { return size_.size(); }
   bool all_sampled() const { return number_sampled_ == size_.size(); }
-
-  /// Counts the component of input point `i` as sampled.
-  void mark_sampled_point(std::size_t i)
-  {
-    if (!all_sampled()) mark_sampled(point_component_[i]);
-  }
 
   /// A random input point (from `random`) of the largest component without a sample (the first
   /// such on ties), whose component then counts as sampled. Precondition: `!all_sampled()`.
