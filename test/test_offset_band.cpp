@@ -154,7 +154,7 @@ BOOST_AUTO_TEST_CASE(sphere_invariants_with_default_parameters)
   const std::vector<Point> pts = analytic::sphere<Point>(20000, 1.0);
   const IS::Offset_band_parameters prm = IS::default_offset_band_parameters(pts);
   BOOST_TEST(prm.spacing > 0);
-  BOOST_TEST(prm.radius == 4 * prm.spacing);
+  BOOST_TEST(prm.radius == 2.5 * prm.spacing);
   const Band band(pts, prm);
   check_invariants(band, pts, [&](std::size_t) { return prm.radius; });
   BOOST_TEST(count_components(band) == 1u);

@@ -8,14 +8,14 @@ at most six axis neighbours, a speed `F` per node, and a query for the nodes aro
 
 The required members below are exactly those that `Fast_marching_3` uses; nothing else is called.
 
-<b>Geometry the solver assumes.</b> The finite differences of `Fast_marching_3` treat
-`neighbor(n, d)` as the grid node at distance `spacing()` from `n` along the axis `d / 2`, on the
-negative side for even `d` and the positive side for odd `d` (see `Grid_direction`), with the same
-spacing on the three axes. In the second-order scheme the solver also reads
-`neighbor(neighbor(n, d), d)`, the node two steps away. The relation must be symmetric:
-`neighbor(neighbor(n, d), d ^ 1) == n` whenever `neighbor(n, d) != null_node()`. The solver does
-not check any of this. A domain that is not a Cartesian grid (a k-NN graph, a mesh) needs another
-update rule, not only another model.
+<b>Geometry the solver assumes.</b> `Fast_marching_3` treats `neighbor(n, d)` as the grid node at
+distance `spacing()` from `n` along the axis `d / 2`, on the negative side for even `d` and the
+positive side for odd `d` (see `Grid_direction`), with the same spacing on the three axes, and
+`position(n)` as the centre of a cube of side `spacing()`: it tests whether a straight segment stays
+in the domain by walking the links through the cubes the segment crosses. The relation must be
+symmetric: `neighbor(neighbor(n, d), d ^ 1) == n` whenever `neighbor(n, d) != null_node()`. The
+solver does not check any of this. A domain that is not a Cartesian grid (a k-NN graph, a mesh)
+needs another visibility test, not only another model.
 
 <b>Numbers.</b> The values returned by `spacing()`, `source_radius()` and `speed()` and the
 distances written by `nodes_around()` are converted with `double(x)`, and `nodes_around()` is
@@ -25,8 +25,9 @@ from `double`. The solver computes in `double` whatever `FT` is. (With
 
 <b>Lifetime.</b> `Fast_marching_3` keeps a reference to the domain and sizes its per-node arrays
 with `number_of_nodes()` at construction: the domain must outlive the solver and keep its nodes.
-`speed()` is read during `add_source()`, `propagate()` and `sweep()`; `sweep()` scans the
-smallest speed once (its bucket width), so after changing the speeds call `Fast_marching_3::reset()`.
+`speed()` is scanned at construction (the smallest speed sets `sweep()`'s bucket width, and a
+uniform speed takes the fast path) and read during the marches: after changing the speeds call
+`Fast_marching_3::reset()`.
 
 \cgalHasModel `CGAL::Intrinsic_simplification::Offset_band_grid_3`
 */
@@ -41,8 +42,8 @@ public:
   /// ties between equal arrival times. (`Offset_band_grid_3`: `std::uint32_t`.)
   typedef unspecified_type Node;
 
-  /// The point type of the sources; `Fast_marching_3::add_source()` only passes it on to
-  /// `nodes_around()`.
+  /// The point type of the sources and of `position()`, with `x()`, `y()`, `z()` convertible by
+  /// `CGAL::to_double()`.
   typedef unspecified_type Point_3;
 
   /// Number type, explicitly convertible to `double` and constructible from `double`.
@@ -71,10 +72,8 @@ public:
   /// them together (the band model fetches its stored x and y neighbours in one load).
   void neighbors(Node n, Node out[6]) const;
 
-  /// Optional: a hint that `neighbors(n)` will be called soon (for instance a prefetch of the
-  /// record it reads). `Fast_marching_3::sweep()` calls it a few nodes ahead of its visits when
-  /// the domain has it.
-  void prefetch(Node n) const;
+  /// The position of node `n` in space, the centre of its cell.
+  Point_3 position(Node n) const;
 
   /// @}
 
@@ -119,9 +118,6 @@ public:
   parameter. A new model that offers them should keep these names and meanings.
   */
   /// @{
-
-  /// The position of node `n` in space.
-  Point_3 position(Node n) const;
 
   /// Whether some axis neighbour of `n` is `null_node()`. Derivable from `neighbor()`; on the
   /// band boundary two fronts already make a Voronoi vertex (paper section 3.1).

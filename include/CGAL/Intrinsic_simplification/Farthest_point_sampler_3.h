@@ -8,7 +8,6 @@
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Point_components.h>
-#include <CGAL/Intrinsic_simplification/internal/bits.h>
 
 #include <CGAL/tags.h>
 

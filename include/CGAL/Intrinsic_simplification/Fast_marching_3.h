@@ -7,7 +7,6 @@
 #include <CGAL/Intrinsic_simplification/Mutable_heaps.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Bucket_queue.h>
-#include <CGAL/Intrinsic_simplification/internal/bits.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
 #include <CGAL/number_utils.h>
@@ -427,10 +426,10 @@ private:
       if (uniform_speed_) {
         through_anchor = double(std::abs(s.anchor_t)) +
                          speed_ * std::sqrt(square(xm[0] - a[0]) + square(xm[1] - a[1]) + square(xm[2] - a[2]));
-        if (float(through_anchor) < old) sight = sees(m, xm, a, s.anchor, label);
+        if (float(through_anchor) < old) sight = sees(m, xm, a, s.anchor, label, nullptr, n, d ^ 1);
       } else { // the speed integrated over the cells the segment crosses
         double integral = 0;
-        sight = sees(m, xm, a, s.anchor, label, &integral);
+        sight = sees(m, xm, a, s.anchor, label, &integral, n, d ^ 1);
         through_anchor = double(std::abs(s.anchor_t)) + integral;
       }
       if (sight != Sight::none && float(through_anchor) < old && (uniform_speed_ || through_anchor <= through_n)) {
@@ -464,8 +463,10 @@ private:
   enum class Sight { none, cut_corner, clear };
   // With `integral`, the walk goes on to the anchor's cell and adds up the speed of every cell
   // times the length of the segment in it.
+  // `back` is m's neighbour in direction `back_direction` (the node whose front offers the
+  // anchor): a step there needs no read of m's links, which are not in the cache yet.
   Sight sees(Node m, const double xm[3], const double a[3], std::uint32_t anchor, std::uint32_t label,
-             double* integral = nullptr) const
+             double* integral, Node back, int back_direction) const
   {
     double next[3], step[3];
     int dir[3];
@@ -496,7 +497,7 @@ private:
         add_cell(length);
         return sight;
       }
-      Node ahead = domain_.neighbor(current, dir[k]);
+      Node ahead = current == m && dir[k] == back_direction ? back : domain_.neighbor(current, dir[k]);
       if (ahead == Domain::null_node()) {
         const int k2 = k == 0 ? (next[1] <= next[2] ? 1 : 2) : k == 1 ? (next[0] <= next[2] ? 0 : 2) : (next[0] <= next[1] ? 0 : 1);
         outside += next[k2] - next[k];

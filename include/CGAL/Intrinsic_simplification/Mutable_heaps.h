@@ -4,7 +4,6 @@
 #ifndef CGAL_INTRINSIC_SIMPLIFICATION_MUTABLE_HEAPS_H
 #define CGAL_INTRINSIC_SIMPLIFICATION_MUTABLE_HEAPS_H
 
-#include <CGAL/Intrinsic_simplification/internal/bits.h>
 
 #include <boost/heap/d_ary_heap.hpp>
 #include <boost/heap/fibonacci_heap.hpp>

@@ -6,7 +6,6 @@
 
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Cell_grid_neighbors.h>
-#include <CGAL/Intrinsic_simplification/internal/bits.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
 #include <CGAL/assertions.h>
@@ -189,8 +188,6 @@ public:
     out[Z_PLUS] = (l[X_PLUS] & z_flag) ? n + 1 : null_node();
   }
 
-  /// A hint that `neighbors(n)` will be asked soon: fetches its record into the cache.
-  void prefetch(Node n) const { internal::prefetch(&links_[n]); }
 
   /// Whether some axis neighbour of `n` is outside the band.
   bool is_on_boundary(Node n) const
