@@ -293,64 +293,6 @@ BOOST_AUTO_TEST_CASE(sampled_average_spacing_matches_cgal)
   BOOST_TEST(std::abs(sampled - full) <= 0.01 * full);
 }
 
-// The sampled spacing on a grid of cells (internal::mean_neighbor_distance_by_grid) is the kd-tree's
-// bit for bit, sequentially and in parallel: on a sphere (cells by x slab), on the same points
-// shuffled (one sort of all), with isolated points far away (queries the grid refuses, answered
-// over every point); and it declines thousands of refused queries, and a pile of points in one cell.
-BOOST_AUTO_TEST_CASE(grid_spacing_estimate_equals_the_kd_tree_one)
-{
-  typedef IS::internal::Large_vector<Point> Points;
-  auto sorted_distinct = [](const std::vector<Point>& pts) {
-    return IS::internal::sorted_distinct_points<CGAL::Sequential_tag>(pts, CGAL::Identity_property_map<const Point>(),
-                                                                       pts.size());
-  };
-  const std::size_t queries = 100000;
-  auto compare = [&](const std::string& name, const Points& d, bool grid_expected) {
-    const std::size_t stride = d.size() / queries;
-    const double tree = IS::internal::mean_neighbor_distance_by_tree<CGAL::Sequential_tag>(d, stride, queries);
-    const std::optional<double> grid = IS::internal::mean_neighbor_distance_by_grid<CGAL::Sequential_tag>(d, stride, queries);
-    BOOST_TEST_MESSAGE(name << ": kd-tree " << tree << ", grid " << (grid ? std::to_string(*grid) : "declined"));
-    BOOST_TEST(bool(grid) == grid_expected, name);
-    if (grid) BOOST_TEST(*grid == tree, name); // exactly: the same neighbours, summed in the same order
-    const std::optional<double> parallel = IS::internal::mean_neighbor_distance_by_grid<CGAL::Parallel_tag>(d, stride, queries);
-    BOOST_TEST(bool(parallel) == grid_expected, name << ", Parallel_tag");
-    if (parallel) BOOST_TEST(*parallel == tree, name << ", Parallel_tag");
-  };
-  std::vector<Point> sphere = analytic::sphere<Point>(300000, 1.0, 6);
-  const Points on_sphere = sorted_distinct(sphere);
-  compare("sphere", on_sphere, true);
-
-  Points shuffled = on_sphere;
-  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(4));
-  compare("sphere, shuffled", shuffled, true);
-
-  // 60 points 5 apart on a line far from the sphere, first in xyz order: a third of them are
-  // queries, each with its 6 neighbours beyond the grid's shells.
-  std::vector<Point> with_outliers = sphere;
-  for (int k = 0; k < 60; ++k) with_outliers.emplace_back(-100 - 5 * k, 0, 0);
-  compare("sphere and far points", sorted_distinct(with_outliers), true);
-
-  // Every 20th point (in x order) on a dense line, the others scattered in a slab 200 wide: the
-  // grid's cells come from the spacing of a sample of every 20th point, so they are far too small
-  // for the scattered queries, which it refuses by the thousand (declined after 32).
-  std::vector<Point> blind;
-  std::uniform_real_distribution<double> wide(-100, 100);
-  std::mt19937 blind_gen(9);
-  for (int i = 0; i < 400000; ++i)
-    if (i % 20 == 0)
-      blind.emplace_back(i * 1e-6, 0, 0);
-    else
-      blind.emplace_back(i * 1e-6, wide(blind_gen), wide(blind_gen));
-  compare("line and scattered points", sorted_distinct(blind), false);
-
-  // Half the points in a ball 1e-4 wide: thousands in one cell.
-  std::vector<Point> piled = sphere;
-  std::mt19937 gen(8);
-  std::uniform_real_distribution<double> u(-5e-5, 5e-5);
-  for (int k = 0; k < 300000; ++k) piled.emplace_back(2 + u(gen), u(gen), u(gen));
-  compare("sphere and a pile", sorted_distinct(piled), false);
-}
-
 // Components by union-find (internal::label_components) against a breadth-first search written
 // here: the same labels (numbered in the order of their smallest node) and sizes, on a band with
 // many components (scattered clusters, several of one point) and on a connected sphere.
@@ -381,23 +323,3 @@ BOOST_AUTO_TEST_CASE(component_labels_match_a_breadth_first_search)
   BOOST_TEST(count_components(bands[0]) >= 30u); // the clusters are mostly apart
 }
 
-// The large arrays' allocator: contents kept through growth and copies, and on Linux an array of
-// 4 MiB or more starts on a 2 MiB boundary (its own mapping, advised to huge pages).
-BOOST_AUTO_TEST_CASE(huge_page_arrays_keep_their_contents)
-{
-  IS::internal::Large_vector<std::uint64_t> big;
-  for (std::uint64_t i = 0; i < 3000000; ++i) big.push_back(i * 2654435761u); // grows through small and large capacities
-  bool same = true;
-  for (std::uint64_t i = 0; i < big.size(); ++i) same = same && big[i] == i * 2654435761u;
-  BOOST_TEST(same);
-#if defined(__linux__)
-  BOOST_TEST(reinterpret_cast<std::uintptr_t>(big.data()) % (std::uintptr_t(1) << 21) == 0u);
-#endif
-  IS::internal::Large_vector<std::uint64_t> copy(big);
-  big.clear();
-  big.shrink_to_fit();
-  BOOST_TEST(copy.size() == 3000000u);
-  BOOST_TEST(copy[2999999] == std::uint64_t(2999999) * 2654435761u);
-  IS::internal::Large_vector<std::uint32_t> small(100, 7u); // below the threshold: std::allocator
-  BOOST_TEST(small[99] == 7u);
-}

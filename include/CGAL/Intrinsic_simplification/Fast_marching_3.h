@@ -533,7 +533,7 @@ private:
 
   const Domain& domain_;
   double h_;
-  internal::Large_vector<State> state_;
+  std::vector<State> state_;
   std::vector<Source> sources_;
   bool uniform_speed_ = true;
   double speed_ = 1, min_speed_ = 1;

@@ -5,7 +5,6 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_OFFSET_BAND_GRID_3_H
 
 #include <CGAL/Intrinsic_simplification/errors.h>
-#include <CGAL/Intrinsic_simplification/internal/Cell_grid_neighbors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
 #include <CGAL/assertions.h>
@@ -467,7 +466,7 @@ private:
   Node_array<Key> keys_;                    // sorted storage keys
   Node_array<std::uint32_t> nearest_;       // nearest input point per node
   Node_array<Linked_node> links_;           // X_MINUS, X_PLUS, Y_MINUS, Y_PLUS, with the z flags
-  internal::Large_vector<Node> home_node_;  // per input point
+  std::vector<Node> home_node_;  // per input point
   std::vector<float> radii_;                // per input point, empty when uniform
   std::vector<float> point_speed_;          // per input point, empty when uniform
 };
@@ -505,7 +504,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                   std::numeric_limits<double>::infinity()};
   double hi[3] = {-lo[0], -lo[0], -lo[0]};
-  internal::Large_vector<Grid_point> gp;
+  std::vector<Grid_point> gp;
   gp.reserve(n);
   for (const auto& item : points) {
     const auto& p = get(point_map, item);
@@ -535,7 +534,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   auto block_key = [](std::int64_t bx, std::int64_t by, std::int64_t bz) {
     return (Key(bx) << 42) | (Key(by) << 21) | Key(bz);
   };
-  internal::Large_vector<std::pair<Key, std::uint32_t> > by_block(n);
+  std::vector<std::pair<Key, std::uint32_t> > by_block(n);
   internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) {
     by_block[i] = {block_key(block_of(gp[i].x), block_of(gp[i].y), block_of(gp[i].z)), std::uint32_t(i)};
   });
@@ -551,7 +550,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   home_begin.push_back(n);
   // The points in home-block order, so that the block pass reads them sequentially.
   {
-    internal::Large_vector<Grid_point> sorted(n);
+    std::vector<Grid_point> sorted(n);
     internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t i) { sorted[i] = gp[by_block[i].second]; });
     gp.swap(sorted);
   }
@@ -676,7 +675,7 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
   });
   }
   // The key of every point's nearest grid node, for step 6; the points themselves are done with.
-  internal::Large_vector<std::pair<Key, std::uint32_t> > home_keys(n);
+  std::vector<std::pair<Key, std::uint32_t> > home_keys(n);
   internal::for_each_index<ConcurrencyTag>(n, [&](std::size_t j) {
     const Grid_point& q = gp[j];
     home_keys[j] = {encode(std::int64_t(std::llround(q.x)), std::int64_t(std::llround(q.y)),
@@ -780,7 +779,7 @@ namespace internal {
 // from the query to its 7 nearest points (itself, at distance 0, and 6 neighbours, as CGAL's
 // compute_average_spacing()), summed in ascending order. By a kd-tree over every point:
 template <class ConcurrencyTag, class Point>
-double mean_neighbor_distance_by_tree(const Large_vector<Point>& distinct, std::size_t stride, std::size_t queries)
+double mean_neighbor_distance_by_tree(const std::vector<Point>& distinct, std::size_t stride, std::size_t queries)
 {
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   typedef CGAL::Search_traits_3<Kernel> Traits;
@@ -801,70 +800,15 @@ double mean_neighbor_distance_by_tree(const Large_vector<Point>& distinct, std::
   return total / double(queries);
 }
 
-// The same mean, bit for bit, on a grid of cells (Cell_grid_neighbors): one sort instead of a
-// kd-tree build, 4 times cheaper at 1M points and 8 times at 4M (benchmarks.md, session 8).
-// The cell side is 2.5 times the spacing a sample of 20,000 points predicts for a surface; only
-// the speed depends on it. Returns nullopt when the grid does not suit the data (a cell of more
-// than 4096 points, or more than 32 queries without their neighbours within its shells; those up
-// to 32 are answered over every point).
-template <class ConcurrencyTag, class Point>
-std::optional<double> mean_neighbor_distance_by_grid(const Large_vector<Point>& distinct, std::size_t stride,
-                                                     std::size_t queries)
-{
-  const std::size_t m = distinct.size(), sample_stride = (std::max)(std::size_t(1), m / 20000);
-  if (m >= (std::numeric_limits<std::uint32_t>::max)()) return std::nullopt; // the grid numbers points in 32 bits
-  std::vector<Point> sample;
-  for (std::size_t i = 0; i < m; i += sample_stride) sample.push_back(distinct[i]);
-  const double sample_spacing = CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(sample, 6));
-  const double cell = 2.5 * sample_spacing * std::sqrt(double(sample.size()) / double(m));
-  if (!(cell > 0) || !std::isfinite(cell)) return std::nullopt;
-  auto point_at = [&](std::size_t i) {
-    return Cell_grid_neighbors::Point{CGAL::to_double(distinct[i].x()), CGAL::to_double(distinct[i].y()),
-                                      CGAL::to_double(distinct[i].z())};
-  };
-  const Cell_grid_neighbors grid = Cell_grid_neighbors::build<ConcurrencyTag>(m, point_at, cell);
-  if (grid.largest_cell() > 4096) return std::nullopt;
-  std::vector<double> sums(queries, 0);
-  std::vector<char> refused(queries, 0);
-  // Past 32 refusals the grid is declined: the other queries stop at once (a refused one has
-  // searched thousands of cells).
-  const std::size_t most_refused = 32;
-  std::atomic<std::size_t> refusals(0);
-  auto mean_distance = [](const double* d2) {
-    double sum = 0;
-    for (int j = 0; j < 7; ++j) sum += std::sqrt(d2[j]);
-    return sum / 7;
-  };
-  for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
-    if (refusals.load(std::memory_order_relaxed) > most_refused) return;
-    double d2[7];
-    if (grid.nearest(point_at(q * stride), 7, d2))
-      sums[q] = mean_distance(d2);
-    else {
-      refused[q] = 1;
-      refusals.fetch_add(1, std::memory_order_relaxed);
-    }
-  });
-  if (refusals.load() > most_refused) return std::nullopt;
-  for (std::size_t q = 0; q < queries; ++q)
-    if (refused[q]) { // far from the others: over every point
-      double d2[7];
-      grid.nearest_by_scan(point_at(q * stride), 7, d2);
-      sums[q] = mean_distance(d2);
-    }
-  double total = 0;
-  for (double v : sums) total += v;
-  return total / double(queries);
-}
 
 // The distinct positions of the `n` points, in Less_xyz_3 order: what the spacing estimates read.
 template <class ConcurrencyTag, class PointRange, class PointMap>
-Large_vector<typename boost::property_traits<PointMap>::value_type>
+std::vector<typename boost::property_traits<PointMap>::value_type>
 sorted_distinct_points(const PointRange& points, PointMap point_map, std::size_t n)
 {
   typedef typename boost::property_traits<PointMap>::value_type Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
-  Large_vector<Point> distinct;
+  std::vector<Point> distinct;
   distinct.reserve(n);
   for (const auto& item : points) distinct.push_back(get(point_map, item));
   internal::sort<ConcurrencyTag>(distinct.begin(), distinct.end(), typename Kernel::Less_xyz_3());
@@ -877,7 +821,8 @@ sorted_distinct_points(const PointRange& points, PointMap point_map, std::size_t
 // points (CGAL's recursion overflows the stack on 100k copies of one point). Above 200,000
 // distinct points the average is taken over 100,000 query points evenly spread in sorted order
 // (among every point): the same estimator on a sample, where querying every point costs seconds
-// per million; on a grid of cells, or a kd-tree where the grid does not suit the data.
+// per million (a grid of cells instead of the kd-tree was 1.02-1.08 times faster on a whole 1M-point
+// simplification: not kept).
 // Returns 0 when fewer than 7 positions are distinct.
 template <class ConcurrencyTag, class PointRange, class PointMap>
 double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
@@ -889,8 +834,6 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
   if (m <= sample_threshold)
     return CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(distinct, 6));
   const std::size_t stride = m / queries;
-  if (const std::optional<double> by_grid = mean_neighbor_distance_by_grid<ConcurrencyTag>(distinct, stride, queries))
-    return *by_grid;
   return mean_neighbor_distance_by_tree<ConcurrencyTag>(distinct, stride, queries);
 }
 
