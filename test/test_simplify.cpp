@@ -555,3 +555,51 @@ BOOST_AUTO_TEST_CASE(close_sheets_defeat_euclidean_farthest_point_sampling)
   BOOST_TEST(r_ours.coverage_radius < 0.9 * r_euclidean.coverage_radius);
   BOOST_TEST(std::abs(double(on_upper(ours)) - double(m) / 2) <= 3.0);
 }
+
+// Every reduction at the defaults, from 50 % to 0.1 %: never refused, the band within its stated
+// size (at most 14 nodes per input point, user manual "The Default Band"), the independent report
+// satisfied on the kitten scan from 0.1 to 10 % and on an armadillo sampling from 2.5 to 10 %.
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+BOOST_AUTO_TEST_CASE(every_reduction_at_the_defaults)
+{
+  CGAL::Surface_mesh<Point> mesh;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/meshes/armadillo.off", mesh));
+  std::vector<Point> armadillo;
+  CGAL::get_default_random() = CGAL::Random(42);
+  CGAL::Polygon_mesh_processing::sample_triangle_mesh(
+      mesh, std::back_inserter(armadillo),
+      CGAL::parameters::number_of_points_on_faces(60000).do_sample_vertices(false).do_sample_edges(false).random_seed(42u));
+  const std::vector<std::pair<std::string, std::vector<Point> > > scans = {
+      {"kitten", read_data_points("points_3/kitten.xyz")}, {"armadillo 60k", armadillo}, {"building", read_data_points("points_3/building.ply")}};
+  for (const auto& scan : scans) {
+    const std::vector<Point>& pts = scan.second;
+    const double s = IS::default_offset_band_parameters(pts, CGAL::Identity_property_map<Point>(), 1.0, 2.5, 0).spacing;
+    for (double percent : {50.0, 25.0, 10.0, 5.0, 2.5, 1.0, 0.1}) {
+      const std::size_t m = std::max<std::size_t>(1, std::size_t(std::llround(double(pts.size()) * percent / 100)));
+      const Band band(pts, IS::internal::simplification_band_parameters(s, s * std::sqrt(double(pts.size()) / double(m))));
+      const double nodes_per_point = double(band.number_of_nodes()) / double(pts.size());
+      std::vector<Point> out;
+      IS::Density_report report;
+      BOOST_CHECK_NO_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(
+          pts, std::back_inserter(out),
+          ISP::combine(ISP::density_report(std::ref(report)), CGAL::parameters::select_percentage(percent))));
+      BOOST_TEST_MESSAGE(scan.first << " at " << percent << " %: " << out.size() << " points, " << nodes_per_point
+                         << " nodes per input point, report " << (report.ok() ? "ok" : "fails " + report.failed_clauses())
+                         << ", min separation / rho " << report.min_separation / report.rho);
+      BOOST_TEST(out.size() == m);
+      BOOST_TEST(nodes_per_point <= 14.0); // 13.4 measured on the armadillo at the finest grid, 0.8 s
+      // Known limits, warned about rather than asserted: the building scan (issue 15); 25 % and
+      // more, where rho is under two grid spacings and a bend costs up to
+      // one (Euclidean separation 0.80 rho at 50 %); and at 1 % and less, where rho spans the
+      // armadillo's thin parts, across which Euclidean distance (the report's lower bound of
+      // separation) is shorter than the surface's (0.85-0.90 rho measured).
+      const bool known_limit = scan.first == "building" || percent >= 25 || (scan.first != "kitten" && percent <= 1);
+      if (known_limit)
+        BOOST_TEST_WARN(report.ok(), scan.first << " at " << percent << " % fails " << report.failed_clauses());
+      else
+        BOOST_TEST(report.ok(), scan.first << " at " << percent << " % fails " << report.failed_clauses());
+    }
+  }
+}

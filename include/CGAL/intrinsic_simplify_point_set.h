@@ -53,7 +53,7 @@ void assign_output(const NP& np, Tag tag, const T& value)
 /// a spacing, so at small reductions, where the output spacing is a few input spacings, the grid
 /// follows it (measured on CGAL's kitten scan at 10 %: minimum separation / coverage 0.81 at 1.5 s,
 /// 0.91 at s, 0.95 at 0.75 s). Nodes per input point: about 2 at 1.5 s, 6 at s, 11-13 at 0.8 s
-/// (armadillo, kitten and building scans). A given `spacing` replaces the grid's, and the radius is
+/// (armadillo, kitten and building scans; 13.4 at most measured). A given `spacing` replaces the grid's, and the radius is
 /// then at least `2.5 / 1.5` of it.
 inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing,
                                                              std::optional<double> spacing = std::nullopt)
@@ -118,7 +118,9 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
       s, output_spacing, given_spacing ? std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)) : std::nullopt);
   if (given_radius)
     prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
-  prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), prm.max_nodes);
+  // The default band holds at most about 14 nodes per input point (user manual, "The Default Band"): its
+  // node limit follows the input, so that the limit is never what refuses a default call.
+  prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), (std::max)(prm.max_nodes, 16 * n));
   // The band's own message names its parameters; say where they came from and what the caller can change.
   auto make_band = [&]() {
     try {
@@ -222,7 +224,7 @@ the band (`Neighbor_graph_density_checker`).
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing a quarter of the expected output spacing within [0.8 s, 1.5 s]) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing a quarter of the expected output spacing within [0.8 s, 1.5 s]: 2 to 14 nodes per input point; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 
