@@ -1,31 +1,37 @@
 // Copyright (c) 2026 The Intrinsic_simplification developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Benchmark of intrinsic_simplify_point_set() against the usual simplifications, same output size.
+// intrinsic_simplify_point_set() against the usual simplifications, at the same output size.
 //
-//   benchmark_simplification [--cases building,armadillo1m] [--large] [--skip-bruteforce] [--scaling]
+//   benchmark_simplification [--cases LIST|none] [--large] [--repeats R] [--skip-bruteforce] [--scaling]
 //
-// 1. Cases: CGAL's points_3/building.ply (100k points) -> 1000 and -> 10000 ("building"); the
-//    armadillo sampled to 1,000,000 points -> 10,000 ("armadillo1m"); with --large (or the case
-//    "armadillo4m") 4,000,000 -> 40,000.
-// 2. Per case, five methods tuned to the same output size M: ours (with and without its density
-//    report), CGAL::grid_simplify_point_set (cell size by bisection), CGAL::hierarchy_simplify_point_set
-//    (cluster size, then maximum variation, by bisection), a random subset, and a brute-force
-//    Euclidean farthest point sampling (O(N M), estimated from 200 iterations when N M > 4e10).
-//    Quality of every output measured geodesically by ONE Fast_marching_density_checker on an
-//    Offset_band_grid_3 with the band parameters ours uses for the case, plus the coefficient of
-//    variation of the Euclidean nearest-neighbour spacing of the output.
-// 3. --scaling: time of ours against output size (building 100k -> 250 .. 8000) and against input
-//    size at 1% (armadillo sampled to 100k .. 1.6M). With --scaling alone only this section runs;
-//    add --cases to run both.
+// Cases: building (CGAL's points_3/building.ply, 100k points -> 1000 and -> 10000), armadillo1m
+// (CGAL's meshes/armadillo.off sampled to 1M points -> 10k), armadillo1m-100k (the same 1M -> 100k,
+// 10 %), armadillo4m (sampled to 4M -> 40k; also added by --large). Default: all but armadillo4m.
 //
-// This is a benchmark, not a test: build it in Release. It prints a plain-text report.
+// Per case, in one process, the methods run in turn, R times (--repeats, default 1):
+//   ours          intrinsic_simplify_point_set<Parallel_tag>, default parameters, no density report
+//   grid          CGAL::grid_simplify_point_set, cell size tuned by bisection to M within 5 %
+//   hierarchy     CGAL::hierarchy_simplify_point_set, cluster size (then maximum variation) tuned likewise
+//   Euclidean FPS brute-force farthest point sampling, one thread (--skip-bruteforce; skipped at 4M
+//                 unless --bruteforce-4m)
+// Tuning runs are not timed. Time: the call only (the in-place methods run on a copy made before).
+// Memory: peak VmRSS increase of the call (VmHWM reset through /proc/self/clear_refs after
+// malloc_trim, minus VmRSS at the start), per input point. Quality of every output: one
+// Neighbor_graph_density_checker of the input (k = 12, outside the timed calls): graph coverage
+// radius, Euclidean minimum separation, their ratio, the clauses at rho = the output's own coverage
+// radius, and the coefficient of variation of the Euclidean nearest-neighbour spacing of the output.
+//
+// --scaling adds ours at 1 % of armadillo samplings of 100k, 300k and 1M points, and ours on the 1M
+// sampling to 1k, 10k and 100k points. --cases none runs only that.
+//
+// A benchmark, not a test: build in Release. It prints markdown tables.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Random.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Random.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -35,11 +41,8 @@
 #include <CGAL/tags.h>
 #include <CGAL/version.h>
 
-#include <boost/version.hpp>
-
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
-#include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -54,17 +57,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
 #include <fstream>
 #include <functional>
 #include <iterator>
 #include <limits>
 #include <map>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -83,13 +84,9 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 typedef IS::Offset_band_grid_3<K> Band;
-typedef IS::Fast_marching_density_checker<Band> Checker;
-// Identity_property_map<const Point>: with <Point>, CGAL 5.5's compute_average_spacing() on a const
-// range does not compile (see benchmark_geodesic_engine.cpp).
+typedef IS::Neighbor_graph_density_checker<K> Checker;
+// <const Point>: with <Point>, CGAL 5.5's compute_average_spacing() on a const range does not compile.
 typedef CGAL::Identity_property_map<const Point> Point_map;
-typedef CGAL::Search_traits_3<K> Knn_traits;
-typedef CGAL::Orthogonal_k_neighbor_search<Knn_traits> Knn;
-typedef Knn::Tree Knn_tree;
 
 #ifdef CGAL_LINKED_WITH_TBB
 typedef CGAL::Parallel_tag Fast_tag;
@@ -101,366 +98,239 @@ static const char* const fast_tag_name = "Sequential_tag (TBB not linked)";
 
 namespace {
 
-// ------------------------------------------------------------------------------------------
-// Timing and memory (from benchmark_geodesic_engine.cpp)
-// ------------------------------------------------------------------------------------------
+const double nan_ = std::numeric_limits<double>::quiet_NaN();
+
+// ---------------------------------------------------------------------------------------------
+// Timing, memory, load of the machine
+// ---------------------------------------------------------------------------------------------
 
 typedef std::chrono::steady_clock Clock;
-
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// A field of /proc/self/status in kB, or -1 when unavailable.
-long status_kb(const char* key)
+// A field of /proc/self/status, in bytes (-1 when unavailable).
+double status_bytes(const char* key)
 {
   std::ifstream in("/proc/self/status");
-  std::string line;
   const std::size_t len = std::strlen(key);
-  while (std::getline(in, line))
+  for (std::string line; std::getline(in, line);)
     if (line.compare(0, len, key) == 0 && line.size() > len && line[len] == ':')
-      return std::atol(line.c_str() + len + 1);
+      return 1024.0 * std::atof(line.c_str() + len + 1);
   return -1;
 }
 
-double rss_mib() { const long k = status_kb("VmRSS"); return k < 0 ? -1 : double(k) / 1024.0; }
-double hwm_mib() { const long k = status_kb("VmHWM"); return k < 0 ? -1 : double(k) / 1024.0; }
-
-// Resets VmHWM to the current VmRSS (Linux >= 4.0: "5" > /proc/self/clear_refs).
+// Resets VmHWM to the current VmRSS (Linux >= 4.0).
 bool reset_peak()
 {
-  std::FILE* f = std::fopen("/proc/self/clear_refs", "w");
-  if (!f) return false;
-  const bool ok = std::fputs("5", f) >= 0;
-  return (std::fclose(f) == 0) && ok;
+  std::ofstream f("/proc/self/clear_refs");
+  return bool(f << "5" << std::flush);
 }
 
-// CPU used by other processes (the machine is shared): busy time of /proc/stat minus our own.
-struct Cpu_snapshot
+// Busy CPU seconds of the machine (/proc/stat) and of this process, to tell how many cores other
+// processes took meanwhile (the machine is shared).
+struct Cpu
 {
-  double busy_s = -1, self_s = 0;
+  double machine = -1, self = 0;
   Clock::time_point t = Clock::now();
 };
 
-Cpu_snapshot cpu_snapshot()
+Cpu cpu_now()
 {
-  Cpu_snapshot c;
+  Cpu c;
   std::ifstream in("/proc/stat");
-  std::string cpu;
-  unsigned long long v[8] = {0, 0, 0, 0, 0, 0, 0, 0}; // user nice system idle iowait irq softirq steal
-  if (in >> cpu && cpu == "cpu") {
+  std::string name;
+  unsigned long long v[8] = {}; // user nice system idle iowait irq softirq steal
+  if (in >> name && name == "cpu") {
     for (auto& x : v) in >> x;
-    if (in) c.busy_s = double(v[0] + v[1] + v[2] + v[5] + v[6] + v[7]) / double(sysconf(_SC_CLK_TCK));
+    if (in) c.machine = double(v[0] + v[1] + v[2] + v[5] + v[6] + v[7]) / double(sysconf(_SC_CLK_TCK));
   }
   rusage ru;
   if (getrusage(RUSAGE_SELF, &ru) == 0)
-    c.self_s = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    c.self = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   return c;
 }
 
-// Average number of cores busy with other processes since `from` (-1 when unknown).
-double other_cores_since(const Cpu_snapshot& from)
+double other_cores_since(const Cpu& from)
 {
-  const Cpu_snapshot now = cpu_snapshot();
+  const Cpu now = cpu_now();
   const double wall = std::chrono::duration<double>(now.t - from.t).count();
-  if (from.busy_s < 0 || now.busy_s < 0 || wall <= 0) return -1;
-  return (std::max)(0.0, ((now.busy_s - from.busy_s) - (now.self_s - from.self_s)) / wall);
+  if (from.machine < 0 || now.machine < 0 || wall <= 0) return nan_;
+  return (std::max)(0.0, ((now.machine - from.machine) - (now.self - from.self)) / wall);
 }
 
-bool peak_resettable = false;
-double lifetime_peak_mib = 0; // max of VmHWM over all readings (VmHWM is reset per stage)
-
-// A memory stage: freed heap memory returned to the system (malloc_trim), VmHWM reset, so that
-// the peak increase of the stage is VmHWM at its end minus VmRSS at its start.
-struct Stage
+struct Measure
 {
-  double rss0_mib = 0;
-  Cpu_snapshot cpu;
+  double seconds = nan_, peak_bytes = nan_, other_cores = nan_;
 };
 
-Stage begin_stage()
+// Runs f() once: wall time, peak VmRSS increase, cores used by other processes.
+template <class F>
+Measure measure(F&& f)
 {
 #ifdef __GLIBC__
   malloc_trim(0);
 #endif
-  lifetime_peak_mib = (std::max)(lifetime_peak_mib, hwm_mib());
-  if (peak_resettable) reset_peak();
-  Stage s;
-  s.rss0_mib = rss_mib();
-  s.cpu = cpu_snapshot();
-  return s;
+  const bool peak_ok = reset_peak();
+  const double rss0 = status_bytes("VmRSS");
+  const Cpu cpu0 = cpu_now();
+  const auto t0 = Clock::now();
+  f();
+  Measure m;
+  m.seconds = seconds_since(t0);
+  m.other_cores = other_cores_since(cpu0);
+  if (peak_ok && rss0 >= 0) m.peak_bytes = (std::max)(0.0, status_bytes("VmHWM") - rss0);
+  return m;
 }
 
-// Peak VmRSS increase of the stage in bytes (NaN when VmHWM cannot be reset).
-double stage_peak_bytes(const Stage& s)
+// ---------------------------------------------------------------------------------------------
+// Formatting: printf to a string, a markdown table
+// ---------------------------------------------------------------------------------------------
+
+std::string fmt(const char* f, ...)
 {
-  const double h = hwm_mib();
-  lifetime_peak_mib = (std::max)(lifetime_peak_mib, h);
-  if (!peak_resettable) return std::numeric_limits<double>::quiet_NaN();
-  return (std::max)(0.0, (h - s.rss0_mib) * 1048576.0);
-}
-
-// ------------------------------------------------------------------------------------------
-// Formatting
-// ------------------------------------------------------------------------------------------
-
-std::string with_commas(std::size_t v)
-{
-  std::string s = std::to_string(v), out;
-  int k = 0;
-  for (auto it = s.rbegin(); it != s.rend(); ++it) {
-    if (k && k % 3 == 0) out.push_back(',');
-    out.push_back(*it);
-    ++k;
-  }
-  return std::string(out.rbegin(), out.rend());
-}
-
-void rule(char c = '-') { std::printf("%s\n", std::string(110, c).c_str()); }
-
-std::string fmt(const char* f, double v)
-{
-  if (std::isnan(v)) return "n/a";
-  if (std::isinf(v)) return "inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
+  char buf[256];
+  va_list a;
+  va_start(a, f);
+  std::vsnprintf(buf, sizeof buf, f, a);
+  va_end(a);
   return buf;
 }
 
-// Least-squares slope of log(y) against log(x).
-double loglog_slope(const std::vector<double>& x, const std::vector<double>& y)
+std::string num(const char* f, double v) { return std::isnan(v) ? "-" : std::isinf(v) ? "inf" : fmt(f, v); }
+
+std::string count(std::size_t v) // 1234567 -> 1,234,567
 {
-  const std::size_t n = x.size();
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = std::log(x[i]), b = std::log(y[i]);
-    sx += a; sy += b; sxx += a * a; sxy += a * b;
+  std::string s = std::to_string(v);
+  for (int i = int(s.size()) - 3; i > 0; i -= 3) s.insert(std::size_t(i), ",");
+  return s;
+}
+
+void print_table(const std::vector<std::string>& head, const std::vector<std::vector<std::string> >& rows)
+{
+  std::vector<std::size_t> w(head.size());
+  for (std::size_t c = 0; c < head.size(); ++c) {
+    w[c] = (std::max)(std::size_t(3), head[c].size());
+    for (const auto& r : rows) w[c] = (std::max)(w[c], r[c].size());
   }
-  return (double(n) * sxy - sx * sy) / (double(n) * sxx - sx * sx);
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string s = "|";
+    for (std::size_t c = 0; c < cells.size(); ++c) s += " " + cells[c] + std::string(w[c] - cells[c].size(), ' ') + " |";
+    std::printf("%s\n", s.c_str());
+  };
+  line(head);
+  std::vector<std::string> rule;
+  for (std::size_t c = 0; c < head.size(); ++c) rule.push_back(std::string(w[c], '-'));
+  line(rule);
+  for (const auto& r : rows) line(r);
 }
 
-// ------------------------------------------------------------------------------------------
-// Command line
-// ------------------------------------------------------------------------------------------
-
-struct Options
+double median(std::vector<double> v)
 {
-  std::vector<std::string> cases = {"building", "armadillo1m"};
-  bool cases_given = false;
-  bool large = false;
-  bool skip_bruteforce = false;
-  bool scaling = false;
-  std::vector<double> resolutions; // --grid-resolutions: extra rows of ours on coarser (or finer) grids
-};
-
-void usage(const char* argv0)
-{
-  std::printf("usage: %s [--cases building,armadillo1m] [--large] [--skip-bruteforce] [--scaling]\n"
-              "          [--grid-resolutions K1,K2,...]\n"
-              "  --cases            comma-separated among building (100k -> 1000 and -> 10000), armadillo1m\n"
-              "                     (1M -> 10k), armadillo4m (4M -> 40k); default building,armadillo1m\n"
-              "  --large            adds armadillo4m\n"
-              "  --skip-bruteforce  no brute-force farthest point sampling\n"
-              "  --scaling          time of ours against output size and input size (figure 7); alone, it\n"
-              "                     runs only this section (give --cases to run the cases too)\n"
-              "  --grid-resolutions one more row of ours per K, with the grid spacing h = S/K (S the ideal\n"
-              "                     output spacing s_avg sqrt(N/M); the default is K = 8): the speed/quality trade\n",
-              argv0);
+  if (v.empty()) return nan_;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-Options parse(int argc, char** argv)
+// "median (run1 run2 ...)" when there are several runs.
+std::string times_cell(const std::vector<double>& t)
 {
-  Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--cases" || a.rfind("--cases=", 0) == 0) {
-      std::string list;
-      if (a == "--cases") {
-        if (i + 1 >= argc) throw std::invalid_argument("--cases needs a comma-separated list");
-        list = argv[++i];
-      } else
-        list = a.substr(8);
-      o.cases.clear();
-      o.cases_given = true;
-      std::stringstream ss(list);
-      std::string tok;
-      while (std::getline(ss, tok, ',')) {
-        if (tok != "building" && tok != "armadillo1m" && tok != "armadillo4m")
-          throw std::invalid_argument("unknown case '" + tok + "' (building, armadillo1m, armadillo4m)");
-        o.cases.push_back(tok);
-      }
-    } else if (a == "--large")
-      o.large = true;
-    else if (a == "--skip-bruteforce")
-      o.skip_bruteforce = true;
-    else if (a == "--scaling")
-      o.scaling = true;
-    else if (a == "--grid-resolutions") {
-      if (i + 1 >= argc) throw std::invalid_argument("--grid-resolutions needs a comma-separated list of numbers");
-      const std::string list = argv[++i];
-      if (list.empty() || list.back() == ',') throw std::invalid_argument("--grid-resolutions: empty entry in '" + list + "'");
-      std::stringstream ss(list);
-      std::string tok;
-      while (std::getline(ss, tok, ',')) {
-        std::size_t used = 0;
-        double k = 0;
-        try {
-          k = std::stod(tok, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (tok.empty() || used != tok.size() || !(k >= 1 && k <= 16))
-          throw std::invalid_argument("--grid-resolutions: '" + tok + "' is not a number in [1, 16]");
-        o.resolutions.push_back(k);
-      }
-    }
-    else if (a == "--help" || a == "-h") {
-      usage(argv[0]);
-      std::exit(0);
-    } else
-      throw std::invalid_argument("unknown argument '" + a + "' (see --help)");
+  std::string s = num("%.3f", median(t));
+  if (t.size() > 1) {
+    s += " (";
+    for (std::size_t i = 0; i < t.size(); ++i) s += (i ? " " : "") + num("%.3f", t[i]);
+    s += ")";
   }
-  if (o.scaling && !o.cases_given) o.cases.clear();
-  if (o.large && std::find(o.cases.begin(), o.cases.end(), "armadillo4m") == o.cases.end())
-    o.cases.push_back("armadillo4m");
-  return o;
+  return s;
 }
 
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
 // Inputs
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
 
 std::vector<Point> read_building()
 {
   const std::string file = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply";
   std::vector<Point> pts;
-  const auto t0 = Clock::now();
   if (!CGAL::IO::read_points(file, std::back_inserter(pts)) || pts.empty())
     throw std::runtime_error("cannot read the points of '" + file + "'");
-  std::printf("input: %s: %s points, read in %.3f s (CGAL::IO::read_points)\n", file.c_str(),
-              with_commas(pts.size()).c_str(), seconds_since(t0));
+  std::printf("input: %s, %s points\n", file.c_str(), count(pts.size()).c_str());
   return pts;
-}
-
-const Mesh& armadillo_mesh()
-{
-  static Mesh mesh;
-  static bool loaded = false;
-  if (!loaded) {
-    const std::string file = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/meshes/armadillo.off";
-    const auto t0 = Clock::now();
-    if (!CGAL::IO::read_polygon_mesh(file, mesh) || num_faces(mesh) == 0)
-      throw std::runtime_error("cannot read the triangle mesh '" + file + "'");
-    if (!CGAL::is_triangle_mesh(mesh)) throw std::runtime_error("'" + file + "' is not a triangle mesh");
-    std::printf("input: %s: %zu vertices, %zu faces, read in %.3f s\n", file.c_str(), std::size_t(num_vertices(mesh)),
-                std::size_t(num_faces(mesh)), seconds_since(t0));
-    loaded = true;
-  }
-  return mesh;
 }
 
 std::vector<Point> sample_armadillo(std::size_t N)
 {
-  const Mesh& mesh = armadillo_mesh();
+  static Mesh mesh;
+  if (num_faces(mesh) == 0) {
+    const std::string file = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/meshes/armadillo.off";
+    if (!CGAL::IO::read_polygon_mesh(file, mesh) || num_faces(mesh) == 0 || !CGAL::is_triangle_mesh(mesh))
+      throw std::runtime_error("cannot read the triangle mesh '" + file + "'");
+  }
   std::vector<Point> points;
   points.reserve(N);
-  const auto t0 = Clock::now();
   // random_seed(42) only seeds the choice of the triangle: CGAL 5.5's Generic_random_point_generator
   // places the point in it with CGAL::get_default_random(). Seed that too, for reproducible inputs.
   CGAL::get_default_random() = CGAL::Random(42);
   CGAL::Polygon_mesh_processing::sample_triangle_mesh(
       mesh, std::back_inserter(points),
       CGAL::parameters::number_of_points_on_faces(N).do_sample_vertices(false).do_sample_edges(false).random_seed(42u));
-  std::printf("input: armadillo sampled with sample_triangle_mesh (random uniform on faces, random_seed 42 and"
-              " get_default_random() seeded 42): %s points in"
-              " %.3f s [not timed below]\n",
-              with_commas(points.size()).c_str(), seconds_since(t0));
+  std::printf("input: armadillo.off sampled uniformly on its faces (seed 42), %s points\n", count(points.size()).c_str());
   return points;
 }
 
-// ------------------------------------------------------------------------------------------
-// Methods
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
+// Methods: each returns its output points; `m` receives the measure of the call alone
+// ---------------------------------------------------------------------------------------------
 
-struct Quality
+std::vector<Point> run_ours(const std::vector<Point>& points, std::size_t M, Measure& m)
 {
-  bool valid = false;
-  double coverage = 0, min_sep = 0, ratio = 0, max_neighbor = 0, tolerance = 0, neighbor_tolerance = 0;
-  std::size_t empty_components = 0, uncovered_points = 0; // band components without a sample, their input points
-  std::size_t pairs = 0;
-  bool sep_ok = false, neighbors_ok = false;
-  double nn_mean = 0, nn_cv = 0, nn_min = 0;
-  double eval_s = 0;
-};
-
-struct Method_result
-{
-  std::string name;
-  std::size_t size = 0;
-  double time_s = std::numeric_limits<double>::quiet_NaN();
-  bool time_estimated = false;
-  double tuning_s = std::numeric_limits<double>::quiet_NaN();
-  int tuning_runs = 0;
-  double peak_bytes = std::numeric_limits<double>::quiet_NaN();
-  double other_cores = -1;
-  bool has_samples = false;
-  std::vector<Point> samples;
-  Quality quality;
-  std::string note;
-};
-
-// Ours, timed, without or with the density report, on one grid or coarse to fine; `resolution`
-// > 0 sets the grid spacing to the ideal output spacing over it (the default is 8).
-Method_result run_ours(const std::vector<Point>& points, std::size_t M, bool with_report, IS::Density_report* report,
-                       bool coarse_to_fine = false, double resolution = 0, double output_spacing = 0)
-{
-  Method_result r;
-  r.name = with_report ? "ours + density_report" : coarse_to_fine ? "ours, coarse_to_fine" : "ours";
-  if (resolution > 0) r.name = fmt("ours, h = S/%g", resolution);
   std::vector<Point> out;
   out.reserve(M);
-  const Stage st = begin_stage();
-  const auto t0 = Clock::now();
-  if (with_report)
-    CGAL::intrinsic_simplify_point_set<Fast_tag>(
-        points, std::back_inserter(out),
-        ISP::combine(ISP::density_report(std::ref(*report)), CGAL::parameters::number_of_output_points(M)));
-  else if (resolution > 0)
-    CGAL::intrinsic_simplify_point_set<Fast_tag>(
-        points, std::back_inserter(out),
-        ISP::combine(ISP::grid_spacing(output_spacing / resolution), CGAL::parameters::number_of_output_points(M)));
-  else
-    CGAL::intrinsic_simplify_point_set<Fast_tag>(
-        points, std::back_inserter(out),
-        ISP::combine(ISP::coarse_to_fine(coarse_to_fine), CGAL::parameters::number_of_output_points(M)));
-  r.time_s = seconds_since(t0);
-  r.peak_bytes = stage_peak_bytes(st);
-  r.other_cores = other_cores_since(st.cpu);
-  r.size = out.size();
-  r.samples = std::move(out);
-  r.has_samples = true;
-  return r;
+  m = measure([&] {
+    CGAL::intrinsic_simplify_point_set<Fast_tag>(points, std::back_inserter(out),
+                                                 CGAL::parameters::number_of_output_points(M));
+  });
+  return out;
+}
+
+// The default band of ours for N -> M, as intrinsic_simplify_point_set() builds it.
+struct Band_info
+{
+  double s = 0, h = 0, r = 0;
+  std::size_t nodes = 0;
+};
+
+Band_info ours_band(const std::vector<Point>& points, std::size_t M)
+{
+  Band_info b;
+  b.s = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 2.5, 0).spacing;
+  const IS::Offset_band_parameters prm =
+      IS::internal::simplification_band_parameters(b.s, b.s * std::sqrt(double(points.size()) / double(M)));
+  b.h = prm.spacing;
+  b.r = prm.radius;
+  b.nodes = Band(points, prm, Point_map(), Fast_tag()).number_of_nodes();
+  return b;
 }
 
 bool within(std::size_t c, std::size_t M) { return std::abs(double(c) - double(M)) <= 0.05 * double(M); }
 
-// grid_simplify_point_set: cell size by bisection (in log space, after power-law steps to bracket
-// the target) on a copy, then a final timed run on a fresh copy.
-Method_result run_grid(const std::vector<Point>& points, std::size_t M, double s)
+struct Tuning
 {
-  Method_result r;
-  r.name = "grid_simplify";
-  const std::size_t N = points.size();
-  const auto t_tune = Clock::now();
-  std::vector<Point> work(points);
-  // The count does not depend on the order of the range, so the copy is reused.
-  auto count = [&](double eps) {
-    ++r.tuning_runs;
-    return std::size_t(std::distance(work.begin(), CGAL::grid_simplify_point_set(work, eps)));
-  };
-  double lo = 0, hi = 0; // lo: largest cell size with too many points, hi: smallest with too few
-  double eps = s * std::sqrt(double(N) / double(M)), best_eps = eps;
+  int runs = 0;
+  double seconds = 0;
+  std::string what;
+};
+
+// grid_simplify_point_set: the cell size by bisection in log space (after power-law steps that
+// bracket the target).
+double tune_grid(const std::vector<Point>& points, std::size_t M, double s, Tuning& tu)
+{
+  const auto t0 = Clock::now();
+  std::vector<Point> work(points); // the count does not depend on the order: the copy is reused
+  double lo = 0, hi = 0;           // lo: largest cell size with too many points, hi: smallest with too few
+  double eps = s * std::sqrt(double(points.size()) / double(M)), best_eps = eps;
   std::size_t best_c = 0;
   for (int it = 0; it < 60; ++it) {
-    const std::size_t c = count(eps);
+    ++tu.runs;
+    const std::size_t c = std::size_t(std::distance(work.begin(), CGAL::grid_simplify_point_set(work, eps)));
     if (best_c == 0 || std::abs(double(c) - double(M)) < std::abs(double(best_c) - double(M))) {
       best_c = c;
       best_eps = eps;
@@ -474,50 +344,38 @@ Method_result run_grid(const std::vector<Point>& points, std::size_t M, double s
     } else
       eps *= std::pow(double(std::max<std::size_t>(c, 1)) / double(M), 0.5) * (c > M ? 1.02 : 0.98);
   }
-  r.tuning_s = seconds_since(t_tune);
-  work.clear();
-  work.shrink_to_fit();
+  tu.seconds = seconds_since(t0);
+  tu.what = fmt("cell size %.5g (%.2f times the average spacing)", best_eps, best_eps / s);
+  return best_eps;
+}
 
-  std::vector<Point> copy(points); // the in-place method works on the user's range: the copy is not counted
-  const Stage st = begin_stage();
-  const auto t0 = Clock::now();
-  const auto first_removed = CGAL::grid_simplify_point_set(copy, best_eps);
-  r.time_s = seconds_since(t0);
-  r.peak_bytes = stage_peak_bytes(st);
-  r.other_cores = other_cores_since(st.cpu);
-  r.samples.assign(copy.begin(), first_removed);
-  r.size = r.samples.size();
-  r.has_samples = true;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "cell size %.6g (= %.3f s_avg), %d tuning runs", best_eps, best_eps / s, r.tuning_runs);
-  r.note = buf;
-  return r;
+std::vector<Point> run_grid(const std::vector<Point>& points, double eps, Measure& m)
+{
+  std::vector<Point> copy(points);
+  std::vector<Point>::iterator first_removed;
+  m = measure([&] { first_removed = CGAL::grid_simplify_point_set(copy, eps); });
+  return std::vector<Point>(copy.begin(), first_removed);
 }
 
 // hierarchy_simplify_point_set: integer bisection on the cluster size (maximum_variation 1/3, which
-// disables the variation criterion); if no integer size lands within 5%, bisection on
-// maximum_variation at the smallest size giving too few points.
-Method_result run_hierarchy(const std::vector<Point>& points, std::size_t M)
+// disables the variation criterion); if no size lands within 5 %, bisection on maximum_variation at
+// the smallest size giving too few points.
+std::pair<unsigned, double> tune_hierarchy(const std::vector<Point>& points, std::size_t M, Tuning& tu)
 {
-  Method_result r;
-  r.name = "hierarchy_simplify";
-  const std::size_t N = points.size();
-  const auto t_tune = Clock::now();
+  const auto t0 = Clock::now();
   std::map<std::pair<unsigned, double>, std::size_t> cache;
-  auto count = [&](unsigned S, double v) {
+  auto count_of = [&](unsigned S, double v) {
     auto it = cache.find({S, v});
     if (it != cache.end()) return it->second;
-    ++r.tuning_runs;
+    ++tu.runs;
     std::vector<Point> work(points);
     const std::size_t c = std::size_t(std::distance(
-        work.begin(),
-        CGAL::hierarchy_simplify_point_set(work, CGAL::parameters::size(S).maximum_variation(v))));
-    cache[{S, v}] = c;
-    return c;
+        work.begin(), CGAL::hierarchy_simplify_point_set(work, CGAL::parameters::size(S).maximum_variation(v))));
+    return cache[{S, v}] = c;
   };
   const double v_max = 1.0 / 3.0;
   unsigned S_lo = 0, S_hi = 0; // S_lo: largest size with too many points, S_hi: smallest with too few
-  unsigned S = (std::max)(1u, unsigned(std::lround(0.75 * double(N) / double(M))));
+  unsigned S = (std::max)(1u, unsigned(std::lround(0.75 * double(points.size()) / double(M))));
   unsigned best_S = S;
   double best_v = v_max;
   std::size_t best_c = 0;
@@ -528,7 +386,7 @@ Method_result run_hierarchy(const std::vector<Point>& points, std::size_t M)
   };
   bool done = false;
   for (int it = 0; it < 60 && !done; ++it) {
-    const std::size_t c = count(S, v_max);
+    const std::size_t c = count_of(S, v_max);
     consider(S, v_max, c);
     if (within(c, M)) { done = true; break; }
     if (c > M) S_lo = (std::max)(S_lo, S);
@@ -545,11 +403,11 @@ Method_result run_hierarchy(const std::vector<Point>& points, std::size_t M)
     }
   }
   if (!done && S_hi > 0) {
-    // Smaller maximum_variation splits more: more points. Bracket, then bisect in log space.
+    // A smaller maximum_variation splits more: more points. Bracket, then bisect in log space.
     double v_hi = v_max, v_lo = 0; // v_hi: too few points; v_lo: too many
     double v = v_max / 2;
     for (int it = 0; it < 40; ++it) {
-      const std::size_t c = count(S_hi, v);
+      const std::size_t c = count_of(S_hi, v);
       consider(S_hi, v, c);
       if (within(c, M)) break;
       if (c > M) v_lo = (std::max)(v_lo, v);
@@ -561,428 +419,288 @@ Method_result run_hierarchy(const std::vector<Point>& points, std::size_t M)
         v /= 2;
     }
   }
-  r.tuning_s = seconds_since(t_tune);
-
-  std::vector<Point> copy(points);
-  const Stage st = begin_stage();
-  const auto t0 = Clock::now();
-  const auto first_removed =
-      CGAL::hierarchy_simplify_point_set(copy, CGAL::parameters::size(best_S).maximum_variation(best_v));
-  r.time_s = seconds_since(t0);
-  r.peak_bytes = stage_peak_bytes(st);
-  r.other_cores = other_cores_since(st.cpu);
-  r.samples.assign(copy.begin(), first_removed);
-  r.size = r.samples.size();
-  r.has_samples = true;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "size %u, maximum_variation %.4g, %d tuning runs", best_S, best_v, r.tuning_runs);
-  r.note = buf;
-  return r;
+  tu.seconds = seconds_since(t0);
+  tu.what = fmt("size %u, maximum_variation %.4g", best_S, best_v);
+  return {best_S, best_v};
 }
 
-Method_result run_random(const std::vector<Point>& points, std::size_t M)
+std::vector<Point> run_hierarchy(const std::vector<Point>& points, std::pair<unsigned, double> prm, Measure& m)
 {
-  Method_result r;
-  r.name = "random subset";
-  const Stage st = begin_stage();
-  const auto t0 = Clock::now();
-  std::vector<std::size_t> idx(points.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::mt19937 rng(42);
-  std::shuffle(idx.begin(), idx.end(), rng);
-  std::vector<Point> out;
-  out.reserve(M);
-  for (std::size_t i = 0; i < M && i < idx.size(); ++i) out.push_back(points[idx[i]]);
-  r.time_s = seconds_since(t0);
-  r.peak_bytes = stage_peak_bytes(st);
-  r.other_cores = other_cores_since(st.cpu);
-  r.samples = std::move(out);
-  r.size = r.samples.size();
-  r.has_samples = true;
-  r.note = "std::shuffle of the indices (std::mt19937, seed 42), first M";
-  return r;
+  std::vector<Point> copy(points);
+  std::vector<Point>::iterator first_removed;
+  m = measure([&] {
+    first_removed = CGAL::hierarchy_simplify_point_set(copy, CGAL::parameters::size(prm.first).maximum_variation(prm.second));
+  });
+  return std::vector<Point>(copy.begin(), first_removed);
 }
 
 // Brute-force Euclidean farthest point sampling (Open3D's FarthestPointDownSample, PCL's
-// FarthestPointSampling): per-point squared distance to the samples, M passes over the input,
-// single thread. Starts at point 0. Runs at most `iterations` passes.
-std::vector<std::size_t> brute_force_fps(const std::vector<Point>& points, std::size_t M, std::size_t iterations)
+// FarthestPointSampling): each point's squared distance to the samples, M passes over the input,
+// one thread, from point 0.
+std::vector<Point> run_bruteforce(const std::vector<Point>& points, std::size_t M, Measure& m)
 {
-  const std::size_t n = points.size();
-  std::vector<double> x(n), y(n), z(n), d(n, std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < n; ++i) { x[i] = points[i].x(); y[i] = points[i].y(); z[i] = points[i].z(); }
-  std::vector<std::size_t> out;
-  out.reserve(M);
-  std::size_t cur = 0;
-  out.push_back(cur);
-  for (std::size_t k = 1; k < M && k <= iterations; ++k) {
-    const double cx = x[cur], cy = y[cur], cz = z[cur];
-    double best = -1;
-    std::size_t arg = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = x[i] - cx, dy = y[i] - cy, dz = z[i] - cz;
-      const double dd = dx * dx + dy * dy + dz * dz;
-      const double di = dd < d[i] ? dd : d[i];
-      d[i] = di;
-      if (di > best) { best = di; arg = i; }
+  std::vector<Point> out;
+  m = measure([&] {
+    const std::size_t n = points.size();
+    std::vector<double> x(n), y(n), z(n), d(n, std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < n; ++i) { x[i] = points[i].x(); y[i] = points[i].y(); z[i] = points[i].z(); }
+    out.reserve(M);
+    std::size_t cur = 0;
+    out.push_back(points[cur]);
+    while (out.size() < (std::min)(M, n)) {
+      const double cx = x[cur], cy = y[cur], cz = z[cur];
+      double best = -1;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double dx = x[i] - cx, dy = y[i] - cy, dz = z[i] - cz;
+        const double di = (std::min)(dx * dx + dy * dy + dz * dz, d[i]);
+        d[i] = di;
+        if (di > best) { best = di; cur = i; }
+      }
+      out.push_back(points[cur]);
     }
-    cur = arg;
-    out.push_back(cur);
-  }
+  });
   return out;
 }
 
-Method_result run_bruteforce(const std::vector<Point>& points, std::size_t M)
-{
-  Method_result r;
-  r.name = "brute-force FPS";
-  const double work = double(points.size()) * double(M);
-  const bool estimate = work > 4e10;
-  const std::size_t iterations = estimate ? 200 : M;
-  const Stage st = begin_stage();
-  const auto t0 = Clock::now();
-  const std::vector<std::size_t> idx = brute_force_fps(points, M, iterations);
-  const double t = seconds_since(t0);
-  r.peak_bytes = stage_peak_bytes(st);
-  r.other_cores = other_cores_since(st.cpu);
-  if (estimate) {
-    r.time_s = t * double(M - 1) / double(iterations);
-    r.time_estimated = true;
-    r.size = M;
-    char buf[200];
-    std::snprintf(buf, sizeof buf,
-                  "N M = %.3g > 4e10: NOT RUN to the end; time ESTIMATED from the first %zu passes (%.3f s) x (M-1)/%zu;"
-                  " no output, no quality",
-                  work, iterations, t, iterations);
-    r.note = buf;
-  } else {
-    r.time_s = t;
-    for (std::size_t i : idx) r.samples.push_back(points[i]);
-    r.size = r.samples.size();
-    r.has_samples = true;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "single thread, SoA doubles, start at point 0; N M = %.3g point updates, %.2f ns each",
-                  work, 1e9 * t / (double(points.size()) * double(M - 1)));
-    r.note = buf;
-  }
-  return r;
-}
-
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
 // Quality
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
 
-// Connected components of the band (internal::label_components()), and the input
-// points of each: a sampling that misses a component has an infinite coverage radius.
-struct Components
+struct Quality
 {
-  std::vector<std::uint32_t> of_node;
-  std::vector<std::size_t> points; // input points per component
+  double coverage = nan_, separation = nan_, ratio = nan_, nn_cv = nan_;
+  std::size_t unreached = 0; // input points that no sample reaches along the graph (coverage infinite)
+  std::string clauses = "-"; // at rho = the coverage radius
 };
 
-Components band_components(const Band& band)
+// Coefficient of variation of the Euclidean nearest-neighbour distance among the samples.
+double nn_cv(const std::vector<Point>& samples)
 {
-  Components c;
-  c.points.assign(IS::internal::label_components(band, c.of_node).size(), 0);
-  for (std::size_t i = 0; i < band.number_of_input_points(); ++i) ++c.points[c.of_node[band.home_node(i)]];
-  return c;
+  typedef CGAL::Search_traits_3<K> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  if (samples.size() < 2) return nan_;
+  Knn::Tree tree(samples.begin(), samples.end());
+  double sum = 0, sum2 = 0;
+  for (const Point& p : samples) {
+    Knn search(tree, p, 2); // itself, then its nearest
+    const double d = std::sqrt(CGAL::to_double(std::next(search.begin())->second));
+    sum += d;
+    sum2 += d * d;
+  }
+  const double m = double(samples.size()), mean = sum / m;
+  return mean > 0 ? std::sqrt((std::max)(0.0, sum2 / m - mean * mean)) / mean : nan_;
 }
 
-Quality evaluate(const Checker& checker, const Band& band, const Components& comp, const std::vector<Point>& samples)
+std::string coverage_cell(const Quality& q)
+{
+  return q.unreached > 0 ? "inf (" + count(q.unreached) + " pts unreached)" : num("%.5g", q.coverage);
+}
+
+// Calls `checker` with rho 0 for the sampling's own coverage radius, then with rho = that radius.
+Quality evaluate(const Checker& checker, const std::vector<Point>& samples)
 {
   Quality q;
-  {
-    // The component of a sample: that of a band corner of its grid cell (within sqrt(3) h <= r of it).
-    std::vector<char> hit(comp.points.size(), 0);
-    std::vector<std::pair<Band::Node, double> > corners;
-    for (const Point& p : samples) {
-      corners.clear();
-      if (band.interpolation_weights(p, std::back_inserter(corners)) > 0) hit[comp.of_node[corners.front().first]] = 1;
-    }
-    for (std::size_t k = 0; k < hit.size(); ++k)
-      if (!hit[k]) { ++q.empty_components; q.uncovered_points += comp.points[k]; }
-  }
-  const auto t0 = Clock::now();
-  // The figures of the report do not depend on rho (only its three flags do): one call, then the
-  // flags at rho = the sampling's own coverage radius, with the checker's formulas.
-  const IS::Density_report rep = checker(samples, 0.0);
-  q.coverage = rep.coverage_radius;
-  q.min_sep = rep.min_separation;
-  q.max_neighbor = rep.max_neighbor_distance;
-  q.tolerance = rep.tolerance;
-  q.neighbor_tolerance = rep.neighbor_tolerance;
-  q.pairs = rep.number_of_neighbor_pairs;
-  q.ratio = q.min_sep > 0 ? q.coverage / q.min_sep : std::numeric_limits<double>::infinity();
-  const double rho = q.coverage;
-  q.sep_ok = samples.size() < 2 || q.min_sep >= rho - q.tolerance;
-  q.neighbors_ok = q.max_neighbor <= 2 * rho + q.neighbor_tolerance;
-  q.eval_s = seconds_since(t0);
-
-  // Euclidean nearest-neighbour spacing among the samples (kd-tree, 2 neighbours: itself and the nearest).
-  if (samples.size() >= 2) {
-    Knn_tree tree(samples.begin(), samples.end());
-    double sum = 0, sum2 = 0, mn = std::numeric_limits<double>::infinity();
-    for (const Point& p : samples) {
-      Knn search(tree, p, 2);
-      auto it = search.begin();
-      ++it;
-      const double d = std::sqrt(CGAL::to_double(it->second));
-      sum += d;
-      sum2 += d * d;
-      mn = (std::min)(mn, d);
-    }
-    const double m = double(samples.size());
-    q.nn_mean = sum / m;
-    q.nn_cv = q.nn_mean > 0 ? std::sqrt((std::max)(0.0, sum2 / m - q.nn_mean * q.nn_mean)) / q.nn_mean : 0;
-    q.nn_min = mn;
-  }
-  q.valid = true;
+  q.coverage = checker(samples, 0.0).coverage_radius; // the sampling's own rho
+  const IS::Density_report r = checker(samples, q.coverage);
+  q.separation = r.min_separation;
+  q.unreached = r.number_of_unreached_points;
+  q.ratio = q.separation / q.coverage;
+  q.clauses = r.ok() ? "ok" : "fails " + r.failed_clauses();
+  q.nn_cv = nn_cv(samples);
   return q;
 }
 
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
 // One case
-// ------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
+
+struct Options
+{
+  std::vector<std::string> cases = {"building", "armadillo1m", "armadillo1m-100k"};
+  int repeats = 1;
+  bool skip_bruteforce = false, bruteforce_4m = false, scaling = false;
+};
+
+struct Method
+{
+  std::string name;
+  std::function<std::vector<Point>(Measure&)> run;
+  std::vector<double> times, others;
+  double peak = 0;
+  std::vector<Point> out;
+  Quality q;
+  std::string nodes = "-";
+};
 
 void run_case(const std::string& title, const std::vector<Point>& points, std::size_t M, const Options& opt)
 {
   const std::size_t N = points.size();
-  rule('=');
-  std::printf("CASE %s: N = %s input points -> M = %s output points (N/M = %.1f)\n", title.c_str(),
-              with_commas(N).c_str(), with_commas(M).c_str(), double(N) / double(M));
-  rule('=');
-  const Cpu_snapshot case_cpu = cpu_snapshot();
+  std::printf("\n## %s: %s -> %s points\n\n", title.c_str(), count(N).c_str(), count(M).c_str());
+  const Cpu case_cpu = cpu_now();
   const auto t_case = Clock::now();
 
-  // The band parameters ours uses (intrinsic_simplify_point_set.h): s the average spacing
-  // (compute_average_spacing, 6 neighbours), h = s sqrt(N/M) / 8, r = max(2h, 2s).
-  auto t0 = Clock::now();
-  const IS::Offset_band_parameters p0 = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 4.0, 0);
-  const double t_spacing = seconds_since(t0);
-  const double s = p0.spacing;
-  const IS::Offset_band_parameters prm =
-      IS::internal::simplification_band_parameters(s, s * std::sqrt(double(N) / double(M)));
-  std::printf("  average spacing s_avg = %.6g (model units; default_offset_band_parameters<%s>: 6 neighbours, %.3f s);\n"
-              "  ideal output spacing s_avg sqrt(N/M) = %.6g; band of ours: h = %.6g, r = %.6g (= %.2f h)\n",
-              s, fast_tag_name, t_spacing, s * std::sqrt(double(N) / double(M)), prm.spacing, prm.radius,
-              prm.radius / prm.spacing);
+  // Untimed: ours' band (for its node count), the tunings.
+  const Band_info band = ours_band(points, M);
+  std::printf("ours' default band: average spacing s = %.5g, h = %.5g (%.2f s), r = %.5g (%.2f s), %s nodes"
+              " (%.2f per input point)\n",
+              band.s, band.h, band.h / band.s, band.r, band.r / band.s, count(band.nodes).c_str(),
+              double(band.nodes) / double(N));
+  Tuning tg, th;
+  const double eps = tune_grid(points, M, band.s, tg);
+  const std::pair<unsigned, double> hprm = tune_hierarchy(points, M, th);
+  std::printf("tuning, untimed: grid %s, %d runs, %.1f s; hierarchy %s, %d runs, %.1f s\n", tg.what.c_str(), tg.runs,
+              tg.seconds, th.what.c_str(), th.runs, th.seconds);
 
-  std::vector<Method_result> results;
+  std::vector<Method> methods;
+  auto add = [&](const char* name, std::function<std::vector<Point>(Measure&)> run) {
+    methods.emplace_back();
+    methods.back().name = name;
+    methods.back().run = std::move(run);
+  };
+  add("ours", [&](Measure& m) { return run_ours(points, M, m); });
+  methods.back().nodes = num("%.2f", double(band.nodes) / double(N));
+  add("grid_simplify", [&](Measure& m) { return run_grid(points, eps, m); });
+  add("hierarchy_simplify", [&](Measure& m) { return run_hierarchy(points, hprm, m); });
+  const bool bruteforce = !opt.skip_bruteforce && (N < 2000000 || opt.bruteforce_4m);
+  if (bruteforce) add("Euclidean FPS", [&](Measure& m) { return run_bruteforce(points, M, m); });
+
+  for (int rep = 0; rep < opt.repeats; ++rep)
+    for (Method& me : methods) {
+      Measure m;
+      std::vector<Point> out = me.run(m);
+      me.times.push_back(m.seconds);
+      me.others.push_back(m.other_cores);
+      me.peak = (std::max)(me.peak, m.peak_bytes);
+      if (rep == 0) me.out = std::move(out);
+      else if (out != me.out) std::printf("WARNING: %s gave another output in run %d\n", me.name.c_str(), rep + 1);
+    }
+
+  {
+    const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
+    for (Method& me : methods) me.q = evaluate(checker, me.out);
+  }
+  // Ours' own density report (rho = its final farthest distance): one more call, not in the table.
   IS::Density_report own;
-  std::printf("  running: ours"); std::fflush(stdout);
-  results.push_back(run_ours(points, M, false, nullptr));
-  std::printf(" (%.2f s), ours + density_report", results.back().time_s); std::fflush(stdout);
-  results.push_back(run_ours(points, M, true, &own));
-  if (results[0].samples != results[1].samples)
-    std::printf("\n  WARNING: ours gave different outputs with and without density_report\n");
-  results[1].samples.clear();
-  results[1].has_samples = false; // same output as "ours"
-  std::printf(", ours coarse_to_fine"); std::fflush(stdout);
-  results.push_back(run_ours(points, M, false, nullptr, true));
-  for (double k : opt.resolutions) {
-    std::printf(" (%.2f s), ours h = S/%g", results.back().time_s, k); std::fflush(stdout);
-    results.push_back(run_ours(points, M, false, nullptr, false, k, s * std::sqrt(double(N) / double(M))));
+  std::vector<Point> again;
+  const auto t_own = Clock::now();
+  CGAL::intrinsic_simplify_point_set<Fast_tag>(
+      points, std::back_inserter(again),
+      ISP::combine(ISP::density_report(std::ref(own)), CGAL::parameters::number_of_output_points(M)));
+  const double t_with_report = seconds_since(t_own);
+
+  std::vector<std::vector<std::string> > rows;
+  for (const Method& me : methods)
+    rows.push_back({me.name, count(me.out.size()), times_cell(me.times), num("%.1f", me.peak / double(N)), me.nodes,
+                    coverage_cell(me.q), num("%.5g", me.q.separation), num("%.3f", me.q.ratio),
+                    num("%.3f", me.q.nn_cv), me.q.clauses,
+                    median(me.times) < 0.2 ? "-" : num("%.2f", median(me.others))});
+  std::printf("\n");
+  print_table({"method", "output", "time s", "peak B/pt", "nodes/pt", "coverage", "min sep", "sep/cov", "NN CV",
+               "clauses @ own cov", "load"},
+              rows);
+
+  const Method& ours = methods[0];
+  std::printf("\nours' own density_report (one more call, %.3f s with the report): %s; rho %.5g, coverage %.5g,"
+              " min separation %.5g, max neighbour distance %.5g (2 rho + tolerance %.5g)%s\n",
+              t_with_report, own.ok() ? "ok" : ("FAILS " + own.failed_clauses()).c_str(), own.rho,
+              own.coverage_radius, own.min_separation, own.max_neighbor_distance,
+              2 * own.rho + own.neighbor_tolerance, again == ours.out ? "" : "; WARNING: another output");
+  auto ratio = [&](const Method& other) {
+    std::printf("ours / %s: time %.3f, peak memory %.3f, sep/cov %.3f\n", other.name.c_str(),
+                median(ours.times) / median(other.times), ours.peak / other.peak, ours.q.ratio / other.q.ratio);
+  };
+  ratio(methods[2]);
+  if (bruteforce) {
+    ratio(methods[3]);
+    std::printf("Euclidean FPS: %.2f ns per point update (N M updates)\n",
+                1e9 * median(methods[3].times) / (double(N) * double(M)));
   }
-  std::printf(" (%.2f s), grid", results.back().time_s); std::fflush(stdout);
-  results.push_back(run_grid(points, M, s));
-  std::printf(" (%.2f s tuning), hierarchy", results.back().tuning_s); std::fflush(stdout);
-  results.push_back(run_hierarchy(points, M));
-  std::printf(" (%.2f s tuning), random", results.back().tuning_s); std::fflush(stdout);
-  results.push_back(run_random(points, M));
-  if (!opt.skip_bruteforce) {
-    std::printf(", brute-force FPS"); std::fflush(stdout);
-    results.push_back(run_bruteforce(points, M));
-    std::printf(" (%.2f s%s)", results.back().time_s, results.back().time_estimated ? " estimated" : "");
+  if (bruteforce && ours.q.ratio < methods[3].q.ratio)
+    std::printf("NOTE: ours' sep/cov is below Euclidean FPS's\n");
+  std::printf("case: %.1f s in all; other processes used %.2f cores on average\n", seconds_since(t_case),
+              other_cores_since(case_cpu));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scaling: ours against input size (1 %) and output size
+// ---------------------------------------------------------------------------------------------
+
+void scaling(const Options& opt)
+{
+  std::printf("\n## Scaling of ours (%s, defaults, median of %d run%s)\n\n", fast_tag_name, opt.repeats,
+              opt.repeats > 1 ? "s" : "");
+  std::vector<std::vector<std::string> > rows;
+  auto row = [&](const std::vector<Point>& points, std::size_t M) {
+    const std::size_t N = points.size();
+    std::vector<double> times, others;
+    double peak = 0;
+    std::vector<Point> out;
+    for (int rep = 0; rep < opt.repeats; ++rep) {
+      Measure m;
+      out = run_ours(points, M, m);
+      times.push_back(m.seconds);
+      others.push_back(m.other_cores);
+      peak = (std::max)(peak, m.peak_bytes);
+    }
+    const Band_info band = ours_band(points, M);
+    const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
+    const Quality q = evaluate(checker, out);
+    const double t = median(times);
+    rows.push_back({count(N), count(M), times_cell(times), num("%.2f", 1e6 * t / double(N)),
+                    num("%.1f", 1e6 * t / double(out.size())), num("%.1f", peak / double(N)),
+                    num("%.2f", double(band.nodes) / double(N)), num("%.2f", band.h / band.s), num("%.3f", q.ratio),
+                    q.clauses, num("%.2f", median(others))});
+    std::printf("  done: %s -> %s in %.2f s\n", count(N).c_str(), count(M).c_str(), t);
+  };
+  for (std::size_t N : {100000, 300000}) row(sample_armadillo(N), N / 100);
+  {
+    const std::vector<Point> pts = sample_armadillo(1000000);
+    for (std::size_t M : {1000, 10000, 100000}) row(pts, M);
   }
   std::printf("\n");
-
-  // ONE band and checker for every method's output.
-  Stage st = begin_stage();
-  t0 = Clock::now();
-  const Band band(points, prm, Point_map(), Fast_tag());
-  const double t_band = seconds_since(t0);
-  t0 = Clock::now();
-  const Checker checker(band, [&](std::size_t i) { return points[i]; });
-  const double t_checker = seconds_since(t0);
-  std::printf("  quality band: %s nodes (%.2f nodes/input point), built in %.3f s (%s), %.1f MiB; checker setup %.3f s;\n"
-              "    checker tolerance 3h = %.6g, neighbour-clause tolerance %.6g\n",
-              with_commas(band.number_of_nodes()).c_str(), double(band.number_of_nodes()) / double(N), t_band,
-              fast_tag_name, double(band.memory_bytes()) / 1048576.0, t_checker, checker.default_tolerance(),
-              checker.neighbor_tolerance(checker.default_tolerance()));
-  t0 = Clock::now();
-  const Components comp = band_components(band);
-  {
-    std::vector<std::size_t> sizes = comp.points;
-    std::sort(sizes.rbegin(), sizes.rend());
-    std::size_t small = 0, small_points = 0;
-    for (std::size_t v : sizes)
-      if (double(v) < 0.001 * double(N)) { ++small; small_points += v; }
-    std::printf("    band components: %zu (largest holds %.2f %% of the input points; %zu components of < 0.1 %% of the"
-                " points hold %s points together) [%.3f s]\n",
-                sizes.size(), 100.0 * double(sizes.front()) / double(N), small, with_commas(small_points).c_str(),
-                seconds_since(t0));
-  }
-  std::printf("  evaluating:"); std::fflush(stdout);
-  for (Method_result& r : results)
-    if (r.has_samples) {
-      r.quality = evaluate(checker, band, comp, r.samples);
-      std::printf(" %s (%.2f s)", r.name.c_str(), r.quality.eval_s); std::fflush(stdout);
-    }
-  std::printf("\n");
-  results[1].quality = results[0].quality;
-  (void)stage_peak_bytes(st);
-
-  // Table.
-  std::printf("\n  %-22s %8s %10s %15s %9s | %11s %11s %9s %7s %8s %6s\n", "method", "output", "time s",
-              "tuning s (runs)", "peak B/pt", "coverage", "min sep", "cov/sep", "NN CV", "guar.", "eval s");
-  std::printf("  %-22s %8s %10s %15s %9s | %11s %11s %9s %7s %8s %6s\n", "", "points", "", "", "(VmHWM)",
-              "(geodesic)", "(geodesic)", "(lower=", "(Eucl.)", "@own rho", "");
-  std::printf("  %-22s %8s %10s %15s %9s | %11s %11s %9s %7s %8s %6s\n", "", "", "", "", "", "", "", "better)", "", "", "");
-  for (const Method_result& r : results) {
-    const Quality& q = r.quality;
-    std::string tuning = "-";
-    if (!std::isnan(r.tuning_s)) tuning = fmt("%.3f", r.tuning_s) + " (" + std::to_string(r.tuning_runs) + ")";
-    std::string time = fmt("%.3f", r.time_s) + (r.time_estimated ? "~" : "");
-    std::string guar = !q.valid ? "n/a" : (q.sep_ok && q.neighbors_ok) ? "ok" : (!q.sep_ok ? "sep FAIL" : "nbr FAIL");
-    std::printf("  %-22s %8zu %10s %15s %9s | %11s %11s %9s %7s %8s %6s\n", r.name.c_str(), r.size, time.c_str(),
-                tuning.c_str(), fmt("%.1f", r.peak_bytes / double(N)).c_str(),
-                q.valid ? fmt("%.5g", q.coverage).c_str() : "n/a", q.valid ? fmt("%.5g", q.min_sep).c_str() : "n/a",
-                q.valid ? fmt("%.3f", q.ratio).c_str() : "n/a", q.valid ? fmt("%.3f", q.nn_cv).c_str() : "n/a",
-                guar.c_str(), q.valid && &r != &results[1] ? fmt("%.2f", q.eval_s).c_str() : "-");
-  }
-  const double checker_in_call = results[1].time_s - results[0].time_s;
-  std::printf("  units: time in s (steady_clock, wall); peak B/pt = (VmHWM at end - VmRSS at start of the run) / N,"
-              " bytes per input point;\n"
-              "         coverage radius and minimum separation are geodesic, in model units (same units as s_avg); coverage inf:\n"
-              "         some band component (a separate piece of the scan) has no output point;\n"
-              "         cov/sep = coverage radius / minimum separation; NN CV = std / mean of the Euclidean"
-              " nearest-neighbour distance among the output points;\n"
-              "         guar. @own rho: the checker's clauses (separation >= rho - 3h, neighbours <= 2 rho + 3h + 2 sqrt(3) h)"
-              " with rho = that output's coverage radius; eval s = checker sweep + kd-tree.\n");
-  std::printf("\n  ours: density_report inside the call costs %.3f s (= %.3f s with - %.3f s without; %.1f %% of the"
-              " call); the checker alone on the prebuilt band, outside: %.3f s\n",
-              checker_in_call, results[1].time_s, results[0].time_s, 100 * checker_in_call / results[1].time_s,
-              results[0].quality.eval_s);
-  std::printf("  ours: own density report: ok() = %s%s%s; rho = %.6g, tolerance = %.6g (neighbour clause %.6g),"
-              " coverage = %.6g,\n        min separation = %.6g (rho - tol = %.6g), max neighbour distance = %.6g"
-              " (2 rho + neighbour tol = %.6g), %zu neighbour pairs\n",
-              own.ok() ? "true" : "false", own.ok() ? "" : ", failed: ", own.ok() ? "" : own.failed_clauses().c_str(),
-              own.rho, own.tolerance, own.neighbor_tolerance, own.coverage_radius, own.min_separation,
-              own.rho - own.tolerance, own.max_neighbor_distance, 2 * own.rho + own.neighbor_tolerance,
-              own.number_of_neighbor_pairs);
-  if (results[0].quality.valid)
-    std::printf("  ours: the benchmark's checker on ours' output: coverage %.6g, min separation %.6g, max neighbour %.6g"
-                " (%s the own report)\n",
-                results[0].quality.coverage, results[0].quality.min_sep, results[0].quality.max_neighbor,
-                (std::abs(results[0].quality.coverage - own.coverage_radius) <= 1e-9 * (1 + own.coverage_radius) &&
-                 std::abs(results[0].quality.min_sep - own.min_separation) <= 1e-9 * (1 + own.min_separation))
-                    ? "same as"
-                    : "DIFFERENT from");
-  for (const Method_result& r : results) {
-    if (!r.note.empty()) std::printf("  %s: %s\n", r.name.c_str(), r.note.c_str());
-  }
-  for (const Method_result& r : results)
-    if (r.quality.valid && &r != &results[1])
-      std::printf("  %-22s NN spacing mean %.5g, min %.5g; max neighbour distance %.5g (%s x coverage);"
-                  " %zu neighbour pairs; band components without an output point: %zu (%s input points)\n",
-                  r.name.c_str(), r.quality.nn_mean, r.quality.nn_min, r.quality.max_neighbor,
-                  fmt("%.3f", std::isfinite(r.quality.coverage) ? r.quality.max_neighbor / r.quality.coverage
-                                                                : std::numeric_limits<double>::quiet_NaN())
-                      .c_str(),
-                  r.quality.pairs, r.quality.empty_components, with_commas(r.quality.uncovered_points).c_str());
-  for (const Method_result& r : results)
-    if (r.other_cores > 0.25)
-      std::printf("  NOTE: other processes used %.2f cores on average during the timed run of %s (perturbed)\n",
-                  r.other_cores, r.name.c_str());
-  std::printf("  case total %.1f s; other processes used %.2f cores on average during the case; process peak %.1f MiB\n",
-              seconds_since(t_case), other_cores_since(case_cpu), (std::max)(lifetime_peak_mib, hwm_mib()));
+  print_table({"N", "M", "time s", "us / input pt", "us / output pt", "peak B/pt", "nodes/pt", "h / s", "sep/cov",
+               "clauses @ own cov", "load"},
+              rows);
+  std::printf("(rows 1, 2, 4: M = 1 %% of N; rows 3-5: N = 1M)\n");
 }
 
-// ------------------------------------------------------------------------------------------
-// Scaling (figure 7)
-// ------------------------------------------------------------------------------------------
-
-struct Scaling_row
+Options parse(int argc, char** argv)
 {
-  std::size_t N, M, out;
-  double t, peak, others;
-  double s, t_spacing, h, r, band_nodes;
-};
-
-// One timed run of ours, then (untimed) the band parameters it used and the size of that band
-// (built again, outside the timed run), for the table.
-Scaling_row time_ours(const std::vector<Point>& points, std::size_t M)
-{
-  Method_result r = run_ours(points, M, false, nullptr);
-  Scaling_row row{points.size(), M, r.size, r.time_s, r.peak_bytes, r.other_cores, 0, 0, 0, 0, 0};
-  const auto t0 = Clock::now();
-  const IS::Offset_band_parameters p0 = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 4.0, 0);
-  row.t_spacing = seconds_since(t0);
-  row.s = p0.spacing;
-  const IS::Offset_band_parameters prm =
-      IS::internal::simplification_band_parameters(row.s, row.s * std::sqrt(double(row.N) / double(M)));
-  row.h = prm.spacing;
-  row.r = prm.radius;
-  row.band_nodes = double(Band(points, prm, Point_map(), Fast_tag()).number_of_nodes());
-  return row;
-}
-
-void print_scaling_header()
-{
-  std::printf("  %10s %8s %8s %9s %11s %10s %8s | %8s %6s %12s %9s\n", "N", "M", "output", "time s", "us/output pt",
-              "peak B/pt", "others", "s_avg s", "r/h", "band nodes", "nodes/pt");
-}
-
-void print_scaling_row(const Scaling_row& row)
-{
-  std::printf("  %10s %8s %8s %9.3f %11.1f %10.1f %8.2f | %8.3f %6.2f %12s %9.2f\n", with_commas(row.N).c_str(),
-              with_commas(row.M).c_str(), with_commas(row.out).c_str(), row.t, 1e6 * row.t / double(row.out),
-              row.peak / double(row.N), row.others, row.t_spacing, row.r / row.h,
-              with_commas(std::size_t(row.band_nodes)).c_str(), row.band_nodes / double(row.N));
-}
-
-void scaling()
-{
-  rule('=');
-  std::printf("SCALING (figure 7): ours (%s, no density_report), one timed run per row\n", fast_tag_name);
-  rule('=');
-  {
-    const std::vector<Point> building = read_building();
-    std::printf("(a) time against output size, fixed input: building, N = %s\n", with_commas(building.size()).c_str());
-    print_scaling_header();
-    std::vector<double> xs, ys;
-    for (std::size_t M : {250, 500, 1000, 2000, 4000, 8000}) {
-      const Scaling_row row = time_ours(building, M);
-      print_scaling_row(row);
-      xs.push_back(double(row.M));
-      ys.push_back(row.t);
-    }
-    std::printf("  log-log slope of time against M: %.3f (time ~ M^slope)\n", loglog_slope(xs, ys));
+  Options o;
+  bool large = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--cases") {
+      o.cases.clear();
+      std::stringstream ss(value());
+      for (std::string c; std::getline(ss, c, ',');) {
+        if (c == "none") continue;
+        if (c != "building" && c != "armadillo1m" && c != "armadillo1m-100k" && c != "armadillo4m")
+          throw std::invalid_argument("unknown case '" + c + "' (building, armadillo1m, armadillo1m-100k, armadillo4m, none)");
+        o.cases.push_back(c);
+      }
+    } else if (a == "--repeats") {
+      o.repeats = std::atoi(value().c_str());
+      if (o.repeats < 1) throw std::invalid_argument("--repeats needs a positive count");
+    } else if (a == "--large") large = true;
+    else if (a == "--skip-bruteforce") o.skip_bruteforce = true;
+    else if (a == "--bruteforce-4m") o.bruteforce_4m = true;
+    else if (a == "--scaling") o.scaling = true;
+    else if (a == "--help" || a == "-h") {
+      std::printf("usage: %s [--cases building,armadillo1m,armadillo1m-100k,armadillo4m|none] [--large]\n"
+                  "          [--repeats R] [--skip-bruteforce] [--bruteforce-4m] [--scaling]\n"
+                  "(see the comment at the top of src/benchmark_simplification.cpp)\n",
+                  argv[0]);
+      std::exit(0);
+    } else
+      throw std::invalid_argument("unknown argument '" + a + "' (see --help)");
   }
-  {
-    std::printf("(b) time against input size, output 1%% of the input: armadillo sampled to N points\n");
-    std::vector<Scaling_row> rows;
-    for (std::size_t N : {100000, 200000, 400000, 800000, 1600000}) {
-      const std::vector<Point> pts = sample_armadillo(N);
-      rows.push_back(time_ours(pts, N / 100));
-    }
-    print_scaling_header();
-    std::vector<double> xs, ys;
-    for (const Scaling_row& row : rows) {
-      print_scaling_row(row);
-      xs.push_back(double(row.N));
-      ys.push_back(row.t);
-    }
-    std::printf("  log-log slope of time against N: %.3f (time ~ N^slope)\n", loglog_slope(xs, ys));
-  }
-  std::printf("  units: time in s (wall), us/output pt = microseconds per output point; peak B/pt = peak VmRSS increase of"
-              " the call / N,\n"
-              "         bytes per input point; others = average number of cores used by other processes during the run\n"
-              "         (the machine is shared). Right of '|', untimed, after the run: s_avg s = time of\n"
-              "         default_offset_band_parameters<%s> (the average spacing, also computed inside the call),\n"
-              "         r/h and the node count of the band ours builds (h = s_avg sqrt(N/M) / 8, r = max(2h, 2 s_avg)),\n"
-              "         built again after the run.\n",
-              fast_tag_name);
+  if (large && std::find(o.cases.begin(), o.cases.end(), "armadillo4m") == o.cases.end()) o.cases.push_back("armadillo4m");
+  return o;
 }
 
 } // namespace
@@ -991,60 +709,49 @@ int main(int argc, char** argv)
 {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   try {
+    const Options opt = parse(argc, argv);
     std::string cmd;
     for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
-    std::printf("command line: %s\n", cmd.c_str());
-    const Options opt = parse(argc, argv);
-
-    peak_resettable = reset_peak();
-    std::printf("build: CGAL %s, Boost %d.%d, %s, %s", CGAL_STRINGIZE(CGAL_VERSION), BOOST_VERSION / 100000,
-                BOOST_VERSION / 100 % 1000,
+    std::printf("# benchmark_simplification\n\ncommand: %s\nbuild: CGAL %s, %s, ours with %s", cmd.c_str(),
+                CGAL_STRINGIZE(CGAL_VERSION),
 #ifdef NDEBUG
-                "NDEBUG (release)",
+                "release (NDEBUG)",
 #else
-                "ASSERTIONS ON (not a release build: timings are not meaningful)",
+                "ASSERTIONS ON: timings mean nothing",
 #endif
                 fast_tag_name);
 #ifdef CGAL_LINKED_WITH_TBB
-    std::printf(", TBB %d.%d with %d threads", TBB_VERSION_MAJOR, TBB_VERSION_MINOR, tbb::info::default_concurrency());
+    std::printf(" (TBB %d.%d, %d threads)", TBB_VERSION_MAJOR, TBB_VERSION_MINOR, tbb::info::default_concurrency());
 #endif
-    std::printf("; hardware threads %u\n", std::thread::hardware_concurrency());
-    std::printf("timer: std::chrono::steady_clock (wall); memory: VmRSS / VmHWM of /proc/self/status%s\n",
-                peak_resettable ? ", VmHWM reset before each timed run (/proc/self/clear_refs), malloc_trim(0) first"
-                                : " (VmHWM not resettable: no peak figures)");
-    std::printf("kernel: Exact_predicates_inexact_constructions_kernel; ours = intrinsic_simplify_point_set<%s>"
-                " (default seed 42, first-order FMM)\n",
-                fast_tag_name);
-    const auto t_all = Clock::now();
-    const Cpu_snapshot run_cpu = cpu_snapshot();
+    std::printf("; %u hardware threads\n", std::thread::hardware_concurrency());
+    std::printf("time: wall, the call only; peak B/pt: peak VmRSS increase of the call / input size%s;\n"
+                "quality: Neighbor_graph_density_checker (k = %u) of the input; load: cores used by other processes during the call (- below 0.2 s)\n",
+                reset_peak() ? "" : " (UNAVAILABLE: VmHWM cannot be reset)", Checker::default_k);
+    const Cpu cpu0 = cpu_now();
+    const auto t0 = Clock::now();
 
+    std::vector<Point> armadillo1m;
     for (const std::string& c : opt.cases) {
       if (c == "building") {
-        const std::vector<Point> building = read_building();
-        run_case("building 100k -> 1000", building, 1000, opt);
-        run_case("building 100k -> 10000", building, 10000, opt);
-      } else if (c == "armadillo1m") {
-        const std::vector<Point> pts = sample_armadillo(1000000);
-        run_case("armadillo 1M -> 10000", pts, 10000, opt);
+        const std::vector<Point> pts = read_building();
+        run_case("building 100k -> 1k", pts, 1000, opt);
+        run_case("building 100k -> 10k", pts, 10000, opt);
+      } else if (c == "armadillo1m" || c == "armadillo1m-100k") {
+        if (armadillo1m.empty()) armadillo1m = sample_armadillo(1000000);
+        if (c == "armadillo1m") run_case("armadillo 1M -> 10k", armadillo1m, 10000, opt);
+        else run_case("armadillo 1M -> 100k (10 %)", armadillo1m, 100000, opt);
       } else if (c == "armadillo4m") {
-        const std::vector<Point> pts = sample_armadillo(4000000);
-        run_case("armadillo 4M -> 40000", pts, 40000, opt);
+        std::vector<Point>().swap(armadillo1m);
+        run_case("armadillo 4M -> 40k", sample_armadillo(4000000), 40000, opt);
       }
     }
-    if (opt.scaling) scaling();
-    rule('=');
-    std::printf("total run time: %.1f s; process peak memory: %.1f MiB; other processes used %.2f cores on average"
-                " during the run\n",
-                seconds_since(t_all), (std::max)(lifetime_peak_mib, hwm_mib()), other_cores_since(run_cpu));
+    std::vector<Point>().swap(armadillo1m);
+    if (opt.scaling) scaling(opt);
+    std::printf("\ntotal %.1f s; other processes used %.2f cores on average\n", seconds_since(t0), other_cores_since(cpu0));
     return EXIT_SUCCESS;
   } catch (const std::exception& e) {
     std::printf("ERROR: %s\n", e.what());
-    std::fflush(stdout);
-    std::fprintf(stderr, "benchmark_simplification: error: %s\n", e.what());
-  } catch (...) {
-    std::printf("ERROR: unknown exception\n");
-    std::fflush(stdout);
-    std::fprintf(stderr, "benchmark_simplification: error: unknown exception\n");
+    std::fprintf(stderr, "benchmark_simplification: %s\n", e.what());
   }
   return EXIT_FAILURE;
 }

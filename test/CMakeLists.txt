@@ -8,6 +8,7 @@ endfunction()
 intrinsic_simplification_test(test_offset_band)
 intrinsic_simplification_test(test_fast_marching)
 intrinsic_simplification_test(test_simplify)
+intrinsic_simplification_test(test_density_checker)
 
 # The installed package works from a user's project (find_package + target_link_libraries).
 add_test(NAME install_and_use_package

@@ -4,16 +4,28 @@
 #ifndef CGAL_INTRINSIC_SIMPLIFICATION_DENSITY_GUARANTEE_CHECKER_H
 #define CGAL_INTRINSIC_SIMPLIFICATION_DENSITY_GUARANTEE_CHECKER_H
 
-#include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
-#include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
+#include <CGAL/Intrinsic_simplification/internal/parallel.h>
+
+#include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <new>
 #include <sstream>
+#include <stdexcept>
 #include <string>
-#include <unordered_map>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -22,21 +34,33 @@ namespace Intrinsic_simplification {
 /*!
 \ingroup PkgIntrinsicSimplificationRef
 
-What a density-guarantee check measured (paper section 3.4), geodesic distances throughout.
+What a density-guarantee check measured (paper section 3.4). Separation is Euclidean (a lower
+bound of every surface distance), coverage and neighbour distances are distances along the
+k-nearest-neighbour graph of the input points (upper bounds of the geodesic distances, up to
+chord against arc); see `Neighbor_graph_density_checker`. Infinite and NaN values are written
+`null` by `to_json()`.
 */
 struct Density_report
 {
   double rho = 0;                     ///< the density bound claimed by the result
-  double tolerance = 0;               ///< discretisation tolerance of the separation and coverage clauses
-  double neighbor_tolerance = 0;      ///< discretisation tolerance of the neighbour clause
+  double tolerance = 0;               ///< absolute tolerance of the separation clause
+  double coverage_tolerance = 0;      ///< absolute tolerance of the coverage clause
+  double neighbor_tolerance = 0;      ///< absolute tolerance of the neighbour clause
+  unsigned int k = 0;                 ///< neighbours per input point in the graph
+  double mean_edge_length = 0;        ///< mean length of the graph's edges (the input's scale)
+  double neighbor_edge_limit = 0;     ///< the longest shared edge that makes two samples neighbours
+  std::size_t number_of_input_points = 0;
   std::size_t number_of_samples = 0;
-  std::size_t number_of_neighbor_pairs = 0; ///< pairs of samples whose Voronoi cells touch
-  double min_separation = 0;          ///< smallest distance between two samples
-  double coverage_radius = 0;         ///< largest distance from an input point to the nearest sample
-  double coverage_radius_nodes = 0;   ///< largest distance from any band node (off the surface too)
-  double max_neighbor_distance = 0;   ///< largest distance between two neighbouring samples
+  std::size_t number_of_neighbor_pairs = 0; ///< pairs of samples whose cells share an edge (no longer than `neighbor_edge_limit`)
+  std::size_t number_of_unreached_points = 0; ///< input points that no sample reaches along the graph
+  double min_separation = 0;          ///< smallest Euclidean distance between two samples (+inf below two)
+  double coverage_radius = 0;         ///< largest graph distance from an input point to the nearest sample (+inf if one is unreached)
+  double coverage_radius_of_reached_points = 0; ///< the same over the reached input points only
+  std::size_t farthest_point = 0;     ///< index of an input point at `coverage_radius` (an unreached one first)
+  double max_neighbor_distance = 0;   ///< largest graph distance between two neighbouring samples
+  double min_neighbor_distance = 0;   ///< smallest one (+inf without pairs): a graph estimate of the separation
   bool separation_ok = false;         ///< (a) min_separation >= rho - tolerance
-  bool coverage_ok = false;           ///< every input point within rho + tolerance of a sample
+  bool coverage_ok = false;           ///< no unreached point and coverage_radius <= rho + coverage_tolerance
   bool neighbors_ok = false;          ///< (b) max_neighbor_distance <= 2 rho + neighbor_tolerance
 
   bool ok() const { return separation_ok && coverage_ok && neighbors_ok; }
@@ -50,24 +74,40 @@ struct Density_report
     if (!s.empty()) s.pop_back();
     return s;
   }
-  /// The report as a JSON object.
+  /// The report as a JSON object, every field and `ok`.
   std::string to_json() const
   {
     std::ostringstream o;
     o.precision(9);
-    auto num = [&](double v) -> std::ostream& { return std::isfinite(v) ? (o << v) : (o << "null"); };
+    auto num = [&](const char* name, double v) {
+      o << ", \"" << name << "\": ";
+      if (std::isfinite(v)) o << v; else o << "null";
+    };
+    auto count = [&](const char* name, std::size_t v) { o << ", \"" << name << "\": " << v; };
+    auto flag = [&](const char* name, bool v) { o << ", \"" << name << "\": " << (v ? "true" : "false"); };
     o << "{\"rho\": ";
-    num(rho) << ", \"tolerance\": ";
-    num(tolerance) << ", \"neighbor_tolerance\": ";
-    num(neighbor_tolerance) << ", \"number_of_samples\": " << number_of_samples
-                   << ", \"number_of_neighbor_pairs\": " << number_of_neighbor_pairs << ", \"min_separation\": ";
-    num(min_separation) << ", \"coverage_radius\": ";
-    num(coverage_radius) << ", \"coverage_radius_nodes\": ";
-    num(coverage_radius_nodes) << ", \"max_neighbor_distance\": ";
-    num(max_neighbor_distance) << ", \"separation_ok\": " << (separation_ok ? "true" : "false")
-                               << ", \"coverage_ok\": " << (coverage_ok ? "true" : "false")
-                               << ", \"neighbors_ok\": " << (neighbors_ok ? "true" : "false")
-                               << ", \"ok\": " << (ok() ? "true" : "false") << "}";
+    if (std::isfinite(rho)) o << rho; else o << "null";
+    num("tolerance", tolerance);
+    num("coverage_tolerance", coverage_tolerance);
+    num("neighbor_tolerance", neighbor_tolerance);
+    count("k", k);
+    num("mean_edge_length", mean_edge_length);
+    num("neighbor_edge_limit", neighbor_edge_limit);
+    count("number_of_input_points", number_of_input_points);
+    count("number_of_samples", number_of_samples);
+    count("number_of_neighbor_pairs", number_of_neighbor_pairs);
+    count("number_of_unreached_points", number_of_unreached_points);
+    num("min_separation", min_separation);
+    num("coverage_radius", coverage_radius);
+    num("coverage_radius_of_reached_points", coverage_radius_of_reached_points);
+    count("farthest_point", farthest_point);
+    num("max_neighbor_distance", max_neighbor_distance);
+    num("min_neighbor_distance", min_neighbor_distance);
+    flag("separation_ok", separation_ok);
+    flag("coverage_ok", coverage_ok);
+    flag("neighbors_ok", neighbors_ok);
+    flag("ok", ok());
+    o << "}";
     return o.str();
   }
 };
@@ -75,124 +115,944 @@ struct Density_report
 /*!
 \ingroup PkgIntrinsicSimplificationRef
 
-\brief Checks the density guarantee of a sampling independently of how it was built: one fresh
-multi-source Fast Marching from the samples over the domain.
-
-From that single run: the coverage radius is the largest arrival time at an input point (its
-home node); two samples are neighbours when their Voronoi cells share a grid edge `(n, m)` in the
-surface layer of the band (both nodes within `sqrt(3) h` of their nearest input point, so that no
-off-surface shortcut or bridge counts), and their distance is estimated by the smallest
-`T(n) + T(m)` over their shared edges (the path sample - n - m - sample, less the
-edge, whose length is within `h` of it). The closest pair of samples is always a pair of
-neighbours (the midpoint of their geodesic is nearer to them than to any other sample), so the
-smallest neighbour distance is the separation.
-
-The default tolerance is `3h`: one spacing for the edge estimate above, one for the difference
-between an incremental and a batch Fast Marching at bisectors (see `Fast_marching_3`), and one for
-the sample being the input point nearest to the farthest node rather than that node. The
-neighbour clause adds `2 sqrt(3) h`: its two edge nodes may each lie that far off the surface,
-where times exceed the surface's by up to that much.
-
-\cgalModels `DensityGuaranteeChecker`
-
-\tparam Domain a model of `FastMarchingDomain` with `home_node()` and `number_of_input_points()`
+The absolute tolerances of the three clauses of a density check (see `Density_report`).
 */
-template <class Domain>
-class Fast_marching_density_checker
+struct Density_tolerances
+{
+  double separation = 0; ///< separation holds when `min_separation >= rho - separation`
+  double coverage = 0;   ///< coverage holds when `coverage_radius <= rho + coverage`
+  double neighbor = 0;   ///< the neighbour clause holds when `max_neighbor_distance <= 2 rho + neighbor`
+};
+
+namespace internal {
+
+// An allocator whose `construct()` without arguments leaves the element default-initialised:
+// `resize()` of an array of integers does not write it, the parallel loop that fills it does.
+template <class T>
+struct Uninitialized_allocator : std::allocator<T>
+{
+  template <class U> struct rebind { typedef Uninitialized_allocator<U> other; };
+  Uninitialized_allocator() = default;
+  template <class U> Uninitialized_allocator(const Uninitialized_allocator<U>&) noexcept {}
+  template <class U> void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) { ::new (static_cast<void*>(p)) U; }
+  template <class U, class... Args> void construct(U* p, Args&&... args) { ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...); }
+};
+template <class T, class U>
+bool operator==(const Uninitialized_allocator<T>&, const Uninitialized_allocator<U>&) noexcept { return true; }
+template <class T, class U>
+bool operator!=(const Uninitialized_allocator<T>&, const Uninitialized_allocator<U>&) noexcept { return false; }
+
+/*
+A kd-tree of points in 3D whose shape is implicit: the points are permuted so that every node of
+a complete binary tree of depth `depth` covers a contiguous range, halved at each level (median
+split on the widest axis of the range), the leaves holding at most `bucket` points. Only the
+split axis and value of each internal node are stored (9 bytes per `bucket` points), the points
+being the caller's, in tree order. Splits by count, so duplicates are harmless. Exact k nearest
+neighbours by descent with the incremental distance to the cells (Arya and Mount).
+*/
+class Implicit_kd_tree_3
 {
 public:
-  typedef typename Domain::Point_3 Point_3;
-  typedef typename Domain::Node Node;
+  typedef std::array<double, 3> Point;
+  static constexpr std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
+  static constexpr std::size_t bucket = 8;
 
-  /// Checks samplings of the input points of `domain`, at positions `point(i)`.
-  template <class PointAccess>
-  Fast_marching_density_checker(const Domain& domain, PointAccess point, Fmm_order order = Fmm_order::first)
-    : domain_(domain), order_(order)
+  /// Permutes `entries` (each with `.p`, a `Point`) into tree order and records the splits.
+  template <class ConcurrencyTag, class Entries>
+  void build(Entries& entries)
   {
-    // Surface nodes: within sqrt(3) h of the nearest input point, a layer thick enough to be
-    // connected along the grid axes.
-    surface_.resize(domain.number_of_nodes());
-    const double h = double(domain.spacing()), layer2 = 3 * h * h;
-    for (Node n = 0; n < domain.number_of_nodes(); ++n) {
-      const double d2 = CGAL::to_double(CGAL::squared_distance(domain.position(n), point(domain.nearest_point(n))));
-      surface_[n] = d2 <= layer2;
+    n_ = entries.size();
+    depth_ = 0;
+    while (((n_ + (std::size_t(1) << depth_) - 1) >> depth_) > bucket) ++depth_; // leaves of at most ceil(n / 2^depth) <= bucket points
+    const std::size_t internal_nodes = std::size_t(1) << depth_; // heap indices 1 .. 2^depth - 1
+    axis_.assign(internal_nodes, 0);
+    value_.assign(internal_nodes, 0.0);
+    for (int level = 0; level < depth_; ++level) {
+      const std::size_t count = std::size_t(1) << level;
+      for_each_index<ConcurrencyTag>(count, [&](std::size_t j) {
+        std::size_t lo, hi;
+        range(level, j, lo, hi);
+        Point mn = entries[lo].p, mx = mn;
+        for (std::size_t t = lo + 1; t < hi; ++t)
+          for (int a = 0; a < 3; ++a) {
+            mn[a] = (std::min)(mn[a], entries[t].p[a]);
+            mx[a] = (std::max)(mx[a], entries[t].p[a]);
+          }
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+          if (mx[a] - mn[a] > mx[axis] - mn[axis]) axis = a;
+        const std::size_t mid = lo + (hi - lo) / 2;
+        std::nth_element(entries.begin() + std::ptrdiff_t(lo), entries.begin() + std::ptrdiff_t(mid),
+                         entries.begin() + std::ptrdiff_t(hi),
+                         [axis](const auto& a, const auto& b) { return a.p[axis] < b.p[axis]; });
+        const std::size_t h = count + j;
+        axis_[h] = std::uint8_t(axis);
+        value_[h] = entries[mid].p[axis];
+      });
     }
   }
 
-  /// The default tolerance: 3 grid spacings.
-  double default_tolerance() const { return 3 * double(domain_.spacing()); }
-  /// The tolerance of the neighbour clause: the default one plus twice the depth of the surface layer, 2 sqrt(3) h.
-  double neighbor_tolerance(double tolerance) const { return tolerance + 2 * std::sqrt(3.0) * double(domain_.spacing()); }
+  std::size_t size() const { return n_; }
 
-  /*!
-  Checks samples at positions `samples` (points of the domain) against the bound `rho`.
-  A negative `tolerance` means `default_tolerance()`.
+  /*
+  The `k` nearest points to `q` among `points` (the tree-ordered points given to `build()`), but
+  slot `exclude`: their slots in `index` and squared distances in `d2`, ascending; returns how
+  many were found (min(k, size), less one when `exclude` is a slot).
   */
-  Density_report operator()(const std::vector<Point_3>& samples, double rho, double tolerance = -1) const
+  template <class Points>
+  int nearest(const Points& points, const Point& q, int k, std::uint32_t* index, double* d2,
+              std::uint32_t exclude = none) const
   {
-    Density_report report;
-    report.rho = rho;
-    report.tolerance = tolerance < 0 ? default_tolerance() : tolerance;
-    report.neighbor_tolerance = neighbor_tolerance(report.tolerance);
-    report.number_of_samples = samples.size();
-    if (samples.empty()) {
-      report.coverage_radius = report.coverage_radius_nodes = std::numeric_limits<double>::infinity();
-      report.min_separation = std::numeric_limits<double>::infinity();
-      report.separation_ok = report.neighbors_ok = true;
-      return report;
-    }
-    typedef Fast_marching_3<Domain, Radix_heap_selector> Solver;
-    Solver fmm(domain_, order_);
-    for (std::size_t k = 0; k < samples.size(); ++k) fmm.add_source(samples[k], typename Solver::Label(k));
-    fmm.sweep(); // thousands of fronts at once: the bucketed sweep
+    if (k <= 0 || n_ == 0) return 0;
+    Search<Points> s{points, q, k, index, d2, exclude, 0, {0.0, 0.0, 0.0}};
+    descend(s, 1, 0, 0, n_, 0.0);
+    return s.found;
+  }
 
-    std::vector<std::size_t> cell_size(samples.size(), 0);
-    std::unordered_map<std::uint64_t, double> pair_distance; // key: (min label, max label)
-    double coverage = 0;
-    const int plus[3] = {X_PLUS, Y_PLUS, Z_PLUS};
-    for (Node n = 0; n < domain_.number_of_nodes(); ++n) {
-      const double t = fmm.time(n);
-      coverage = (std::max)(coverage, t);
-      if (t == Solver::infinity()) continue;
-      ++cell_size[fmm.label(n)];
-      for (int d : plus) {
-        const Node m = domain_.neighbor(n, d);
-        if (m == Domain::null_node() || fmm.label(m) == fmm.label(n) || fmm.time(m) == Solver::infinity() ||
-            !surface_[n] || !surface_[m])
-          continue;
-        const std::uint64_t a = (std::min)(fmm.label(n), fmm.label(m)), b = (std::max)(fmm.label(n), fmm.label(m));
-        const double estimate = t + fmm.time(m);
-        auto it = pair_distance.emplace((a << 32) | b, estimate).first;
-        it->second = (std::min)(it->second, estimate);
-      }
+  /*
+  The same for the point of slot `t` itself, excluded: from its leaf up, each ancestor's other
+  child searched when its half-space is nearer than the k-th distance found (the path down is
+  known from the slot, so no descent compares coordinates to reach the leaf).
+  */
+  template <class Points>
+  int nearest_to_slot(const Points& points, std::size_t t, int k, std::uint32_t* index, double* d2) const
+  {
+    if (k <= 0 || n_ == 0) return 0;
+    Search<Points> s{points, points[t], k, index, d2, std::uint32_t(t), 0, {0.0, 0.0, 0.0}};
+    std::size_t path[64], first[64], last[64], lo = 0, hi = n_, h = 1; // the ancestors and their ranges
+    for (int level = 0; level < depth_; ++level) {
+      path[level] = h;
+      first[level] = lo;
+      last[level] = hi;
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (t < mid) { hi = mid; h = 2 * h; } else { lo = mid; h = 2 * h + 1; }
     }
-    double coverage_points = 0;
-    for (std::size_t i = 0; i < domain_.number_of_input_points(); ++i)
-      coverage_points = (std::max)(coverage_points, double(fmm.time(domain_.home_node(i))));
-
-    report.coverage_radius = coverage_points;
-    report.coverage_radius_nodes = coverage;
-    report.number_of_neighbor_pairs = pair_distance.size();
-    report.min_separation = std::numeric_limits<double>::infinity();
-    report.max_neighbor_distance = 0;
-    for (const auto& pd : pair_distance) {
-      report.min_separation = (std::min)(report.min_separation, pd.second);
-      report.max_neighbor_distance = (std::max)(report.max_neighbor_distance, pd.second);
+    for (std::size_t u = lo; u < hi; ++u) s.visit(std::uint32_t(u));
+    for (int level = depth_ - 1; level >= 0; --level) {
+      const std::size_t a = path[level], child = level + 1 < depth_ ? path[level + 1] : h;
+      const int axis = axis_[a];
+      const double diff = s.q[axis] - value_[a];
+      if (s.found == s.k && !(diff * diff < s.d2[s.k - 1])) continue;
+      // q lies in the ancestor's cell, so the other child's cell is |diff| away, along `axis` only.
+      const std::size_t mid = first[level] + (last[level] - first[level]) / 2;
+      s.offset[axis] = diff;
+      if (child % 2 == 1) descend(s, 2 * a, level + 1, first[level], mid, diff * diff);
+      else descend(s, 2 * a + 1, level + 1, mid, last[level], diff * diff);
+      s.offset[axis] = 0;
     }
-    // A sample with an empty cell lies on another one (within its initialisation ball).
-    for (std::size_t k = 0; k < samples.size(); ++k)
-      if (cell_size[k] == 0) report.min_separation = 0;
-    const double tol = report.tolerance;
-    report.separation_ok = samples.size() < 2 || report.min_separation >= rho - tol;
-    report.coverage_ok = coverage_points <= rho + tol;
-    report.neighbors_ok = report.max_neighbor_distance <= 2 * rho + report.neighbor_tolerance;
-    return report;
+    return s.found;
   }
 
 private:
-  const Domain& domain_;
-  Fmm_order order_;
-  std::vector<char> surface_;
+  template <class Points>
+  struct Search
+  {
+    const Points& points;
+    const Point& q;
+    int k;
+    std::uint32_t* index;
+    double* d2;
+    std::uint32_t exclude;
+    int found;
+    double offset[3];
+    void visit(std::uint32_t t)
+    {
+      if (t == exclude) return;
+      const auto& p = points[t];
+      const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      offer(t, dx * dx + dy * dy + dz * dz);
+    }
+    void offer(std::uint32_t t, double d)
+    {
+      if (found == k && !(d < d2[k - 1])) return;
+      int i = found < k ? found++ : k - 1;
+      for (; i > 0 && d2[i - 1] > d; --i) { d2[i] = d2[i - 1]; index[i] = index[i - 1]; }
+      d2[i] = d;
+      index[i] = t;
+    }
+  };
+
+  // The range of node j (0-based) of level `level`.
+  void range(int level, std::size_t j, std::size_t& lo, std::size_t& hi) const
+  {
+    lo = 0;
+    hi = n_;
+    for (int b = level - 1; b >= 0; --b) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if ((j >> b) & 1) lo = mid; else hi = mid;
+    }
+  }
+
+  template <class S>
+  void descend(S& s, std::size_t h, int level, std::size_t lo, std::size_t hi, double rd) const
+  {
+    if (level == depth_) {
+      for (std::size_t t = lo; t < hi; ++t) s.visit(std::uint32_t(t));
+      return;
+    }
+    const int a = axis_[h];
+    const double diff = s.q[a] - value_[h];
+    const std::size_t mid = lo + (hi - lo) / 2;
+    const bool left_first = diff < 0;
+    if (left_first) descend(s, 2 * h, level + 1, lo, mid, rd);
+    else descend(s, 2 * h + 1, level + 1, mid, hi, rd);
+    const double old = s.offset[a], far_rd = rd - old * old + diff * diff;
+    if (s.found == s.k && !(far_rd < s.d2[s.k - 1])) return;
+    s.offset[a] = diff;
+    if (left_first) descend(s, 2 * h + 1, level + 1, mid, hi, far_rd);
+    else descend(s, 2 * h, level + 1, lo, mid, far_rd);
+    s.offset[a] = old;
+  }
+
+  std::size_t n_ = 0;
+  int depth_ = 0;
+  std::vector<std::uint8_t> axis_;
+  std::vector<double> value_;
+};
+
+
+/*
+The smallest value offered per key, in an open-addressing table (linear probing, multiplicative
+hashing, at most half full); the key with all bits set marks an empty slot and is never offered.
+*/
+class Minimum_per_key
+{
+public:
+  void offer(std::uint64_t key, double value)
+  {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    for (std::size_t i = slot(key);; i = (i + 1) & (keys_.size() - 1)) {
+      if (keys_[i] == key) {
+        if (value < values_[i]) values_[i] = value;
+        return;
+      }
+      if (keys_[i] == empty) {
+        keys_[i] = key;
+        values_[i] = value;
+        ++size_;
+        return;
+      }
+    }
+  }
+  std::size_t size() const { return size_; }
+  template <class Function>
+  void for_each(const Function& f) const
+  {
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (keys_[i] != empty) f(keys_[i], values_[i]);
+  }
+
+private:
+  static constexpr std::uint64_t empty = ~std::uint64_t(0);
+  std::size_t slot(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+  void grow()
+  {
+    std::vector<std::uint64_t> keys;
+    std::vector<double> values;
+    keys.swap(keys_);
+    values.swap(values_);
+    const std::size_t capacity = keys.empty() ? 64 : 2 * keys.size();
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    keys_.assign(capacity, empty);
+    values_.assign(capacity, 0.0);
+    size_ = 0;
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      if (keys[i] != empty) offer(keys[i], values[i]);
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<double> values_;
+  std::size_t size_ = 0;
+  int shift_ = 64;
+};
+
+} // namespace internal
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Checks the density guarantee of a sampling (paper section 3.4) in metrics that share
+nothing with the offset band or its solver: Euclidean distances, and shortest paths in the
+symmetric k-nearest-neighbour graph of the input points.
+
+<b>Graph.</b> The distinct finite input positions are the nodes; each is joined to its `k`
+nearest others, and the union of these edges with their Euclidean lengths is the graph
+(compressed rows: 32-bit indices, float lengths). A sample, an input point or any position near
+the surface, is joined to its `k` nearest nodes (length 0 to a node at its position); one
+multi-source shortest-path propagation gives every node its graph distance `d` to the nearest
+sample and its cell (that sample; the smaller index at a tie). The graph distance bounds the
+geodesic one from above, up to chord against arc (measured below it by under 0.001 l on a unit
+sphere, `l` the mean edge length), overestimating it by the stretch of graph paths; where two
+sheets of the surface come closer than the edges (about 2 l), edges cross between them and it
+falls below.
+
+<b>Clauses.</b>
+- separation: the smallest Euclidean distance between two samples (a lower bound of every
+  surface distance: a pass is a proof) is at least `rho - tol_s`;
+- coverage: no input point is unreached (points of a component without a sample are counted
+  and fail), and the largest `d` is at most `rho + tol_c`;
+- neighbours: samples whose cells share an edge `(i, j)` no longer than `3 l` (or a sample's own
+  edge into the other's cell) are neighbours, at distance the smallest `d(i) + |ij| + d(j)`, at
+  most `2 rho + tol_n`. Longer edges are gaps of the data (outliers, holes, scan-line gaps; none
+  in a uniformly random sampling, whose longest edge measured 2.9 l): no sampling of the data
+  covers their middle.
+
+<b>Default tolerances</b> (`default_tolerances()`):
+- `tol_s = 0.02 rho`: chord against arc at the output scale (an arc of length `rho` on a circle
+  of radius `R` has a chord shorter by `rho^2 / 24R^2`: 2 % at `rho = 0.69 R`), far above the
+  float rounding of a sampler's times (1e-6). Exact great-circle farthest point samplings of a
+  unit sphere: closest chord 0.9899 rho with 20 samples (rho = 0.63), 0.9990 with 50, 1.0003
+  with 1000.
+- `tol_c = a rho + b l`, `tol_n = 2 a rho + b_n l`, from the stretch measured on uniformly random
+  samplings of a unit square and a unit sphere (20k, 200k, 1M points; graph against exact
+  distance from 20 sources, 6 at 1M, to every point; and exact farthest point samplings of
+  20-20000 points of the 50k and 200k ones):
+
+  | k  | stretch of pairs > 30 l: mean, largest | `b` covering every pair, at `a` | sampling: largest `(cov - rho)/l`, `(nb - 2 rho)/l` | `a`, `b`, `b_n` |
+  | -- | -- | -- | -- | -- |
+  | 8  | 1.042-1.052, 1.19 | 6.4, 0.08 | 4.3 (5 % of rho), 3.6 | 0.08, 4, 8 |
+  | 12 | 1.021-1.025, 1.10 | 2.3, 0.05 | 1.5 (3 % of rho), 3.1 | 0.05, 2, 4 |
+  | 16 | 1.013-1.016, 1.07 | 2.0, 0.05 | 0.9 (2 % of rho), 1.9 | 0.05, 1.5, 3 |
+  | 24 | 1.006-1.008, 1.03 | 0.6, 0.03 | 0.4 (1 % of rho), 2.0 | 0.03, 0.75, 2.5 |
+
+  Below k = 8: `0.1, 10, 20` (k = 6 leaves points of a 1M random sampling unreached). The
+  default k = 12 costs half of k = 24 in memory and time, for a tolerance larger by about
+  0.02 rho + 1 l. The tolerance is what goes undetected: at `rho = 5 l` (about an 80-fold
+  reduction) a coverage radius up to 1.45 rho passes. Scans with scan lines stretch more: on CGAL's building scan the coverage
+  radius at k = 12 is 1.33 times the k = 48 one (1.05 at k = 24), on the radar scan 1.43 (1.10).
+
+<b>Costs</b> at 1M points (random on a unit sphere or on CGAL's armadillo, k = 12): construction
+1.2-1.4 s on 2 cores with `CGAL::Parallel_tag` (2.0 s on one), 141-144 bytes per point kept
+(peak 148-150); a check of 10k samples 0.3-0.45 s (0.4-0.55 s on one), 20 bytes per point more
+at its peak.
+
+<b>Bad input</b>: without samples coverage fails (every point unreached, `coverage_radius`
+infinite) and the other clauses pass; one sample passes separation (`min_separation` infinite);
+a NaN or negative `rho` fails all three; a sample with a non-finite coordinate is not attached
+and fails separation (`min_separation` NaN); input points with a non-finite coordinate are not
+in the graph and count as unreached.
+
+\cgalModels `DensityGuaranteeChecker`
+
+\tparam Kernel a CGAL kernel, whose `Point_3` is the type of the samples
+*/
+template <class Kernel>
+class Neighbor_graph_density_checker
+{
+public:
+  typedef typename Kernel::Point_3 Point_3;
+
+  /// The default number of neighbours per input point.
+  static constexpr unsigned int default_k = 12;
+
+  /*!
+  Builds the graph of the points of `points` (`get(point_map, item)` for each item), each joined
+  to its `k` nearest others; on all cores with `CGAL::Parallel_tag`, which the checks then use too.
+  \pre fewer than 2^32 distinct points, `k >= 1`, `k * points <  2^32`
+  */
+  template <class PointRange, class PointMap, class ConcurrencyTag = CGAL::Sequential_tag,
+            class = std::enable_if_t<!std::is_arithmetic<PointMap>::value &&
+                                     !std::is_convertible<PointMap, CGAL::Sequential_tag>::value &&
+                                     !std::is_convertible<PointMap, CGAL::Parallel_tag>::value> >
+  Neighbor_graph_density_checker(const PointRange& points, PointMap point_map, unsigned int k = default_k,
+                                 ConcurrencyTag = ConcurrencyTag())
+  {
+    build<ConcurrencyTag>(points, point_map, k);
+  }
+
+  /// The same on a vector of points.
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  explicit Neighbor_graph_density_checker(const std::vector<Point_3>& points, unsigned int k = default_k,
+                                          ConcurrencyTag = ConcurrencyTag())
+  {
+    build<ConcurrencyTag>(points, CGAL::Identity_property_map<Point_3>(), k);
+  }
+
+  /// Movable, not copyable (the graph takes about 140 bytes per point).
+  Neighbor_graph_density_checker(const Neighbor_graph_density_checker&) = delete;
+  Neighbor_graph_density_checker& operator=(const Neighbor_graph_density_checker&) = delete;
+  Neighbor_graph_density_checker(Neighbor_graph_density_checker&&) = default;
+  Neighbor_graph_density_checker& operator=(Neighbor_graph_density_checker&&) = default;
+
+  unsigned int k() const { return k_; }
+  std::size_t number_of_input_points() const { return node_of_point_.size(); }
+  /// The distinct finite input positions.
+  std::size_t number_of_nodes() const { return nodes_.size(); }
+  /// The edges of the graph, each counted once.
+  std::size_t number_of_edges() const { return number_of_edges_; }
+  double mean_edge_length() const { return mean_edge_length_; }
+  /// The connected components of the graph (a component without a sample is unreached).
+  std::size_t number_of_components() const { return number_of_components_; }
+
+  /// The default tolerances for `rho` at this `k` (see the class documentation).
+  Density_tolerances default_tolerances(double rho) const
+  {
+    const Stretch_bound b = stretch_bound(k_);
+    Density_tolerances t;
+    t.separation = separation_relative_tolerance * rho;
+    t.coverage = b.relative * rho + b.coverage_edges * mean_edge_length_;
+    t.neighbor = 2 * b.relative * rho + b.neighbor_edges * mean_edge_length_;
+    return t;
+  }
+
+  /// Shared edges longer than this (`gap_edges` mean edge lengths) are gaps of the data: they do not make neighbours.
+  double neighbor_edge_limit() const { return gap_edges * mean_edge_length_; }
+
+  /// Checks `samples` against `rho` with the default tolerances.
+  Density_report operator()(const std::vector<Point_3>& samples, double rho) const
+  {
+    return (*this)(samples, rho, default_tolerances(rho));
+  }
+
+  /// Checks `samples` against `rho` with the tolerances `tol`.
+  Density_report operator()(const std::vector<Point_3>& samples, double rho, const Density_tolerances& tol) const
+  {
+    Density_report r;
+    r.rho = rho;
+    r.tolerance = tol.separation;
+    r.coverage_tolerance = tol.coverage;
+    r.neighbor_tolerance = tol.neighbor;
+    r.k = k_;
+    r.mean_edge_length = mean_edge_length_;
+    r.neighbor_edge_limit = neighbor_edge_limit();
+    r.number_of_input_points = number_of_input_points();
+    r.number_of_samples = samples.size();
+
+    const std::vector<Sample> s = to_samples(samples);
+    r.min_separation = min_separation(s);
+
+    Attachments att;
+    const States state = propagate(s, att);
+
+    // Coverage, over the nodes, then the input points (unreached ones, non-finite ones).
+    const double inf = std::numeric_limits<double>::infinity();
+    double reached_max = 0;
+    std::size_t farthest_node = none;
+    for (std::size_t t = 0; t < nodes_.size(); ++t) {
+      const double dt = distance(state, t);
+      if (dt != inf && (farthest_node == none || dt > reached_max)) {
+        reached_max = dt;
+        farthest_node = t;
+      }
+    }
+    std::size_t unreached = 0, first_unreached = none, farthest = 0;
+    for (std::size_t i = 0; i < node_of_point_.size(); ++i) {
+      const std::uint32_t t = node_of_point_[i];
+      if (t == none || distance(state, t) == inf) {
+        if (unreached++ == 0) first_unreached = i;
+      } else if (t == farthest_node && farthest_node != none) {
+        farthest = i;
+        farthest_node = none; // the first one
+      }
+    }
+    r.number_of_unreached_points = unreached;
+    r.coverage_radius_of_reached_points = reached_max;
+    r.coverage_radius = unreached > 0 ? inf : reached_max;
+    r.farthest_point = unreached > 0 ? first_unreached : farthest;
+
+    neighbor_pairs(s, state, att, r);
+
+    const bool valid_rho = rho >= 0; // false for NaN
+    const bool fewer_than_two = samples.size() < 2 && !std::isnan(r.min_separation);
+    r.separation_ok = valid_rho && (fewer_than_two || r.min_separation >= rho - tol.separation);
+    r.coverage_ok = valid_rho && unreached == 0 && r.coverage_radius <= rho + tol.coverage;
+    r.neighbors_ok = valid_rho && r.max_neighbor_distance <= 2 * rho + tol.neighbor;
+    return r;
+  }
+
+  /*!
+  The graph distance from every input point (in input order) to the nearest of `samples`,
+  infinite where no sample reaches it: what the coverage clause reads.
+  */
+  std::vector<double> distances(const std::vector<Point_3>& samples) const
+  {
+    const std::vector<Sample> s = to_samples(samples);
+    Attachments att;
+    const States state = propagate(s, att);
+    std::vector<double> out(node_of_point_.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (node_of_point_[i] != none) out[i] = distance(state, node_of_point_[i]);
+    return out;
+  }
+
+  /// The default separation tolerance, relative to `rho`.
+  static constexpr double separation_relative_tolerance = 0.02;
+  /// The longest edge, in mean edge lengths, that makes two cells neighbours.
+  static constexpr double gap_edges = 3;
+
+  /// The measured excess of graph distances over geodesic ones, `relative * e + edges * l`, at `k`.
+  struct Stretch_bound
+  {
+    double relative, coverage_edges, neighbor_edges;
+  };
+  static Stretch_bound stretch_bound(unsigned int k)
+  {
+    if (k >= 24) return Stretch_bound{0.03, 0.75, 2.5};
+    if (k >= 16) return Stretch_bound{0.05, 1.5, 3};
+    if (k >= 12) return Stretch_bound{0.05, 2, 4};
+    if (k >= 8) return Stretch_bound{0.08, 4, 8};
+    return Stretch_bound{0.1, 10, 20};
+  }
+
+private:
+  template <class T> using Large_vector = std::vector<T>;
+  template <class T> using Uninit_vector = std::vector<T, internal::Uninitialized_allocator<T> >;
+  typedef internal::Implicit_kd_tree_3 Tree;
+  typedef Tree::Point Point;
+  static constexpr std::uint32_t none = Tree::none;
+
+  struct Entry // a position and an index, what the sorts and the tree build move
+  {
+    Point p;
+    std::uint32_t i;
+  };
+  struct Sample
+  {
+    Point p;
+    bool finite;
+  };
+  // Per sample, its k nearest nodes and the distances to them (none past the last).
+  struct Attachments
+  {
+    std::vector<std::uint32_t> node;
+    std::vector<float> length;
+  };
+
+  template <class F>
+  void for_each(std::size_t n, const F& f) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if (parallel_) {
+      internal::for_each_index<CGAL::Parallel_tag>(n, f);
+      return;
+    }
+#endif
+    internal::for_each_index<CGAL::Sequential_tag>(n, f);
+  }
+
+  static double squared_distance(const Point& a, const Point& b)
+  {
+    const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    return dx * dx + dy * dy + dz * dz;
+  }
+
+  template <class ConcurrencyTag, class PointRange, class PointMap>
+  void build(const PointRange& points, PointMap point_map, unsigned int k)
+  {
+#ifndef CGAL_LINKED_WITH_TBB
+    static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                  "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+    if (k == 0) throw std::invalid_argument("Neighbor_graph_density_checker: k must be at least 1");
+    parallel_ = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+    k_ = k;
+
+    // The finite points, sorted by position then index: duplicates become runs.
+    std::size_t n = 0;
+    for (auto it = points.begin(); it != points.end(); ++it) ++n;
+    if (n >= std::size_t(none)) throw std::length_error("Neighbor_graph_density_checker: too many points");
+    node_of_point_.assign(n, none);
+    Uninit_vector<Entry> sorted;
+    sorted.reserve(n);
+    {
+      std::uint32_t i = 0;
+      for (auto it = points.begin(); it != points.end(); ++it, ++i) {
+        const auto& q = get(point_map, *it);
+        const Point p{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+        if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) sorted.push_back(Entry{p, i});
+      }
+    }
+    internal::sort<ConcurrencyTag>(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
+      return a.p < b.p || (a.p == b.p && a.i < b.i);
+    });
+    // One entry per distinct position, its `i` the run's number (compacted in place);
+    // node_of_point_ holds runs first.
+    std::size_t m = 0;
+    for (std::size_t j = 0; j < sorted.size(); ++j) {
+      const std::uint32_t i = sorted[j].i; // before the compaction overwrites it
+      if (j == 0 || sorted[j].p != sorted[m - 1].p) {
+        sorted[m] = Entry{sorted[j].p, std::uint32_t(m)};
+        ++m;
+      }
+      node_of_point_[i] = std::uint32_t(m - 1);
+    }
+    sorted.resize(m);
+
+    // The tree orders the nodes: node t is slot t of the tree (spatially coherent).
+    tree_.template build<ConcurrencyTag>(sorted);
+    nodes_.resize(m);
+    {
+      Uninit_vector<std::uint32_t> node_of_run(m);
+      for_each(m, [&](std::size_t t) {
+        nodes_[t] = sorted[t].p;
+        node_of_run[sorted[t].i] = std::uint32_t(t);
+      });
+      Uninit_vector<Entry>().swap(sorted);
+      for_each(node_of_point_.size(), [&](std::size_t i) {
+        if (node_of_point_[i] != none) node_of_point_[i] = node_of_run[node_of_point_[i]];
+      });
+    }
+
+    // The k nearest other nodes of every node (fewer when there are fewer nodes).
+    kk_ = m == 0 ? 0 : std::size_t((std::min)(std::size_t(k), m - 1));
+    if (double(kk_) * double(m) >= double(none)) throw std::length_error("Neighbor_graph_density_checker: k times the number of points must be below 2^32");
+    knn_.resize(kk_ * m);
+    knn_length_.resize(kk_ * m);
+    const std::size_t chunk = 1024;
+    if (kk_ > 0)
+      for_each((m + chunk - 1) / chunk, [&](std::size_t c) {
+        std::vector<double> d2(kk_);
+        for (std::size_t t = c * chunk; t < (std::min)(m, (c + 1) * chunk); ++t) {
+          std::uint32_t* out = &knn_[t * kk_];
+          tree_.nearest_to_slot(nodes_, t, int(kk_), out, d2.data());
+          std::sort(out, out + kk_); // rows sorted by index
+          float* len = &knn_length_[t * kk_];
+          for (std::size_t e = 0; e < kk_; ++e) len[e] = float(std::sqrt(squared_distance(nodes_[t], nodes_[out[e]])));
+        }
+      });
+    // The reverse edges j -> t of the non-mutual ones t -> j, in compressed rows.
+    auto has = [&](std::size_t j, std::uint32_t t) {
+      const std::uint32_t* b = &knn_[j * kk_];
+      bool found = false;
+      for (std::size_t e = 0; e < kk_; ++e) found |= b[e] == t; // no branch: vectorised
+      return found;
+    };
+    // First pass: which edges are not mutual (a bit each, per node: no two threads share a byte),
+    // and how many reverse edges each row receives.
+    const std::size_t bytes = (kk_ + 7) / 8;
+    std::vector<std::uint8_t> lone(m * bytes, 0);
+    std::unique_ptr<std::atomic<std::uint32_t>[]> count(new std::atomic<std::uint32_t>[m + 1]());
+    for_each(m, [&](std::size_t t) {
+      for (std::size_t e = 0; e < kk_; ++e) {
+        const std::uint32_t j = knn_[t * kk_ + e];
+        if (!has(j, std::uint32_t(t))) {
+          lone[t * bytes + e / 8] = std::uint8_t(lone[t * bytes + e / 8] | (1u << (e % 8)));
+          count[j].fetch_add(1, std::memory_order_relaxed);
+        }
+      }
+    });
+    extra_first_.resize(m + 1);
+    extra_first_[0] = 0;
+    for (std::size_t t = 0; t < m; ++t) {
+      extra_first_[t + 1] = extra_first_[t] + count[t].load(std::memory_order_relaxed);
+      count[t].store(extra_first_[t], std::memory_order_relaxed); // now the row's cursor
+    }
+    extra_.resize(extra_first_[m]);
+    extra_length_.resize(extra_first_[m]);
+    for_each(m, [&](std::size_t t) {
+      for (std::size_t e = 0; e < kk_; ++e)
+        if ((lone[t * bytes + e / 8] >> (e % 8)) & 1u) {
+          const std::uint32_t j = knn_[t * kk_ + e];
+          extra_[count[j].fetch_add(1, std::memory_order_relaxed)] = std::uint32_t(t);
+        }
+    });
+    std::vector<std::uint8_t>().swap(lone);
+    count.reset();
+    for_each(m, [&](std::size_t t) { // the same rows whatever the threads' order
+      std::sort(extra_.begin() + std::ptrdiff_t(extra_first_[t]), extra_.begin() + std::ptrdiff_t(extra_first_[t + 1]));
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e)
+        extra_length_[e] = float(std::sqrt(squared_distance(nodes_[t], nodes_[extra_[e]])));
+    });
+
+    // Connected components (union-find over the rows, a root being the smallest node of its set).
+    {
+      Uninit_vector<std::uint32_t> parent(m);
+      for (std::size_t t = 0; t < m; ++t) parent[t] = std::uint32_t(t);
+      auto find = [&](std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      number_of_components_ = m;
+      for (std::size_t t = 0; t < m; ++t)
+        for (std::size_t e = 0; e < kk_; ++e) {
+          const std::uint32_t a = find(std::uint32_t(t)), b = find(knn_[t * kk_ + e]);
+          if (a != b) {
+            parent[(std::max)(a, b)] = (std::min)(a, b);
+            --number_of_components_;
+          }
+        }
+    }
+
+    // Mean edge length: each edge appears in the rows of both its ends.
+    double sum = 0;
+    for (std::size_t e = 0; e < knn_length_.size(); ++e) sum += knn_length_[e];
+    for (std::size_t e = 0; e < extra_length_.size(); ++e) sum += extra_length_[e];
+    const std::size_t entries = knn_length_.size() + extra_length_.size();
+    number_of_edges_ = entries / 2;
+    mean_edge_length_ = entries > 0 ? sum / double(entries) : 0;
+    internal::release_free_memory();
+  }
+
+  std::vector<Sample> to_samples(const std::vector<Point_3>& samples) const
+  {
+    std::vector<Sample> s(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Point_3& q = samples[i];
+      s[i].p = Point{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+      s[i].finite = std::isfinite(s[i].p[0]) && std::isfinite(s[i].p[1]) && std::isfinite(s[i].p[2]);
+    }
+    return s;
+  }
+
+  // Smallest Euclidean distance between two samples (a tree of the samples, one query each).
+  double min_separation(const std::vector<Sample>& s) const
+  {
+    for (const Sample& x : s)
+      if (!x.finite) return std::numeric_limits<double>::quiet_NaN();
+    if (s.size() < 2) return std::numeric_limits<double>::infinity();
+    std::vector<Entry> e;
+    e.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
+    Tree tree;
+    if (parallel_) {
+#ifdef CGAL_LINKED_WITH_TBB
+      tree.build<CGAL::Parallel_tag>(e);
+#endif
+    } else
+      tree.build<CGAL::Sequential_tag>(e);
+    struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
+    const Positions pos{e};
+    std::vector<double> nearest(e.size());
+    for_each(e.size(), [&](std::size_t t) {
+      std::uint32_t idx[2] = {0, 0};
+      double d2[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+      tree.nearest(pos, e[t].p, 1, idx, d2, std::uint32_t(t));
+      nearest[t] = d2[0];
+    });
+    return std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
+  }
+
+  // Per node its graph distance to the nearest sample (float bits, high half) and that sample
+  // (low half), `unreached` before: the smaller packed value is the nearer sample, or the
+  // smaller index at equal distance, so that the propagation ends in the same state whatever
+  // the order of its relaxations.
+  typedef Large_vector<std::atomic<std::uint64_t> > States;
+  static constexpr std::uint64_t unreached = (std::uint64_t(0x7f800000u) << 32) | none; // +inf, no sample
+  static std::uint64_t pack(float d, std::uint32_t sample)
+  {
+    std::uint32_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    return (std::uint64_t(bits) << 32) | sample;
+  }
+  static float distance_of(std::uint64_t state)
+  {
+    const std::uint32_t bits = std::uint32_t(state >> 32);
+    float d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+  }
+  static std::uint32_t sample_of(std::uint64_t state) { return std::uint32_t(state); }
+  static double distance(const States& state, std::size_t t) { return double(distance_of(state[t].load(std::memory_order_relaxed))); }
+  static std::uint32_t sample(const States& state, std::size_t t) { return sample_of(state[t].load(std::memory_order_relaxed)); }
+
+  // The shortest paths from the samples, each joined to its k nearest nodes (fewer below), by
+  // buckets of distance of width half an edge: a bucket's nodes are relaxed together, in node
+  // order (a sweep through memory rather than a jump per node between the many fronts), in
+  // parallel with Parallel_tag (atomic minimum of the packed state), until the bucket stays
+  // empty. Exact shortest paths in float arithmetic whatever the order: a label-correcting
+  // method whose every update strictly lowers a packed state.
+  States propagate(const std::vector<Sample>& s, Attachments& att) const
+  {
+    const std::size_t m = nodes_.size();
+    States state(m);
+    for_each(m, [&](std::size_t t) { state[t].store(unreached, std::memory_order_relaxed); });
+    const std::size_t per = (std::min)(std::size_t(k_), m);
+    att.node.assign(s.size() * per, none);
+    att.length.assign(s.size() * per, 0.f);
+    for_each(s.size(), [&](std::size_t i) {
+      if (!s[i].finite || per == 0) return;
+      std::vector<double> d2(per);
+      const int found = tree_.nearest(nodes_, s[i].p, int(per), &att.node[i * per], d2.data());
+      for (int e = 0; e < found; ++e) att.length[i * per + std::size_t(e)] = float(std::sqrt(d2[std::size_t(e)]));
+    });
+
+    // Buckets: a window of `window` buckets from the current one, farther ones in `overflow`.
+    const double inv_width = mean_edge_length_ > 0 ? 2 / mean_edge_length_ : 1;
+    auto bucket_of = [inv_width](float d) -> std::uint64_t {
+      const double b = double(d) * inv_width;
+      return b < 9e18 ? std::uint64_t(b) : std::uint64_t(9e18);
+    };
+    const std::size_t window = 1024;
+    std::vector<std::vector<std::uint32_t> > buckets(window);
+    std::vector<std::uint32_t> overflow;
+    std::uint64_t current = (std::numeric_limits<std::uint64_t>::max)(), overflow_min = current;
+    std::size_t in_window = 0;
+    auto push = [&](std::uint32_t t, float d) {
+      const std::uint64_t b = bucket_of(d);
+      if (b - current < window) {
+        buckets[b % window].push_back(t);
+        ++in_window;
+      } else {
+        overflow.push_back(t);
+        overflow_min = (std::min)(overflow_min, b);
+      }
+    };
+    // Sources: each attached node takes its nearest sample (sequentially: no race).
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (std::size_t e = 0; e < per && att.node[i * per + e] != none; ++e) {
+        const std::uint32_t t = att.node[i * per + e];
+        const std::uint64_t v = pack(att.length[i * per + e], std::uint32_t(i));
+        if (v < state[t].load(std::memory_order_relaxed)) state[t].store(v, std::memory_order_relaxed);
+      }
+    std::vector<std::uint32_t> sources;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (std::size_t e = 0; e < per && att.node[i * per + e] != none; ++e) {
+        const std::uint32_t t = att.node[i * per + e];
+        if (sample(state, t) == std::uint32_t(i)) {
+          sources.push_back(t);
+          current = (std::min)(current, bucket_of(float(distance(state, t))));
+        }
+      }
+    for (std::uint32_t t : sources) push(t, float(distance(state, t)));
+    std::vector<std::uint32_t>().swap(sources);
+
+    // Relaxation of one bucket's nodes in chunks, each collecting its updates.
+    const std::size_t chunk = 2048;
+    std::vector<std::vector<std::pair<std::uint32_t, float> > > updates;
+    std::vector<std::uint32_t> batch;
+    auto relax_from = [&](std::uint32_t t, std::vector<std::pair<std::uint32_t, float> >& out) {
+      const std::uint64_t st = state[t].load(std::memory_order_relaxed);
+      const float dt = distance_of(st);
+      if (bucket_of(dt) != current) return; // reached sooner since: relaxed from its own bucket
+      const std::uint32_t from = sample_of(st);
+      auto relax = [&](std::uint32_t j, float len) {
+        const float nd = dt + len;
+        const std::uint64_t v = pack(nd, from);
+        std::uint64_t old = state[j].load(std::memory_order_relaxed);
+        while (v < old)
+          if (state[j].compare_exchange_weak(old, v, std::memory_order_relaxed)) {
+            out.emplace_back(j, nd);
+            break;
+          }
+      };
+      for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) relax(knn_[e], knn_length_[e]);
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) relax(extra_[e], extra_length_[e]);
+    };
+    while (in_window > 0 || !overflow.empty()) {
+      if (in_window == 0 && overflow_min > current) current = overflow_min; // jump the empty stretch
+      if (!overflow.empty() && overflow_min - current < window) { // the window reaches it: move it in
+        std::vector<std::uint32_t> far;
+        far.swap(overflow);
+        overflow_min = (std::numeric_limits<std::uint64_t>::max)();
+        for (std::uint32_t t : far) {
+          const float d = float(distance(state, t));
+          if (bucket_of(d) >= current) push(t, d); // else relaxed already, from a nearer bucket
+        }
+      }
+      std::vector<std::uint32_t>& slot = buckets[current % window];
+      if (slot.empty()) {
+        ++current;
+        continue;
+      }
+      batch.swap(slot);
+      slot.clear();
+      in_window -= batch.size();
+      std::sort(batch.begin(), batch.end());
+      batch.erase(std::unique(batch.begin(), batch.end()), batch.end());
+      const std::size_t chunks = (batch.size() + chunk - 1) / chunk;
+      if (updates.size() < chunks) updates.resize(chunks);
+      auto run = [&](std::size_t c) {
+        updates[c].clear();
+        for (std::size_t b = c * chunk; b < (std::min)(batch.size(), (c + 1) * chunk); ++b) relax_from(batch[b], updates[c]);
+      };
+      if (chunks > 1) for_each(chunks, run); else run(0);
+      for (std::size_t c = 0; c < chunks; ++c)
+        for (const auto& u : updates[c]) push(u.first, u.second);
+    }
+    return state;
+  }
+
+  // Neighbour pairs and their distances, over the edges between cells (each once) and the edges
+  // of the samples into other cells.
+  void neighbor_pairs(const std::vector<Sample>& s, const States& state, const Attachments& att, Density_report& r) const
+  {
+    typedef internal::Minimum_per_key Pairs;
+    const double inf = std::numeric_limits<double>::infinity();
+    auto offer = [](Pairs& pairs, std::uint32_t a, std::uint32_t b, double est) {
+      if (a > b) std::swap(a, b);
+      pairs.offer((std::uint64_t(a) << 32) | b, est);
+    };
+    const double gap = neighbor_edge_limit();
+    // Per chunk of nodes a table of its pairs; the tables of a wave of chunks (filled in
+    // parallel) poured into one list, which a sort reduces at the end: the transient tables
+    // stay small whatever the number of samples.
+    const std::size_t m = nodes_.size(), chunk = 8192, chunks = (m + chunk - 1) / chunk, wave = 16;
+    std::vector<std::pair<std::uint64_t, double> > list;
+    std::vector<Pairs> tables(wave);
+    for (std::size_t first = 0; first < chunks; first += wave) {
+      const std::size_t count = (std::min)(wave, chunks - first);
+      for_each(count, [&](std::size_t w) {
+        Pairs& pairs = tables[w];
+        const std::size_t c = first + w;
+        for (std::size_t t = c * chunk; t < (std::min)(m, (c + 1) * chunk); ++t) {
+          const double dt = distance(state, t);
+          if (dt == inf) continue;
+          const std::uint32_t lt = sample(state, t);
+          auto visit = [&](std::uint32_t j, float l) {
+            if (j <= t || double(l) > gap) return;
+            const std::uint32_t lj = sample(state, j);
+            if (lj != lt && lj != none) offer(pairs, lt, lj, dt + double(l) + distance(state, j));
+          };
+          for (std::size_t e = 0; e < kk_; ++e) visit(knn_[t * kk_ + e], knn_length_[t * kk_ + e]);
+          for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) visit(extra_[e], extra_length_[e]);
+        }
+      });
+      for (std::size_t w = 0; w < count; ++w) {
+        tables[w].for_each([&](std::uint64_t key, double est) { list.emplace_back(key, est); });
+        tables[w] = Pairs();
+      }
+    }
+    const std::size_t per = s.empty() ? 0 : att.node.size() / s.size();
+    for (std::size_t i = 0; i < s.size(); ++i)
+      for (std::size_t e = 0; e < per && att.node[i * per + e] != none; ++e) {
+        const std::uint32_t t = att.node[i * per + e], lt = sample(state, t);
+        if (lt != std::uint32_t(i) && double(att.length[i * per + e]) <= gap) {
+          const std::uint64_t a = (std::min)(std::uint32_t(i), lt), b = (std::max)(std::uint32_t(i), lt);
+          list.emplace_back((a << 32) | b, double(att.length[i * per + e]) + distance(state, t));
+        }
+      }
+    sort(list.begin(), list.end(), [](const std::pair<std::uint64_t, double>& x, const std::pair<std::uint64_t, double>& y) {
+      return x.first < y.first;
+    });
+    r.number_of_neighbor_pairs = 0;
+    r.max_neighbor_distance = 0;
+    r.min_neighbor_distance = inf;
+    for (std::size_t i = 0; i < list.size();) {
+      double est = list[i].second;
+      std::size_t j = i + 1;
+      for (; j < list.size() && list[j].first == list[i].first; ++j) est = (std::min)(est, list[j].second);
+      ++r.number_of_neighbor_pairs;
+      r.max_neighbor_distance = (std::max)(r.max_neighbor_distance, est);
+      r.min_neighbor_distance = (std::min)(r.min_neighbor_distance, est);
+      i = j;
+    }
+  }
+
+  template <class Iterator, class Less>
+  void sort(Iterator begin, Iterator end, Less less) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if (parallel_) {
+      internal::sort<CGAL::Parallel_tag>(begin, end, less);
+      return;
+    }
+#endif
+    internal::sort<CGAL::Sequential_tag>(begin, end, less);
+  }
+
+  bool parallel_ = false;
+  unsigned int k_ = default_k;
+  std::size_t kk_ = 0;                       // neighbours per node: min(k, nodes - 1)
+  std::size_t number_of_edges_ = 0, number_of_components_ = 0;
+  double mean_edge_length_ = 0;
+  Large_vector<std::uint32_t> node_of_point_; // per input point its node, `none` if not finite
+  Large_vector<Point> nodes_;                 // the distinct positions, in tree order
+  Tree tree_;
+  Uninit_vector<std::uint32_t> knn_;          // row t: the kk_ nearest nodes of t, sorted
+  Uninit_vector<float> knn_length_;
+  Large_vector<std::uint32_t> extra_first_;   // rows of the reverse edges j -> t of non-mutual t -> j
+  Uninit_vector<std::uint32_t> extra_;
+  Uninit_vector<float> extra_length_;
 };
 
 } // namespace Intrinsic_simplification
