@@ -418,13 +418,15 @@ falls below.
   Below k = 8: `0.1, 10, 20` (k = 6 leaves points of a 1M random sampling unreached). The
   default k = 12 costs half of k = 24 in memory and time, for a tolerance larger by about
   0.02 rho + 1 l. The tolerance is what goes undetected: at `rho = 5 l` (about an 80-fold
-  reduction) a coverage radius up to 1.45 rho passes. Scans with scan lines stretch more: on CGAL's building scan the coverage
-  radius at k = 12 is 1.33 times the k = 48 one (1.05 at k = 24), on the radar scan 1.43 (1.10).
+  reduction) a coverage radius up to 1.45 rho passes. Scans with scan lines stretch more: on
+  CGAL's building scan the coverage radius at k = 12 is 1.33 times the k = 48 one (1.05 at
+  k = 24), on the radar scan 1.43 (1.10).
 
-<b>Costs</b> at 1M points (random on a unit sphere or on CGAL's armadillo, k = 12): construction
-1.2-1.4 s on 2 cores with `CGAL::Parallel_tag` (2.0 s on one), 141-144 bytes per point kept
-(peak 148-150); a check of 10k samples 0.3-0.45 s (0.4-0.55 s on one), 20 bytes per point more
-at its peak.
+<b>Costs</b> at 1M points (random on a unit sphere or on CGAL's armadillo, k = 12, 2 cores with
+`CGAL::Parallel_tag`; one core): construction 1.1-1.3 s (1.9-2.1 s), 139-142 bytes per point
+kept, 148 at the peak; a check of 10k samples 0.3-0.4 s (0.4-0.5 s) and 20 bytes per point more
+at its peak, of 100k samples 0.7 s and 53 bytes. At 4M points: 4.8 s, and 1.3 s for 40k
+samples, the same bytes per point.
 
 <b>Bad input</b>: without samples coverage fails (every point unreached, `coverage_radius`
 infinite) and the other clauses pass; one sample passes separation (`min_separation` infinite);
