@@ -126,22 +126,6 @@ struct Density_tolerances
 
 namespace internal {
 
-// An allocator whose `construct()` without arguments leaves the element default-initialised:
-// `resize()` of an array of integers does not write it, the parallel loop that fills it does.
-template <class T>
-struct Uninitialized_allocator : std::allocator<T>
-{
-  template <class U> struct rebind { typedef Uninitialized_allocator<U> other; };
-  Uninitialized_allocator() = default;
-  template <class U> Uninitialized_allocator(const Uninitialized_allocator<U>&) noexcept {}
-  template <class U> void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) { ::new (static_cast<void*>(p)) U; }
-  template <class U, class... Args> void construct(U* p, Args&&... args) { ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...); }
-};
-template <class T, class U>
-bool operator==(const Uninitialized_allocator<T>&, const Uninitialized_allocator<U>&) noexcept { return true; }
-template <class T, class U>
-bool operator!=(const Uninitialized_allocator<T>&, const Uninitialized_allocator<U>&) noexcept { return false; }
-
 /*
 A kd-tree of points in 3D whose shape is implicit: the points are permuted so that every node of
 a complete binary tree of depth `depth` covers a contiguous range, halved at each level (median
@@ -598,7 +582,7 @@ public:
 
 private:
   template <class T> using Large_vector = std::vector<T>;
-  template <class T> using Uninit_vector = std::vector<T, internal::Uninitialized_allocator<T> >;
+  template <class T> using Uninit_vector = std::vector<T, internal::Default_init_allocator<T> >;
   typedef internal::Implicit_kd_tree_3 Tree;
   typedef Tree::Point Point;
   static constexpr std::uint32_t none = Tree::none;

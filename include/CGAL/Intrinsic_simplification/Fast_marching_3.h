@@ -303,8 +303,8 @@ public:
   {
     const State& s = state_[n];
     if (!(s.t < std::numeric_limits<float>::infinity())) return infinity();
-    double a[3], fa;
-    anchor_point(s.anchor, a, fa);
+    double a[3];
+    anchor_point(s.anchor, a);
     const double d = std::sqrt(square(CGAL::to_double(p.x()) - a[0]) + square(CGAL::to_double(p.y()) - a[1]) +
                                square(CGAL::to_double(p.z()) - a[2]));
     if (uniform_speed_) return double(std::abs(s.anchor_t)) + speed_ * d;
@@ -380,16 +380,14 @@ private:
     return true;
   }
 
-  void anchor_point(std::uint32_t anchor, double a[3], double& speed) const
+  void anchor_point(std::uint32_t anchor, double a[3]) const
   {
     if (anchor & source_bit) {
       const Source& s = sources_[anchor & ~source_bit];
       a[0] = s.p[0], a[1] = s.p[1], a[2] = s.p[2];
-      speed = s.speed;
     } else {
       const Point_3 q = domain_.position(Node(anchor));
       a[0] = CGAL::to_double(q.x()), a[1] = CGAL::to_double(q.y()), a[2] = CGAL::to_double(q.z());
-      speed = uniform_speed_ ? speed_ : double(domain_.speed(Node(anchor)));
     }
   }
 
@@ -400,8 +398,8 @@ private:
   {
     const State s = state_[n];
     const std::uint32_t label = s.label & label_mask;
-    double a[3], fa;
-    anchor_point(s.anchor, a, fa);
+    double a[3];
+    anchor_point(s.anchor, a);
     const Point_3 pn = domain_.position(n);
     const double xn[3] = {CGAL::to_double(pn.x()), CGAL::to_double(pn.y()), CGAL::to_double(pn.z())};
     const double fn = uniform_speed_ ? speed_ : double(domain_.speed(n));
