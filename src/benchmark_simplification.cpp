@@ -601,9 +601,11 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
 
   const Method& ours = methods[0];
   std::printf("\nours' own density_report (one more call, %.3f s with the report): %s; rho %.5g, coverage %.5g,"
-              " min separation %.5g, max neighbour distance %.5g (2 rho + tolerance %.5g)%s\n",
+              " min separation %.5g (%zu pairs below rho - tolerance, nearest along the graph %.5g%s),"
+              " max neighbour distance %.5g (2 rho + tolerance %.5g)%s\n",
               t_with_report, own.ok() ? "ok" : ("FAILS " + own.failed_clauses()).c_str(), own.rho,
-              own.coverage_radius, own.min_separation, own.max_neighbor_distance,
+              own.coverage_radius, own.min_separation, own.number_of_close_pairs, own.min_close_pair_graph_distance,
+              own.separation_proven ? "; proven by Euclidean distance" : "", own.max_neighbor_distance,
               2 * own.rho + own.neighbor_tolerance, again == ours.out ? "" : "; WARNING: another output");
   auto ratio = [&](const Method& other) {
     std::printf("ours / %s: time %.3f, peak memory %.3f, sep/cov %.3f\n", other.name.c_str(),

@@ -125,6 +125,12 @@ int main(int argc, char** argv)
     std::cout << json << '\n';
     if (!report_file.empty()) std::ofstream(report_file) << json << '\n';
     if (!report.ok()) std::cerr << "intrinsic_simplify: density check failed: " << report.failed_clauses() << '\n';
+    if (report.number_of_close_pairs > 0)
+      std::cerr << "intrinsic_simplify: " << report.number_of_close_pairs
+                << " pairs of samples closer than rho - tolerance in Euclidean distance; along the graph "
+                << (report.separation_ok ? "none that close (evidence, not a proof)"
+                                         : "the nearest " + std::to_string(report.min_close_pair_graph_distance) + " apart")
+                << '\n';
   } catch (const std::exception& e) {
     std::cerr << "\nintrinsic_simplify: " << e.what() << '\n';
     return 1;

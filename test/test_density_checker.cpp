@@ -4,8 +4,11 @@
 // The neighbour-graph density checker against exact farthest point samplings of a plane patch
 // (Euclidean) and a sphere (great circles): they pass, its graph distances bracket the exact
 // ones as its documentation states, and it fails where it should (samples too close, a region
-// without samples, a component without samples); exact graph distances on a line; its kd-tree
-// against brute force; bad input; the same report with either concurrency tag.
+// without samples, a component without samples); separation along the graph where Euclidean
+// distance cannot certify it (a folded sheet whose sides face each other across a thin gap: it
+// passes, and fails where samples are close on the surface too; the searches bounded); exact
+// graph distances on a line; its kd-tree against brute force; bad input; the same report with
+// either concurrency tag.
 
 #define BOOST_TEST_MODULE density_checker
 #include <boost/test/included/unit_test.hpp>
@@ -99,6 +102,63 @@ Point along_great_circle(const Point& a, const Point& b, double t)
 
 bool contains(const std::string& text, const std::string& word) { return text.find(word) != std::string::npos; }
 
+// A folded sheet: the unit squares z = 0 and z = gap joined along x = 1 by a half cylinder of
+// diameter gap, isometric to the rectangle [0, 2 + pi gap / 2] x [0, 1] (its unfolding, where
+// geodesics are straight). `fold` maps a point of the unfolding (x, y, 0) onto the sheet.
+struct Folded_sheet
+{
+  double gap;
+  double length() const { return 2 + analytic::pi * gap / 2; }
+  Point fold(const Point& u) const
+  {
+    const double a = u.x(), radius = gap / 2;
+    if (a <= 1) return Point(a, u.y(), 0);
+    if (a <= 1 + analytic::pi * radius) {
+      const double angle = (a - 1) / radius;
+      return Point(1 + radius * std::sin(angle), u.y(), radius - radius * std::cos(angle));
+    }
+    return Point(2 + analytic::pi * radius - a, u.y(), gap);
+  }
+  bool on_upper_square(const Point& u) const { return u.x() > 1 + analytic::pi * gap / 2; }
+  // Uniform random points of the unfolding.
+  std::vector<Point> unfolded_points(std::size_t n, std::uint32_t seed) const
+  {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Point> pts;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = length() * u(gen), y = u(gen);
+      pts.emplace_back(a, y, 0);
+    }
+    return pts;
+  }
+  std::vector<Point> folded(const std::vector<Point>& unfolded) const
+  {
+    std::vector<Point> pts;
+    for (const Point& u : unfolded) pts.push_back(fold(u));
+    return pts;
+  }
+};
+
+// The nodes within Euclidean distance `radius` of q, by brute force.
+std::size_t nodes_within(const std::vector<Point>& pts, const Point& q, double radius)
+{
+  return std::size_t(std::count_if(pts.begin(), pts.end(), [&](const Point& p) { return euclidean(p, q) <= radius; }));
+}
+
+// Separation along the graph alone, whatever the Euclidean distances: every pair is then a close
+// pair (rho infinite, a finite tolerance), and the search from each sample stops at the nearest
+// other sample along the graph.
+double graph_separation(const Checker& checker, const std::vector<Point>& samples, std::size_t* visits = nullptr)
+{
+  IS::Density_tolerances every_pair;
+  every_pair.separation = 0;
+  const IS::Density_report r = checker(samples, inf, every_pair);
+  if (visits) *visits = r.number_of_separation_visits;
+  BOOST_TEST(r.number_of_close_pairs == samples.size() * (samples.size() - 1) / 2);
+  return r.min_close_pair_graph_distance;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(exact_sampling_of_a_plane_passes)
@@ -187,10 +247,159 @@ BOOST_AUTO_TEST_CASE(separation_fails_when_samples_are_too_close)
   BOOST_TEST(contains(r2.failed_clauses(), "separation"));
   BOOST_TEST(r2.min_separation <= chord(0.5 * s.rho) + 1e-9);
 
-  // The tolerance boundary: a claimed bound 1 % above the smallest chord passes, 3 % fails.
+  // The tolerance boundary: a claimed bound 1 % above the smallest chord is proven by it, 3 % is
+  // not; above it the pairs nearer than rho - tolerance are judged along the graph, with the same
+  // boundary: 1 % above the smallest graph distance between two samples passes, 3 % fails.
   const double sep = checker(s.samples, 0).min_separation;
+  BOOST_TEST(checker(s.samples, sep * 1.01).separation_proven);
   BOOST_TEST(checker(s.samples, sep * 1.01).separation_ok);
-  BOOST_TEST(!checker(s.samples, sep * 1.03).separation_ok);
+  BOOST_TEST(!checker(s.samples, sep * 1.03).separation_proven);
+  const double graph_sep = graph_separation(checker, s.samples);
+  BOOST_TEST_MESSAGE("smallest chord " << sep << ", smallest graph distance " << graph_sep << " between two samples");
+  BOOST_TEST(graph_sep >= sep);
+  const IS::Density_report above = checker(s.samples, graph_sep * 1.01), beyond = checker(s.samples, graph_sep * 1.03);
+  BOOST_TEST(!above.separation_proven);
+  BOOST_TEST(above.number_of_close_pairs > 0u);
+  BOOST_TEST(above.separation_ok);
+  BOOST_TEST(!beyond.separation_ok);
+  BOOST_TEST(beyond.min_close_pair_graph_distance == graph_sep);
+}
+
+// A thin part: two sheets 0.3 rho apart, joined along one edge. An exact farthest point sampling
+// (straight lines in the unfolding) puts samples face to face across the gap: Euclidean
+// separation fails, but along the graph those pairs are at least rho apart, and the report holds.
+BOOST_AUTO_TEST_CASE(samples_facing_across_a_thin_part_pass_along_the_graph)
+{
+  const Folded_sheet sheet{0.05};
+  const std::vector<Point> unfolded = sheet.unfolded_points(40000, 11), pts = sheet.folded(unfolded);
+  const Sampling s = farthest_point_sampling(unfolded, 60, euclidean);
+  const std::vector<Point> samples = sheet.folded(s.samples);
+  const Checker checker(pts, Checker::default_k, Concurrency_tag());
+  BOOST_TEST_REQUIRE(checker.number_of_components() == 1u); // joined by the fold, not across the gap
+  const IS::Density_report r = checker(samples, s.rho);
+  BOOST_TEST_MESSAGE("folded sheet, gap " << sheet.gap / s.rho << " rho, rho " << s.rho / checker.mean_edge_length()
+                     << " l: " << r.to_json());
+  BOOST_TEST(sheet.gap <= 0.35 * s.rho);
+  BOOST_TEST(sheet.gap >= 0.25 * s.rho);
+  // Euclidean separation alone fails: samples face each other across the gap.
+  BOOST_TEST(!r.separation_proven);
+  BOOST_TEST(r.min_separation < 0.5 * s.rho);
+  BOOST_TEST(r.number_of_close_pairs >= 5u);
+  // Along the graph every close pair is at least rho - tolerance apart: the report holds.
+  BOOST_TEST(r.min_close_pair_graph_distance >= s.rho - r.tolerance);
+  BOOST_TEST(r.separation_ok);
+  BOOST_TEST(r.ok(), r.failed_clauses());
+  // The same report either way.
+  const Checker sequential(pts, Checker::default_k, CGAL::Sequential_tag());
+  BOOST_TEST(sequential(samples, s.rho).to_json() == r.to_json());
+
+  // Two separate sheets 0.3 rho apart, the same points on both, so that every sample has its
+  // twin straight across the gap: two components, whose samples never meet along the graph.
+  const std::vector<Point> lower = analytic::plane<Point>(20000, 1.0);
+  const Sampling ls = farthest_point_sampling(lower, 40, euclidean);
+  const double gap = 0.3 * ls.rho;
+  std::vector<Point> two = lower, twins = ls.samples;
+  for (const Point& p : lower) two.emplace_back(p.x(), p.y(), gap);
+  for (const Point& q : ls.samples) twins.emplace_back(q.x(), q.y(), gap);
+  const Checker two_checker(two, Checker::default_k, Concurrency_tag());
+  BOOST_TEST_REQUIRE(two_checker.number_of_components() == 2u);
+  const IS::Density_report r2 = two_checker(twins, ls.rho);
+  BOOST_TEST_MESSAGE("two sheets " << gap / ls.rho << " rho apart: " << r2.to_json());
+  BOOST_TEST(!r2.separation_proven);
+  BOOST_TEST(std::abs(r2.min_separation - gap) <= 1e-12);
+  BOOST_TEST(r2.number_of_close_pairs >= ls.samples.size());
+  BOOST_TEST(r2.min_close_pair_graph_distance == inf);
+  BOOST_TEST(r2.ok(), r2.failed_clauses());
+}
+
+// The same folded sheet with one sample of the upper square moved to 0.5 rho of another one on
+// that square: the pair is close along the graph too, and separation fails, naming its distance.
+BOOST_AUTO_TEST_CASE(samples_close_along_the_surface_fail_separation_along_the_graph)
+{
+  const Folded_sheet sheet{0.05};
+  const std::vector<Point> unfolded = sheet.unfolded_points(40000, 11), pts = sheet.folded(unfolded);
+  Sampling s = farthest_point_sampling(unfolded, 60, euclidean);
+  const Checker checker(pts);
+  BOOST_REQUIRE(checker(sheet.folded(s.samples), s.rho).ok());
+  // Sample a (on the upper square, away from its edges) and another upper one, b, moved to the
+  // input point nearest to 0.5 rho of a on that square.
+  const double l = checker.mean_edge_length(), margin = 0.6 * s.rho;
+  std::size_t a = s.samples.size(), b = s.samples.size();
+  for (std::size_t i = 0; i < s.samples.size(); ++i) {
+    const Point& u = s.samples[i];
+    if (!sheet.on_upper_square(u)) continue;
+    if (a == s.samples.size() && u.x() > sheet.length() - 1 + margin && u.x() < sheet.length() - margin &&
+        u.y() > margin && u.y() < 1 - margin)
+      a = i;
+    else if (b == s.samples.size())
+      b = i;
+  }
+  BOOST_REQUIRE(a < s.samples.size());
+  BOOST_REQUIRE(b < s.samples.size());
+  const Point target(s.samples[a].x() + 0.5 * s.rho, s.samples[a].y(), 0);
+  const Point* moved_to = &unfolded[0];
+  for (const Point& u : unfolded)
+    if (euclidean(u, target) < euclidean(*moved_to, target)) moved_to = &u;
+  BOOST_REQUIRE(euclidean(*moved_to, target) < l);
+  s.samples[b] = *moved_to;
+  const double e = euclidean(s.samples[a], s.samples[b]); // a straight line on the square: the geodesic
+
+  const IS::Density_report r = checker(sheet.folded(s.samples), s.rho);
+  BOOST_TEST_MESSAGE("a sample moved to " << e / s.rho << " rho of another: " << r.to_json());
+  BOOST_TEST(!r.separation_ok);
+  BOOST_TEST(contains(r.failed_clauses(), "separation"));
+  BOOST_TEST(!r.separation_proven);
+  // The graph distance named is that pair's: at least the geodesic, above it by at most the
+  // worst pair excess of the documentation's table at k = 12 (2.3 l, here 2.5 l), below rho.
+  BOOST_TEST(r.min_close_pair_graph_distance < s.rho - r.tolerance);
+  BOOST_TEST(r.min_close_pair_graph_distance >= e * (1 - 1e-6));
+  BOOST_TEST(r.min_close_pair_graph_distance <= (1 + Checker::stretch_bound(checker.k()).relative) * e + 2.5 * l);
+}
+
+// The searches are bounded: from the close samples only, each settling only nodes within
+// Euclidean distance rho of its sample (the graph is never shorter than a straight line); and
+// with every pair close (rho infinite), each stops at the nearest other sample along the graph
+// instead of sweeping the whole graph.
+BOOST_AUTO_TEST_CASE(the_graph_searches_are_bounded)
+{
+  const Folded_sheet sheet{0.05};
+  const std::vector<Point> unfolded = sheet.unfolded_points(40000, 11), pts = sheet.folded(unfolded);
+  const Sampling s = farthest_point_sampling(unfolded, 60, euclidean);
+  const std::vector<Point> samples = sheet.folded(s.samples);
+  const Checker checker(pts, Checker::default_k, Concurrency_tag());
+  const IS::Density_report r = checker(samples, s.rho);
+  std::size_t within = 0, close_samples = 0; // nodes within rho of the close samples
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    bool close = false;
+    for (std::size_t j = 0; j < samples.size(); ++j)
+      close |= j != i && euclidean(samples[i], samples[j]) < s.rho - r.tolerance;
+    if (!close) continue;
+    ++close_samples;
+    within += nodes_within(pts, samples[i], s.rho);
+  }
+  BOOST_TEST_MESSAGE(close_samples << " close samples of " << samples.size() << ": " << r.number_of_separation_visits
+                     << " nodes settled, " << within << " nodes within rho of them, " << pts.size() << " in all");
+  BOOST_TEST(r.number_of_close_pairs > 0u);
+  BOOST_TEST(r.number_of_separation_visits > 0u);
+  BOOST_TEST(r.number_of_separation_visits <= within);
+  BOOST_TEST(within < close_samples * pts.size() / 4);
+
+  // Every pair close: one search per sample, each stopping at the nearest other one.
+  std::size_t visits = 0;
+  const double g = graph_separation(checker, samples, &visits);
+  BOOST_TEST_MESSAGE("every pair close: " << visits << " nodes settled (" << double(visits) / double(pts.size())
+                     << " per node), smallest graph distance " << g / s.rho << " rho");
+  BOOST_TEST(g >= s.rho - r.tolerance);
+  BOOST_TEST(visits <= 6 * pts.size());
+
+  // Without close pairs no search.
+  const std::vector<Point> plane = analytic::plane<Point>(20000, 1.0);
+  const Sampling ps = farthest_point_sampling(plane, 100, euclidean);
+  const IS::Density_report rp = Checker(plane)(ps.samples, ps.rho);
+  BOOST_TEST(rp.separation_proven);
+  BOOST_TEST(rp.number_of_close_pairs == 0u);
+  BOOST_TEST(rp.number_of_separation_visits == 0u);
+  BOOST_TEST(rp.min_close_pair_graph_distance == inf);
 }
 
 BOOST_AUTO_TEST_CASE(coverage_fails_where_samples_are_removed)
@@ -336,6 +545,39 @@ BOOST_AUTO_TEST_CASE(kd_tree_finds_the_exact_nearest_neighbours)
   BOOST_TEST(mismatches == 0u);
 }
 
+BOOST_AUTO_TEST_CASE(kd_tree_counts_the_points_in_a_ball)
+{
+  // Random points, a tight cluster and duplicates; balls from empty to holding every point,
+  // around random positions and around the points themselves (excluded), against brute force.
+  std::mt19937 gen(6);
+  std::uniform_real_distribution<double> u(-1, 1);
+  struct Entry { std::array<double, 3> p; std::uint32_t i; };
+  std::vector<Entry> e;
+  for (std::uint32_t i = 0; i < 3000; ++i) e.push_back(Entry{{u(gen), u(gen), u(gen)}, i});
+  for (std::uint32_t i = 0; i < 500; ++i) e.push_back(Entry{{1e-6 * u(gen), 1e-6 * u(gen), 0}, 3000 + i});
+  for (std::uint32_t i = 0; i < 100; ++i) e.push_back(Entry{e[i].p, 3500 + i});
+  IS::internal::Implicit_kd_tree_3 tree;
+  tree.build<Concurrency_tag>(e);
+  struct Positions { const std::vector<Entry>& e; const std::array<double, 3>& operator[](std::size_t t) const { return e[t].p; } };
+  const Positions pos{e};
+  std::size_t mismatches = 0;
+  for (int q = 0; q < 300; ++q) {
+    const bool self = q % 2 == 0;
+    const std::uint32_t slot = std::uint32_t(gen() % e.size());
+    const std::array<double, 3> p = self ? e[slot].p : std::array<double, 3>{u(gen), u(gen), u(gen)};
+    const std::uint32_t exclude = self ? slot : IS::internal::Implicit_kd_tree_3::none;
+    for (double r : {0.0, 1e-7, 0.05, 0.3, 1.0, 4.0, inf}) {
+      std::size_t brute = 0;
+      for (std::size_t t = 0; t < e.size(); ++t) {
+        const double dx = p[0] - e[t].p[0], dy = p[1] - e[t].p[1], dz = p[2] - e[t].p[2];
+        brute += std::uint32_t(t) != exclude && dx * dx + dy * dy + dz * dz < r * r;
+      }
+      if (tree.count_within(pos, p, r * r, exclude) != brute) ++mismatches;
+    }
+  }
+  BOOST_TEST(mismatches == 0u);
+}
+
 BOOST_AUTO_TEST_CASE(a_point_far_from_the_surface_makes_no_neighbours_across_the_gap)
 {
   // A sampled square and one point 0.2 above its centre (25 mean edge lengths), a sample on
@@ -476,6 +718,15 @@ BOOST_AUTO_TEST_CASE(bad_input_has_a_clear_answer)
   BOOST_TEST(empty.number_of_nodes() == 0u);
   BOOST_TEST(empty({Point(0, 0, 0)}, 1.0).ok());
   BOOST_TEST(empty({}, 1.0).ok());
+  // Two samples at one place and no graph to tell them apart: the Euclidean verdict.
+  const IS::Density_report twice = empty({Point(0, 0, 0), Point(0, 0, 0)}, 1.0);
+  BOOST_TEST(!twice.separation_ok);
+  BOOST_TEST(twice.number_of_close_pairs == 1u);
+  BOOST_TEST(std::isnan(twice.min_close_pair_graph_distance));
+  // With a graph, they are 0 apart along it.
+  const IS::Density_report twice_on_plane = checker({pts[0], pts[0]}, s.rho);
+  BOOST_TEST(!twice_on_plane.separation_ok);
+  BOOST_TEST(twice_on_plane.min_close_pair_graph_distance == 0.0);
 
   BOOST_CHECK_THROW(Checker(pts, 0), std::invalid_argument);
 }
@@ -490,11 +741,12 @@ BOOST_AUTO_TEST_CASE(the_report_writes_every_field)
   for (const char* field : {"rho", "tolerance", "coverage_tolerance", "neighbor_tolerance", "k", "mean_edge_length",
                             "neighbor_edge_limit", "number_of_input_points", "number_of_samples",
                             "number_of_neighbor_pairs", "number_of_unreached_points", "min_separation",
+                            "number_of_close_pairs", "min_close_pair_graph_distance", "number_of_separation_visits",
                             "coverage_radius", "coverage_radius_of_reached_points", "farthest_point",
-                            "max_neighbor_distance", "min_neighbor_distance", "separation_ok", "coverage_ok",
-                            "neighbors_ok", "ok"})
+                            "max_neighbor_distance", "min_neighbor_distance", "separation_proven", "separation_ok",
+                            "coverage_ok", "neighbors_ok", "ok"})
     BOOST_TEST(contains(json, std::string("\"") + field + "\": "), field);
-  BOOST_TEST(std::count(json.begin(), json.end(), ':') == 21);
+  BOOST_TEST(std::count(json.begin(), json.end(), ':') == 25);
   BOOST_TEST(contains(json, "\"k\": 12"));
   BOOST_TEST(contains(json, "\"ok\": true"));
   // The default tolerances as documented at k = 12.

@@ -35,15 +35,15 @@ namespace Intrinsic_simplification {
 \ingroup PkgIntrinsicSimplificationRef
 
 What a density-guarantee check measured (paper section 3.4). Separation is Euclidean (a lower
-bound of every surface distance), coverage and neighbour distances are distances along the
-k-nearest-neighbour graph of the input points (upper bounds of the geodesic distances, up to
-chord against arc); see `Neighbor_graph_density_checker`. Infinite and NaN values are written
-`null` by `to_json()`.
+bound of every surface distance), and along the graph for the pairs that the Euclidean bound
+cannot certify; coverage and neighbour distances are distances along the k-nearest-neighbour
+graph of the input points (upper bounds of the geodesic distances, up to chord against arc); see
+`Neighbor_graph_density_checker`. Infinite and NaN values are written `null` by `to_json()`.
 */
 struct Density_report
 {
   double rho = 0;                     ///< the density bound claimed by the result
-  double tolerance = 0;               ///< absolute tolerance of the separation clause
+  double tolerance = 0;               ///< absolute tolerance of the separation clause (Euclidean and along the graph)
   double coverage_tolerance = 0;      ///< absolute tolerance of the coverage clause
   double neighbor_tolerance = 0;      ///< absolute tolerance of the neighbour clause
   unsigned int k = 0;                 ///< neighbours per input point in the graph
@@ -54,12 +54,16 @@ struct Density_report
   std::size_t number_of_neighbor_pairs = 0; ///< pairs of samples whose cells share an edge (no longer than `neighbor_edge_limit`)
   std::size_t number_of_unreached_points = 0; ///< input points that no sample reaches along the graph
   double min_separation = 0;          ///< smallest Euclidean distance between two samples (+inf below two)
+  std::size_t number_of_close_pairs = 0; ///< pairs of samples closer than `rho - tolerance` in Euclidean distance, which the Euclidean bound cannot certify: checked along the graph
+  double min_close_pair_graph_distance = 0; ///< smallest graph distance between the samples of a close pair (+inf when there is none, or none joined within `rho`)
+  std::size_t number_of_separation_visits = 0; ///< nodes settled by the graph searches of the close pairs (their cost)
   double coverage_radius = 0;         ///< largest graph distance from an input point to the nearest sample (+inf if one is unreached)
   double coverage_radius_of_reached_points = 0; ///< the same over the reached input points only
   std::size_t farthest_point = 0;     ///< index of an input point at `coverage_radius` (an unreached one first)
   double max_neighbor_distance = 0;   ///< largest graph distance between two neighbouring samples
   double min_neighbor_distance = 0;   ///< smallest one (+inf without pairs): a graph estimate of the separation
-  bool separation_ok = false;         ///< (a) min_separation >= rho - tolerance
+  bool separation_proven = false;     ///< min_separation >= rho - tolerance: the Euclidean lower bound alone proves separation
+  bool separation_ok = false;         ///< (a) separation_proven, or every close pair at least rho - tolerance apart along the graph (evidence, not proof)
   bool coverage_ok = false;           ///< no unreached point and coverage_radius <= rho + coverage_tolerance
   bool neighbors_ok = false;          ///< (b) max_neighbor_distance <= 2 rho + neighbor_tolerance
 
@@ -98,11 +102,15 @@ struct Density_report
     count("number_of_neighbor_pairs", number_of_neighbor_pairs);
     count("number_of_unreached_points", number_of_unreached_points);
     num("min_separation", min_separation);
+    count("number_of_close_pairs", number_of_close_pairs);
+    num("min_close_pair_graph_distance", min_close_pair_graph_distance);
+    count("number_of_separation_visits", number_of_separation_visits);
     num("coverage_radius", coverage_radius);
     num("coverage_radius_of_reached_points", coverage_radius_of_reached_points);
     count("farthest_point", farthest_point);
     num("max_neighbor_distance", max_neighbor_distance);
     num("min_neighbor_distance", min_neighbor_distance);
+    flag("separation_proven", separation_proven);
     flag("separation_ok", separation_ok);
     flag("coverage_ok", coverage_ok);
     flag("neighbors_ok", neighbors_ok);
@@ -119,7 +127,7 @@ The absolute tolerances of the three clauses of a density check (see `Density_re
 */
 struct Density_tolerances
 {
-  double separation = 0; ///< separation holds when `min_separation >= rho - separation`
+  double separation = 0; ///< separation holds when `min_separation >= rho - separation`, or when every pair closer than that in Euclidean distance is at least that far apart along the graph
   double coverage = 0;   ///< coverage holds when `coverage_radius <= rho + coverage`
   double neighbor = 0;   ///< the neighbour clause holds when `max_neighbor_distance <= 2 rho + neighbor`
 };
@@ -151,6 +159,12 @@ public:
     const std::size_t internal_nodes = std::size_t(1) << depth_; // heap indices 1 .. 2^depth - 1
     axis_.assign(internal_nodes, 0);
     value_.assign(internal_nodes, 0.0);
+    low_ = high_ = n_ > 0 ? entries[0].p : Point{0.0, 0.0, 0.0}; // the root's cell, for count_within()
+    for (std::size_t t = 1; t < n_; ++t)
+      for (int a = 0; a < 3; ++a) {
+        low_[a] = (std::min)(low_[a], entries[t].p[a]);
+        high_[a] = (std::max)(high_[a], entries[t].p[a]);
+      }
     for (int level = 0; level < depth_; ++level) {
       const std::size_t count = std::size_t(1) << level;
       for_each_index<ConcurrencyTag>(count, [&](std::size_t j) {
@@ -227,7 +241,58 @@ public:
     return s.found;
   }
 
+  /*
+  How many of `points` (the tree-ordered points) lie at squared distance below `r2` from `q`,
+  but slot `exclude`. Cells wholly inside the ball count by their size and cells wholly outside
+  are skipped, so that the cost does not grow with the count (a ball holding every point costs
+  one test).
+  */
+  template <class Points>
+  std::size_t count_within(const Points& points, const Point& q, double r2, std::uint32_t exclude = none) const
+  {
+    if (n_ == 0 || !(r2 > 0)) return 0;
+    Point low = low_, high = high_;
+    return count_in_cell(points, q, r2, exclude, 1, 0, 0, n_, low, high);
+  }
+
 private:
+  // The count of count_within() in the cell [low, high] of heap node h (range [lo, hi)).
+  template <class Points>
+  std::size_t count_in_cell(const Points& points, const Point& q, double r2, std::uint32_t exclude, std::size_t h,
+                            int level, std::size_t lo, std::size_t hi, Point& low, Point& high) const
+  {
+    // Rounding is monotone: no point of the cell is nearer than `nearest` or farther than `farthest`.
+    double nearest = 0, farthest = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double below = low[a] - q[a], above = q[a] - high[a];
+      const double in = (std::max)(0.0, (std::max)(below, above)), out = (std::max)(q[a] - low[a], high[a] - q[a]);
+      nearest += in * in;
+      farthest += out * out;
+    }
+    if (!(nearest < r2)) return 0;
+    if (farthest < r2) return (hi - lo) - (exclude >= lo && exclude < hi ? 1 : 0);
+    if (level == depth_) {
+      std::size_t count = 0;
+      for (std::size_t t = lo; t < hi; ++t) {
+        const auto& p = points[t];
+        const double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+        count += t != exclude && dx * dx + dy * dy + dz * dz < r2;
+      }
+      return count;
+    }
+    // The split point is the right half's first; both halves lie on their side of it, ties included.
+    const int a = axis_[h];
+    const std::size_t mid = lo + (hi - lo) / 2;
+    const double old_high = high[a], old_low = low[a];
+    high[a] = value_[h];
+    std::size_t count = count_in_cell(points, q, r2, exclude, 2 * h, level + 1, lo, mid, low, high);
+    high[a] = old_high;
+    low[a] = value_[h];
+    count += count_in_cell(points, q, r2, exclude, 2 * h + 1, level + 1, mid, hi, low, high);
+    low[a] = old_low;
+    return count;
+  }
+
   template <class Points>
   struct Search
   {
@@ -292,6 +357,7 @@ private:
   int depth_ = 0;
   std::vector<std::uint8_t> axis_;
   std::vector<double> value_;
+  Point low_{{0.0, 0.0, 0.0}}, high_{{0.0, 0.0, 0.0}}; // the bounding box of the points
 };
 
 
@@ -350,6 +416,58 @@ private:
   int shift_ = 64;
 };
 
+/*
+The tentative distances of the nodes a bounded search has reached (+inf for the others), in an
+open-addressing table (linear probing, multiplicative hashing, at most half full) that a search
+clears in time proportional to what it reached: its memory follows the searches, not the graph.
+*/
+class Tentative_distances
+{
+public:
+  /// The entry of `node` (+inf when new); valid until the next call.
+  double& operator[](std::uint32_t node)
+  {
+    if (2 * (used_.size() + 1) > keys_.size()) grow();
+    for (std::size_t i = slot(node);; i = (i + 1) & (keys_.size() - 1)) {
+      if (keys_[i] == node) return values_[i];
+      if (keys_[i] == empty) {
+        keys_[i] = node;
+        values_[i] = std::numeric_limits<double>::infinity();
+        used_.push_back(std::uint32_t(i));
+        return values_[i];
+      }
+    }
+  }
+  void clear()
+  {
+    for (std::uint32_t i : used_) keys_[i] = empty;
+    used_.clear();
+  }
+
+private:
+  static constexpr std::uint32_t empty = ~std::uint32_t(0);
+  std::size_t slot(std::uint32_t node) const { return std::size_t((std::uint64_t(node) * 0x9E3779B97F4A7C15ull) >> shift_); }
+  void grow()
+  {
+    std::vector<std::uint32_t> keys, used;
+    std::vector<double> values;
+    keys.swap(keys_);
+    values.swap(values_);
+    used.swap(used_);
+    const std::size_t capacity = keys.empty() ? 256 : 2 * keys.size();
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    keys_.assign(capacity, empty);
+    values_.resize(capacity);
+    used_.reserve(capacity / 2);
+    for (std::uint32_t i : used) (*this)[keys[i]] = values[i];
+  }
+  std::vector<std::uint32_t> keys_;
+  std::vector<double> values_;
+  std::vector<std::uint32_t> used_; // the occupied slots
+  int shift_ = 64;
+};
+
 } // namespace internal
 
 /*!
@@ -372,7 +490,18 @@ falls below.
 
 <b>Clauses.</b>
 - separation: the smallest Euclidean distance between two samples (a lower bound of every
-  surface distance: a pass is a proof) is at least `rho - tol_s`;
+  surface distance: a pass is a proof, `separation_proven`) is at least `rho - tol_s`; failing
+  that, the pairs closer than `rho - tol_s` in Euclidean distance (`number_of_close_pairs`:
+  samples on two sides of a thin part, or on a part curved at the scale of rho) are measured
+  along the graph, and the clause holds when each is at least `rho - tol_s` apart there
+  (`min_close_pair_graph_distance`). A graph path is longer than the geodesic but for chord
+  against arc along its edges, so a failure along the graph is strong evidence of a real
+  violation (short of sheets closer than about 2 l, which edges join); it is longer by the
+  stretch, though, so a pass is evidence, not proof: with the pair stretch of the table below
+  (`1.05 e + 2.3 l` at k = 12) a pair as close as `(0.98 rho - 2.3 l) / 1.05` on the surface
+  may pass (0.82 rho at `rho = 20 l`, 0.50 rho at `rho = 5 l`; 0.96 rho at the mean stretch,
+  1.02). A sample 0.51 rho from another on a plane (rho = 17 l) measured 0.53 rho along the
+  graph, one 0.43 rho from another on a sphere (rho = 5.5 l) 0.49 rho;
 - coverage: no input point is unreached (points of a component without a sample are counted
   and fail), and the largest `d` is at most `rho + tol_c`;
 - neighbours: samples whose cells share an edge `(i, j)` no longer than `3 l` (or a sample's own
@@ -386,7 +515,12 @@ falls below.
   of radius `R` has a chord shorter by `rho^2 / 24R^2`: 2 % at `rho = 0.69 R`), far above the
   float rounding of a sampler's times (1e-6). Exact great-circle farthest point samplings of a
   unit sphere: closest chord 0.9899 rho with 20 samples (rho = 0.63), 0.9990 with 50, 1.0003
-  with 1000.
+  with 1000. Along the graph the same: no allowance for stretch is needed, which only lengthens
+  graph paths, and what shortens them below the geodesic (chord against arc along edges, under
+  0.001 l on a unit sphere; float sums) is far below 0.02 rho; graph distances being never
+  below Euclidean ones, every pair the Euclidean bound passes passes along the graph at the
+  same tolerance, and a boundary means the same in both metrics. The coverage's `a rho + b l`
+  added there would let that much more pass undetected.
 - `tol_c = a rho + b l`, `tol_n = 2 a rho + b_n l`, from the stretch measured on uniformly random
   samplings of a unit square and a unit sphere (20k, 200k, 1M points; graph against exact
   distance from 20 sources, 6 at 1M, to every point; and exact farthest point samplings of
@@ -412,11 +546,30 @@ kept, 148 at the peak; a check of 10k samples 0.3-0.4 s (0.4-0.5 s) and 20 bytes
 at its peak, of 100k samples 0.7 s and 53 bytes. At 4M points: 4.8 s, and 1.3 s for 40k
 samples, the same bytes per point.
 
+The separation along the graph searches from the samples that have a Euclidean-close partner
+only (their pairs counted by one query each in the samples' kd-tree, which opens no cell wholly
+inside or outside the ball): Dijkstra from the sample's attachments (from its node, for an input
+point), which settles only nodes nearer than `rho` along the graph, hence within Euclidean
+distance `rho` of the sample (no path is shorter than the straight line), and stops at the
+nearest close partner met; in parallel over the samples with `CGAL::Parallel_tag`, each thread
+reusing its heap and its hash table of the nodes reached. Worst case: `c B` nodes settled, `c`
+the close samples and `B` the most nodes within Euclidean distance `rho` of a sample, each
+settling a row of the graph (`k` edges and the reverse ones) and a heap operation. On a
+uniformly dense surface sampled with separation and coverage `rho`, a ball of radius `rho`
+holds 1.2 to 3.6 times `N / n` nodes per sheet it meets (`N` nodes, `n` samples; the thinnest
+covering and the densest packing of the plane): at most about `3.6 c N / n` per sheet (measured
+2 N on a folded sheet, 40k points, 60 samples, 59 of them close to another across the fold). With
+every pair close (an infinite `rho` and a finite tolerance) each search stops at the nearest
+other sample along the graph instead: 2.6 nodes settled per node there. On the armadillo,
+1M -> 10k: 8 close pairs, 2759 nodes settled in 0.5 ms (3.7 ms on a first call, which sets up
+the threads' buffers), against 0.25 s for the whole check.
+
 <b>Bad input</b>: without samples coverage fails (every point unreached, `coverage_radius`
 infinite) and the other clauses pass; one sample passes separation (`min_separation` infinite);
 a NaN or negative `rho` fails all three; a sample with a non-finite coordinate is not attached
 and fails separation (`min_separation` NaN); input points with a non-finite coordinate are not
-in the graph and count as unreached.
+in the graph and count as unreached; without input points close pairs are not measured
+(`min_close_pair_graph_distance` NaN) and separation rests on the Euclidean bound.
 
 \cgalModels `DensityGuaranteeChecker`
 
@@ -505,7 +658,10 @@ public:
     r.number_of_samples = samples.size();
 
     const std::vector<Sample> s = to_samples(samples);
-    r.min_separation = min_separation(s);
+    const double threshold = rho - tol.separation; // what separation must reach, in any metric
+    const Euclidean_separation euclidean = euclidean_separation(s, threshold);
+    r.min_separation = euclidean.min;
+    r.number_of_close_pairs = euclidean.pairs;
 
     Attachments att;
     const States state = propagate(s, att);
@@ -537,10 +693,13 @@ public:
     r.farthest_point = unreached > 0 ? first_unreached : farthest;
 
     neighbor_pairs(s, state, att, r);
+    graph_separation(s, att, euclidean.close, threshold, rho, r);
 
     const bool valid_rho = rho >= 0; // false for NaN
     const bool fewer_than_two = samples.size() < 2 && !std::isnan(r.min_separation);
-    r.separation_ok = valid_rho && (fewer_than_two || r.min_separation >= rho - tol.separation);
+    r.separation_proven = valid_rho && (fewer_than_two || r.min_separation >= threshold);
+    r.separation_ok = r.separation_proven || (valid_rho && !std::isnan(r.min_separation) &&
+                                              r.min_close_pair_graph_distance >= threshold);
     r.coverage_ok = valid_rho && unreached == 0 && r.coverage_radius <= rho + tol.coverage;
     r.neighbors_ok = valid_rho && r.max_neighbor_distance <= 2 * rho + tol.neighbor;
     return r;
@@ -780,12 +939,28 @@ private:
     return s;
   }
 
-  // Smallest Euclidean distance between two samples (a tree of the samples, one query each).
-  double min_separation(const std::vector<Sample>& s) const
+  // The Euclidean separation of the samples: its minimum, and the pairs closer than `threshold`.
+  struct Euclidean_separation
   {
+    double min = 0;                   // the smallest distance between two samples (+inf below two, NaN if one is not finite)
+    std::vector<std::uint32_t> close; // the samples closer than the threshold to another one, ascending
+    std::size_t pairs = 0;            // the pairs closer than the threshold
+  };
+
+  // A tree of the samples, one nearest-neighbour query each, and a count of the neighbours
+  // within the threshold for the samples whose nearest one is.
+  Euclidean_separation euclidean_separation(const std::vector<Sample>& s, double threshold) const
+  {
+    Euclidean_separation out;
     for (const Sample& x : s)
-      if (!x.finite) return std::numeric_limits<double>::quiet_NaN();
-    if (s.size() < 2) return std::numeric_limits<double>::infinity();
+      if (!x.finite) {
+        out.min = std::numeric_limits<double>::quiet_NaN();
+        return out;
+      }
+    if (s.size() < 2) {
+      out.min = std::numeric_limits<double>::infinity();
+      return out;
+    }
     std::vector<Entry> e;
     e.reserve(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
@@ -798,14 +973,132 @@ private:
       tree.build<CGAL::Sequential_tag>(e);
     struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
     const Positions pos{e};
+    const double threshold2 = threshold > 0 ? threshold * threshold : 0; // false for NaN
     std::vector<double> nearest(e.size());
+    std::vector<std::size_t> partners(e.size(), 0);
     for_each(e.size(), [&](std::size_t t) {
       std::uint32_t idx[2] = {0, 0};
       double d2[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
       tree.nearest(pos, e[t].p, 1, idx, d2, std::uint32_t(t));
       nearest[t] = d2[0];
+      if (d2[0] < threshold2) partners[t] = tree.count_within(pos, e[t].p, threshold2, std::uint32_t(t));
     });
-    return std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
+    out.min = std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
+    std::size_t ends = 0; // each pair counted from both its samples
+    for (std::size_t t = 0; t < e.size(); ++t)
+      if (partners[t] > 0) {
+        out.close.push_back(e[t].i);
+        ends += partners[t];
+      }
+    out.pairs = ends / 2;
+    std::sort(out.close.begin(), out.close.end());
+    return out;
+  }
+
+  struct Target // a close sample attached to a node
+  {
+    std::uint32_t node, sample;
+    float length;
+  };
+  struct Close_pair_search // what the searches from the close samples share
+  {
+    const std::vector<Sample>& samples;
+    const Attachments& att;
+    const std::vector<Target>& targets;   // by node
+    const std::vector<std::uint64_t>& is_target;
+    std::size_t per;                      // attachments per sample
+    double threshold2;                    // squared Euclidean distance below which two samples are a close pair
+    double bound;                         // no node farther than this along the graph is settled
+  };
+  struct Search_buffers // a thread's, reused from search to search
+  {
+    internal::Tentative_distances distance;
+    std::vector<std::pair<double, std::uint32_t> > heap;
+  };
+
+  // The separation along the graph of the close pairs: from each sample of `close`, a bounded
+  // search (below) for the nearest sample along the graph among those closer than `threshold`
+  // in Euclidean distance; the smallest found and the nodes settled go to `r`.
+  void graph_separation(const std::vector<Sample>& s, const Attachments& att, const std::vector<std::uint32_t>& close,
+                        double threshold, double bound, Density_report& r) const
+  {
+    r.min_close_pair_graph_distance = std::numeric_limits<double>::infinity();
+    r.number_of_separation_visits = 0;
+    if (close.empty()) return;
+    const std::size_t per = att.node.size() / s.size();
+    if (per == 0) { // no graph to tell the samples apart: the Euclidean verdict stands
+      r.min_close_pair_graph_distance = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    // The close samples' attachments, by node: where a search meets them.
+    std::vector<Target> targets;
+    for (std::uint32_t i : close)
+      for (std::size_t e = 0; e < per && att.node[i * per + e] != none; ++e)
+        targets.push_back(Target{att.node[i * per + e], i, att.length[i * per + e]});
+    std::sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) {
+      return a.node < b.node || (a.node == b.node && a.sample < b.sample);
+    });
+    std::vector<std::uint64_t> is_target((nodes_.size() + 63) / 64, 0); // a bit per node: most settled nodes are not
+    for (const Target& x : targets) is_target[x.node / 64] |= std::uint64_t(1) << (x.node % 64);
+    const Close_pair_search search{s, att, targets, is_target, per, threshold > 0 ? threshold * threshold : 0, bound};
+
+    internal::Per_thread<Search_buffers> buffers;
+    std::vector<double> nearest(close.size());
+    std::vector<std::size_t> visits(close.size());
+    for_each(close.size(), [&](std::size_t c) {
+      nearest[c] = nearest_close_sample_along_graph(search, close[c], buffers.local(), visits[c]);
+    });
+    for (std::size_t c = 0; c < close.size(); ++c) {
+      r.min_close_pair_graph_distance = (std::min)(r.min_close_pair_graph_distance, nearest[c]);
+      r.number_of_separation_visits += visits[c];
+    }
+  }
+
+  // The graph distance from sample `i` to the nearest sample along the graph that is closer to
+  // it than the threshold in Euclidean distance, +inf if farther than the bound: Dijkstra from
+  // i's attachments (its node at length 0 for an input point, and so from that node), which
+  // stops when its frontier passes the bound or the nearest such sample met; `visits` counts
+  // the nodes it settles.
+  double nearest_close_sample_along_graph(const Close_pair_search& q, std::uint32_t i, Search_buffers& b,
+                                          std::size_t& visits) const
+  {
+    typedef std::pair<double, std::uint32_t> Entry_of_heap;
+    const auto later = [](const Entry_of_heap& x, const Entry_of_heap& y) { return x > y; }; // a min-heap, ties by node
+    b.distance.clear();
+    b.heap.clear();
+    const auto reach = [&](std::uint32_t t, double d) {
+      if (!(d <= q.bound)) return;
+      double& dt = b.distance[t];
+      if (d < dt) {
+        dt = d;
+        b.heap.emplace_back(d, t);
+        std::push_heap(b.heap.begin(), b.heap.end(), later);
+      }
+    };
+    for (std::size_t e = 0; e < q.per && q.att.node[i * q.per + e] != none; ++e)
+      reach(q.att.node[i * q.per + e], double(q.att.length[i * q.per + e]));
+    double nearest = std::numeric_limits<double>::infinity();
+    visits = 0;
+    while (!b.heap.empty()) {
+      const Entry_of_heap top = b.heap.front();
+      if (!(top.first < nearest)) break; // any other sample met from here on is farther
+      std::pop_heap(b.heap.begin(), b.heap.end(), later);
+      b.heap.pop_back();
+      const double d = top.first;
+      const std::uint32_t t = top.second;
+      if (d > b.distance[t]) continue; // reached sooner since
+      ++visits;
+      if ((q.is_target[t / 64] >> (t % 64)) & 1u) {
+        auto x = std::lower_bound(q.targets.begin(), q.targets.end(), t,
+                                  [](const Target& a, std::uint32_t node) { return a.node < node; });
+        for (; x != q.targets.end() && x->node == t; ++x)
+          if (x->sample != i && squared_distance(q.samples[i].p, q.samples[x->sample].p) < q.threshold2)
+            nearest = (std::min)(nearest, d + double(x->length));
+      }
+      for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) reach(knn_[e], d + double(knn_length_[e]));
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) reach(extra_[e], d + double(extra_length_[e]));
+    }
+    return nearest <= q.bound ? nearest : std::numeric_limits<double>::infinity();
   }
 
   // Per node its graph distance to the nearest sample (float bits, high half) and that sample
