@@ -7,6 +7,7 @@ endfunction()
 
 intrinsic_simplification_test(test_offset_band)
 intrinsic_simplification_test(test_fast_marching)
+intrinsic_simplification_test(test_farthest_point_sampler)
 intrinsic_simplification_test(test_simplify)
 intrinsic_simplification_test(test_density_checker)
 

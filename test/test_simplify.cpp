@@ -70,7 +70,7 @@ Reported_result simplify_with_report(const std::vector<Point>& pts, std::size_t 
 } // namespace
 
 // After every insertion, a fresh multi-source march from all samples so far, each input point's
-// distance the smallest from the anchors of its home node and of that node's neighbours: its
+// distance the smallest from the anchors of the nodes within two links of its home node: its
 // largest is the next insertion radius. The heap, the incremental update and the tiles must lose
 // nothing; and the brute-force exact distance on the sphere agrees too.
 BOOST_AUTO_TEST_CASE(matches_brute_force_farthest_point_sampling)
@@ -90,10 +90,19 @@ BOOST_AUTO_TEST_CASE(matches_brute_force_farthest_point_sampling)
     batch.propagate();
     double brute = 0, exact = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      const Band::Node home = band.home_node(i);
-      double t = batch.time_at(pts[i], home);
-      for (int d = 0; d < 6; ++d)
-        if (band.neighbor(home, d) != Band::null_node()) t = std::min(t, batch.time_at_from(pts[i], band.neighbor(home, d)));
+      // The nodes within two links of the point's home node.
+      std::vector<Band::Node> around(1, band.home_node(i));
+      for (std::size_t first = 0, links = 0; links < 2; ++links) {
+        const std::size_t last = around.size();
+        for (std::size_t k = first; k < last; ++k)
+          for (int d = 0; d < 6; ++d) {
+            const Band::Node m = band.neighbor(around[k], d);
+            if (m != Band::null_node() && std::find(around.begin(), around.end(), m) == around.end()) around.push_back(m);
+          }
+        first = last;
+      }
+      double t = std::numeric_limits<double>::infinity();
+      for (Band::Node n : around) t = std::min(t, batch.time_at_from(pts[i], n));
       brute = std::max(brute, t);
       double e = std::numeric_limits<double>::infinity();
       for (const Point& q : samples) e = std::min(e, analytic::sphere_geodesic(pts[i], q, 1.0));
@@ -174,15 +183,54 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_the_building_scan, *boost::unit_test::
   check_density_guarantee({"building 2000", read_data_points("points_3/building.ply"), 2000});
 }
 
-// The guarantee in exact geodesic distances, not in the solver's: on a sphere and on a narrow
-// open cylinder (its circumference about 16 output spacings, so that the band's curvature
-// matters), the farthest point sampling is as even as an exact one: coverage radius / minimum
-// separation within 6 % of 1 (exact farthest point sampling gives 1), the samples at least
-// 0.95 rho apart, and every insertion radius within a grid spacing of the sample's exact
-// distance to the samples before it once the radii are below a tenth of the surface's size (a
-// bend or a cell boundary costs up to about a spacing: 0.28 h on the sphere, 0.82 h on the
-// cylinder measured), early radii within 7 %
-// (they span the surface, where the band's polylines cut inside the curve, by up to r + 2h).
+namespace {
+// The guarantee of a simplification of `pts` in exact geodesic distances, not in the solver's:
+// `to_predecessors[k]` is the exact distance from sample k to samples 0..k-1, `coverage` the
+// largest exact distance from an input point to its nearest sample. Insertion radii above 2 rho
+// are early: they span a part of the surface curved at their scale, where the band's polylines
+// cut inside the curve.
+void check_in_exact_geodesics(const std::string& name, const std::vector<Point>& pts, const Reported_result& r,
+                              const std::vector<double>& to_predecessors, double coverage)
+{
+  const std::vector<double>& radii = r.radii;
+  const std::size_t M = r.out.size();
+  const double rho = radii.back();
+  const double s = CGAL::to_double(CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, 6));
+  const double h = IS::internal::simplification_band_parameters(s, s * std::sqrt(double(pts.size()) / double(M))).spacing;
+  // Insertion radius k against the exact distance to samples 0..k-1; the separation on the way.
+  double worst_early = 0, worst_late = 0, separation = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < M; ++k) {
+    const double d = to_predecessors[k];
+    separation = (std::min)(separation, d);
+    if (!std::isfinite(radii[k])) continue;
+    if (radii[k] > 2 * rho)
+      worst_early = (std::max)(worst_early, std::abs(radii[k] - d) / d);
+    else
+      worst_late = (std::max)(worst_late, std::abs(radii[k] - d) / h);
+  }
+  BOOST_TEST_MESSAGE(name << ": rho " << rho << ", exact separation " << separation << " (" << separation / rho
+                          << " rho), exact coverage " << coverage << " (ratio " << coverage / separation
+                          << "), insertion radius errors: early " << worst_early << " relative, late " << worst_late << " h"
+                          << "; report " << r.report.to_json());
+  BOOST_TEST_CONTEXT(name)
+  {
+    BOOST_TEST(coverage / separation <= 1.06);
+    BOOST_TEST(separation >= 0.95 * rho);
+    BOOST_TEST(worst_early <= 0.07);
+    BOOST_TEST(worst_late <= 0.5);
+  }
+  BOOST_TEST(r.report.ok(), name << " fails " << r.report.failed_clauses());
+}
+} // namespace
+
+// On a sphere and on a narrow open cylinder (its circumference about 16 output spacings, so that
+// the band's curvature matters), the farthest point sampling is as even as an exact one: coverage
+// radius / minimum separation within 6 % of 1 (exact farthest point sampling gives 1), the
+// samples at least 0.95 rho apart, and every insertion radius within half a grid spacing of the
+// sample's exact distance to the samples before it once the radii are below 2 rho (measured 0.014 h
+// on the sphere, 0.15 h on the cylinder, 0.10 h on the torus), early radii within 7 % (they span
+// a curved part, where the band's polylines hug its inner wall, r below the surface: 6.8 %
+// measured on the cylinder at 4 rho, where R = 7 r).
 BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
 {
   struct Analytic_case
@@ -190,35 +238,21 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
     std::string name;
     std::vector<Point> pts;
     std::function<double(const Point&, const Point&)> geodesic;
-    double size;
   };
   const double R = 0.3;
   std::vector<Analytic_case> cases;
   cases.push_back({"sphere", analytic::sphere<Point>(40000, 1.0),
-                   [](const Point& a, const Point& b) { return analytic::sphere_geodesic(a, b, 1.0); }, analytic::pi});
+                   [](const Point& a, const Point& b) { return analytic::sphere_geodesic(a, b, 1.0); }});
   cases.push_back({"cylinder", analytic::cylinder<Point>(40000, R, 6.0),
-                   [R](const Point& a, const Point& b) { return analytic::cylinder_geodesic(a, b, R); }, 6.0});
+                   [R](const Point& a, const Point& b) { return analytic::cylinder_geodesic(a, b, R); }});
   const std::size_t M = 800;
   for (const Analytic_case& c : cases) {
     const Reported_result r = simplify_with_report(c.pts, M);
     const std::vector<Point>& out = r.out;
-    const std::vector<double>& radii = r.radii;
     BOOST_REQUIRE(out.size() == M);
-    const double rho = radii.back();
-    const double s = CGAL::to_double(CGAL::compute_average_spacing<CGAL::Sequential_tag>(c.pts, 6));
-    const double h = IS::internal::simplification_band_parameters(s, s * std::sqrt(double(c.pts.size()) / double(M))).spacing;
-    // Insertion radius k against the exact distance to samples 0..k-1; the separation on the way.
-    double worst_early = 0, worst_late = 0, separation = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 1; k < M; ++k) {
-      double d = std::numeric_limits<double>::infinity();
-      for (std::size_t j = 0; j < k; ++j) d = (std::min)(d, c.geodesic(out[k], out[j]));
-      separation = (std::min)(separation, d);
-      if (!std::isfinite(radii[k])) continue;
-      if (radii[k] > 0.1 * c.size)
-        worst_early = (std::max)(worst_early, std::abs(radii[k] - d) / d);
-      else
-        worst_late = (std::max)(worst_late, std::abs(radii[k] - d) / h);
-    }
+    std::vector<double> to_predecessors(M, std::numeric_limits<double>::infinity());
+    for (std::size_t k = 1; k < M; ++k)
+      for (std::size_t j = 0; j < k; ++j) to_predecessors[k] = (std::min)(to_predecessors[k], c.geodesic(out[k], out[j]));
     // Coverage: the largest exact distance from an input point to its nearest sample.
     double coverage = 0;
     for (const Point& p : c.pts) {
@@ -226,16 +260,34 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
       for (const Point& q : out) d = (std::min)(d, c.geodesic(p, q));
       coverage = (std::max)(coverage, d);
     }
-    BOOST_TEST_MESSAGE(c.name << ": rho " << rho << ", exact separation " << separation << " (" << separation / rho
-                              << " rho), exact coverage " << coverage << " (ratio " << coverage / separation
-                              << "), insertion radius errors: early " << worst_early << " relative, late " << worst_late << " h"
-                              << "; report " << r.report.to_json());
-    BOOST_TEST(coverage / separation <= 1.06);
-    BOOST_TEST(separation >= 0.95 * rho);
-    BOOST_TEST(worst_early <= 0.07);
-    BOOST_TEST(worst_late <= 1.0);
-    BOOST_TEST(r.report.ok(), c.name << " fails " << r.report.failed_clauses());
+    check_in_exact_geodesics(c.name, c.pts, r, to_predecessors, coverage);
   }
+}
+
+// The same on a torus (R = 1, r = 0.4: the output spacing about a quarter of r, so that the
+// curvature matters, positive outside and negative inside, down to -1 / (r (R - r)) on the inner
+// equator; the band, 0.04 thick, keeps the hole). Torus geodesics have no closed form: the
+// reference is CGAL's exact polyhedral shortest paths on inscribed meshes
+// (analytic::Torus_mesh_geodesics), of edges 0.04 for the coverage and the late radii (within
+// 3e-4 of the smooth surface's distances here, 0.003 rho) and 0.1 for the early radii (within
+// 0.6 %, against 7 % asked): about 7 s in all.
+BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics_on_a_torus)
+{
+  const double R = 1.0, r = 0.4;
+  const std::size_t M = 800;
+  const std::vector<Point> pts = analytic::torus<Point>(40000, R, r);
+  const Reported_result result = simplify_with_report(pts, M);
+  BOOST_REQUIRE(result.out.size() == M);
+  // The radii above a tenth of the half core circle against the coarse mesh (they cost seconds
+  // each on the fine one), the others against the fine one.
+  std::size_t first_late = 1;
+  while (first_late < M && result.radii[first_late] > 0.1 * analytic::pi * R) ++first_late;
+  const analytic::Torus_mesh_geodesics<K> fine(R, r, 0.04), coarse(R, r, 0.1);
+  std::vector<double> to_predecessors = coarse.distances_to_predecessors(result.out, 0, first_late);
+  const std::vector<double> late = fine.distances_to_predecessors(result.out, first_late, M);
+  to_predecessors.insert(to_predecessors.end(), late.begin(), late.end());
+  const std::vector<double> to_samples = fine.distances_to_nearest(result.out, pts);
+  check_in_exact_geodesics("torus", pts, result, to_predecessors, *std::max_element(to_samples.begin(), to_samples.end()));
 }
 
 BOOST_AUTO_TEST_CASE(progressive_reproducible_and_interruptible)
@@ -589,13 +641,12 @@ BOOST_AUTO_TEST_CASE(every_reduction_at_the_defaults)
                          << " nodes per input point, report " << (report.ok() ? "ok" : "fails " + report.failed_clauses())
                          << ", min separation / rho " << report.min_separation / report.rho);
       BOOST_TEST(out.size() == m);
-      BOOST_TEST(nodes_per_point <= 14.0); // 13.4 measured on the armadillo at the finest grid, 0.8 s
-      // Known limits, warned about rather than asserted: the building scan (issue 15); 25 % and
-      // more, where rho is under two grid spacings and a bend costs up to
-      // one (Euclidean separation 0.80 rho at 50 %); and at 1 % and less, where rho spans the
-      // armadillo's thin parts, across which Euclidean distance (the report's lower bound of
-      // separation) is shorter than the surface's (0.85-0.90 rho measured).
-      const bool known_limit = scan.first == "building" || percent >= 25 || (scan.first != "kitten" && percent <= 1);
+      BOOST_TEST(nodes_per_point <= 14.0); // 13.4 measured on the armadillo at the finest grid, 0.8 s (50 %)
+      // Known limits, warned about rather than asserted: the building scan at 1 % and less (issue
+      // 15: where the scan is sparse the band is porous); the armadillo at 0.1 %, where rho spans
+      // parts of the body that come within a band's width of each other, which the band joins and
+      // the graph does not (its coverage fails).
+      const bool known_limit = (scan.first == "building" && percent <= 1) || (scan.first == "armadillo 60k" && percent <= 0.1);
       if (known_limit)
         BOOST_TEST_WARN(report.ok(), scan.first << " at " << percent << " % fails " << report.failed_clauses());
       else

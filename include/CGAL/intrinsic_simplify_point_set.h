@@ -46,20 +46,21 @@ void assign_output(const NP& np, Tag tag, const T& value)
 
 /// The default band of points of average spacing `s` simplified to an expected output spacing
 /// `output_spacing`: balls of radius `2.5 s`, so that the balls of neighbouring points overlap,
-/// on a grid of spacing `output_spacing / 4`, but no finer than `0.8 s` and no coarser than
+/// on a grid of spacing `output_spacing / 2`, but no finer than `0.8 s` and no coarser than
 /// `1.5 s`. Distances do not depend on the grid where segments are straight (`Fast_marching_3`),
-/// so the grid serves the band's shape (connected where the scan is, apart where the surface is:
-/// at most 1.5 s, then at least 2.5 nodes across); but a bend or a cell boundary costs up to about
-/// a spacing, so at small reductions, where the output spacing is a few input spacings, the grid
-/// follows it (measured on CGAL's kitten scan at 10 %: minimum separation / coverage 0.81 at 1.5 s,
-/// 0.91 at s, 0.95 at 0.75 s). Nodes per input point: about 2 at 1.5 s, 6 at s, 11-13 at 0.8 s
-/// (armadillo, kitten and building scans; 13.4 at most measured). A given `spacing` replaces the grid's, and the radius is
+/// and every point is evaluated from the anchors of the nodes around it
+/// (`Farthest_point_sampler_3`), so the grid serves the band's shape (connected where the scan is,
+/// apart where the surface is: at most 1.5 s, then at least 2.5 nodes across) and the Voronoi
+/// cells: at about two nodes across, a cell may own no node next to a point it holds. Measured on
+/// a sphere of 200k points in exact geodesics: every insertion radius is the exact distance to the
+/// earlier samples from 50 % to 1 % kept. Nodes per input point: about 2 at 1.5 s (10 % kept and
+/// less), 6 at s, 11-13 at 0.8 s (50 %). A given `spacing` replaces the grid's, and the radius is
 /// then at least `2.5 / 1.5` of it.
 inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing,
                                                              std::optional<double> spacing = std::nullopt)
 {
   Offset_band_parameters prm;
-  prm.spacing = spacing ? *spacing : (std::min)(1.5 * s, (std::max)(0.8 * s, output_spacing / 4));
+  prm.spacing = spacing ? *spacing : (std::min)(1.5 * s, (std::max)(0.8 * s, output_spacing / 2));
   prm.radius = (std::max)(prm.spacing * 2.5 / 1.5, 2.5 * s);
   return prm;
 }
@@ -224,7 +225,7 @@ the band (`Neighbor_graph_density_checker`).
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing a quarter of the expected output spacing within [0.8 s, 1.5 s]: 2 to 14 nodes per input point; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing half the expected output spacing within [0.8 s, 1.5 s]: about 2 nodes per input point at 11 % kept and less, 6 at 25 %, at most 14 at 50 %; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

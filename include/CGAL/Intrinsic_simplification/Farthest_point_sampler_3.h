@@ -42,7 +42,10 @@ of an input point to the samples is evaluated at the point itself, from its home
 nodes, and each tile's farthest input point (among those whose home node lies in it) sits in a
 Boost.Heap mutable max-heap (handles in a vector indexed by tile). An insertion marks the tiles of
 the nodes it changed and re-evaluates the points of those only: the top of the heap is the input
-point farthest from the samples, the next sample, and its distance is its insertion radius. (The
+point farthest from the samples, the next sample, and its distance is its insertion radius. Where
+cells are only a few grid spacings across, a point's nearest sample may label no node next to its
+home node: the top point is evaluated again from every node within two links before it is taken
+(and so is a point whose `distance()` or `cell()` is asked for). (The
 paper keeps the Voronoi vertices in that heap; they are the local maxima of this distance, so the
 top is the same; tiles of nodes adjacent in memory make the update a short scan instead of one heap
 operation per changed node.) Insertion radii never increase: times only go down.
@@ -75,6 +78,7 @@ public:
 
 private:
   static constexpr int tile_shift = 6; // 64 nodes per tile
+  static constexpr std::size_t verification_links = 2;
   struct Entry { Time t; std::uint32_t slot; }; // slot: the point's place in tile order
   // Strict "a below b" for a max-heap of times; ties: the smaller slot on top.
   struct Lower
@@ -115,10 +119,10 @@ public:
   }
 
   /// The distance of input point `i` to the samples.
-  Time distance(std::size_t i) const { return Time(distance_[slot_of_point(i)]); }
+  Time distance(std::size_t i) const { return Time(nearest(i).first); }
   /// The rank of the sample nearest to input point `i` (the Voronoi cell that holds it), or
   /// `Solver::null_label()` while its component has none.
-  std::size_t cell(std::size_t i) const { return cell_[slot_of_point(i)]; }
+  std::size_t cell(std::size_t i) const { return nearest(i).second; }
 
   /*!
   Inserts the next farthest sample and returns a pointer to it, or returns `nullptr` when every
@@ -133,6 +137,7 @@ public:
       s.insertion_radius = Solver::infinity();
     } else {
       if (farthest_.empty()) return nullptr;
+      verify_top();
       const Entry top = farthest_.top();
       s.point = point_of_slot_[top.slot];
       s.insertion_radius = top.t;
@@ -140,7 +145,12 @@ public:
     }
     is_sample_[s.point] = true;
     samples_.push_back(s);
-    fmm_.add_source(point_at_slot(slot_of_point(s.point)), typename Solver::Label(samples_.size() - 1));
+    // The sample is at distance 0 of itself, even when its home node is nearer to another sample.
+    const std::uint32_t slot = slot_of_point(s.point);
+    distance_[slot] = 0;
+    cell_[slot] = std::uint32_t(samples_.size() - 1);
+    mark_tile()(domain_.home_node(s.point));
+    fmm_.add_source(point_at_slot(slot), typename Solver::Label(samples_.size() - 1));
     fmm_.sweep(mark_tile(), [this](Node m, Node n) { reach_across(m, n); });
     refresh_dirty_tiles();
     return &samples_.back();
@@ -200,6 +210,55 @@ private:
     if (lowered && !tile_dirty_[tile]) {
       tile_dirty_[tile] = 1;
       dirty_tiles_.push_back(tile);
+    }
+  }
+
+  // The nearest sample to the point at `slot`, homed at `home`, over every node within
+  // `verification_links` links of `home`, from each node's anchor. The fronts evaluate a point from
+  // its home node and the nodes next to it only; when cells are a few spacings across, its nearest
+  // sample may label none of them. Returns the distance and the sample's label, no larger than the
+  // stored ones.
+  std::pair<float, std::uint32_t> nearest_over_links(std::uint32_t slot, Node home) const
+  {
+    const Point_3 p = point_at(slot, home);
+    std::pair<float, std::uint32_t> best{distance_[slot], cell_[slot]};
+    around_.assign(1, home);
+    for (std::size_t first = 0, links = 0; links <= verification_links; ++links) {
+      const std::size_t last = around_.size();
+      for (std::size_t k = first; k < last; ++k) {
+        const Node n = around_[k];
+        const float t = float(fmm_.time_at_from(p, n));
+        if (t < best.first) best = {t, fmm_.label(n)};
+        if (links == verification_links) continue;
+        Node next[6];
+        domain_.neighbors(n, next);
+        for (Node m : next)
+          if (m != Domain::null_node() && std::find(around_.begin(), around_.end(), m) == around_.end())
+            around_.push_back(m);
+      }
+      first = last;
+    }
+    return best;
+  }
+
+  std::pair<float, std::uint32_t> nearest(std::size_t i) const
+  {
+    const std::uint32_t slot = slot_of_point(i);
+    return nearest_over_links(slot, domain_.home_node(i));
+  }
+
+  // Makes the top of the heap the farthest point after `nearest_over_links()`: distances only go
+  // down, so a top that keeps its distance is the farthest.
+  void verify_top()
+  {
+    for (;;) {
+      const Entry top = farthest_.top();
+      const std::size_t tile = tile_of_slot(top.slot);
+      const auto nearest = nearest_over_links(top.slot, home_of_slot(top.slot, tile));
+      if (!(nearest.first < distance_[top.slot])) return;
+      distance_[top.slot] = nearest.first;
+      cell_[top.slot] = nearest.second;
+      farthest_.decrease(tile_handle_[tile], farthest_in_tile(tile));
     }
   }
 
@@ -301,6 +360,7 @@ private:
   std::vector<char> tile_in_heap_;                // per tile (handles are never compared)
   std::vector<char> tile_dirty_;                  // per tile: changed by the current insertion
   std::vector<std::size_t> dirty_tiles_;
+  mutable std::vector<Node> around_;             // nearest_over_links()'s nodes
   std::vector<std::uint32_t> tile_first_slot_;    // per tile and one more: its first point in tile order
   std::vector<std::uint32_t> point_of_slot_;      // per point in tile order: its input index
   std::vector<std::array<float, 3> > offset_;     // per point in tile order: its offset from its home node
