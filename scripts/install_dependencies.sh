@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the package needs on Debian 12 (bookworm): compiler, CMake, CGAL (and its data set,
-# shipped by libcgal-demo), Eigen, Boost (Heap, Test), TBB.
+# shipped by libcgal-demo), Eigen, Boost (Heap, Test), TBB, CLI11.
 set -euo pipefail
-packages=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-test-dev libtbb-dev)
+packages=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-test-dev libtbb-dev libcli11-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

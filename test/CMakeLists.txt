@@ -17,3 +17,54 @@ add_test(NAME install_and_use_package
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+
+# The command-line tool: option validation (exit 2 with a message naming the option), runtime
+# errors (exit 1) and one good run on CGAL's kitten.
+if(TARGET intrinsic_simplify)
+  set(_tool_dir "${CMAKE_CURRENT_BINARY_DIR}/tool")
+  file(MAKE_DIRECTORY "${_tool_dir}")
+  set(_kitten "${INTRINSIC_SIMPLIFICATION_DATA}/points_3/kitten.xyz")
+  set(_out "${_tool_dir}/out.xyz")
+  # intrinsic_simplify_tool(<name> <exit code> <regex> <arguments, '|'-separated> [EXTRA -D...])
+  function(intrinsic_simplify_tool name rc regex args)
+    add_test(NAME tool_${name}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:intrinsic_simplify> "-DARGS=${args}"
+                     -DEXPECT_RC=${rc} "-DEXPECT_REGEX=${regex}" ${ARGN}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tool/run_tool.cmake)
+  endfunction()
+  set(_size_msg "--size: must be an integer from 1 to 2\\^53")
+  intrinsic_simplify_tool(size_zero 2 "${_size_msg}.*got '0'" "${_kitten}|-o|${_out}|--size|0")
+  intrinsic_simplify_tool(size_negative 2 "${_size_msg}.*got '-5'" "${_kitten}|-o|${_out}|--size|-5")
+  intrinsic_simplify_tool(size_fraction 2 "${_size_msg}.*got '1.5'" "${_kitten}|-o|${_out}|--size|1.5")
+  intrinsic_simplify_tool(size_too_large 2 "${_size_msg}.*got '1e20'" "${_kitten}|-o|${_out}|--size|1e20")
+  intrinsic_simplify_tool(size_above_2_53 2 "${_size_msg}" "${_kitten}|-o|${_out}|--size|9007199254740993")
+  intrinsic_simplify_tool(size_text 2 "${_size_msg}.*got 'ten'" "${_kitten}|-o|${_out}|--size|ten")
+  set(_percent_msg "--percent: must be a number greater than 0 and at most 100")
+  intrinsic_simplify_tool(percent_zero 2 "${_percent_msg}.*got '0'" "${_kitten}|-o|${_out}|--percent|0")
+  intrinsic_simplify_tool(percent_above_100 2 "${_percent_msg}.*got '101'" "${_kitten}|-o|${_out}|--percent|101")
+  set(_rho_msg "--rho: must be a finite number greater than 0")
+  intrinsic_simplify_tool(rho_zero 2 "${_rho_msg}.*got '0'" "${_kitten}|-o|${_out}|--rho|0")
+  intrinsic_simplify_tool(rho_negative 2 "${_rho_msg}.*got '-1'" "${_kitten}|-o|${_out}|--rho|-1")
+  intrinsic_simplify_tool(rho_nan 2 "${_rho_msg}.*got 'nan'" "${_kitten}|-o|${_out}|--rho|nan")
+  intrinsic_simplify_tool(rho_inf 2 "${_rho_msg}.*got 'inf'" "${_kitten}|-o|${_out}|--rho|inf")
+  set(_seed_msg "--seed: must be an integer from 0 to 2\\^32 - 1")
+  intrinsic_simplify_tool(seed_too_large 2 "${_seed_msg}.*got '4294967296'" "${_kitten}|-o|${_out}|--seed|4294967296")
+  intrinsic_simplify_tool(seed_fraction 2 "${_seed_msg}.*got '1.5'" "${_kitten}|-o|${_out}|--seed|1.5")
+  intrinsic_simplify_tool(seed_negative 2 "${_seed_msg}.*got '-1'" "${_kitten}|-o|${_out}|--seed|-1")
+  intrinsic_simplify_tool(size_and_percent 2 "--size excludes --percent"
+                          "${_kitten}|-o|${_out}|--size|10|--percent|5")
+  intrinsic_simplify_tool(two_inputs 2 "INPUT: at most one input file, got 2"
+                          "${_kitten}|${_kitten}|-o|${_out}")
+  intrinsic_simplify_tool(missing_output 2 "-o is required" "${_kitten}|--size|10")
+  intrinsic_simplify_tool(unknown_option 2 "--frobnicate" "${_kitten}|-o|${_out}|--frobnicate")
+  intrinsic_simplify_tool(unwritable_report 1 "cannot open report file '/nonexistent/dir/r.json'"
+                          "${_kitten}|-o|${_out}|--size|10|--report|/nonexistent/dir/r.json")
+  intrinsic_simplify_tool(unwritable_output 1 "cannot open output file '/nonexistent/dir/o.xyz'"
+                          "${_kitten}|-o|/nonexistent/dir/o.xyz|--size|10")
+  intrinsic_simplify_tool(kitten_size 0 "\"kept\": 100,"
+                          "${_kitten}|-o|${_tool_dir}/kitten_100.xyz|--size|100|--seed|7|--report|${_tool_dir}/kitten_100.json"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_100.xyz|${_tool_dir}/kitten_100.json")
+  intrinsic_simplify_tool(kitten_percent_rho 0 "\"kept\": [0-9]+,"
+                          "${_kitten}|-o|${_tool_dir}/kitten_rho.ply|--percent|5|--rho|0.05"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_rho.ply")
+endif()

@@ -1,0 +1,40 @@
+# Runs intrinsic_simplify and checks its exit code and what it prints.
+#   cmake -DTOOL=<exe> -DARGS="a|b|c" -DEXPECT_RC=<n> [-DEXPECT_REGEX=<regex>] [-DEXPECT_FILE=<path>]
+#         -P run_tool.cmake
+# ARGS is separated by '|' (an empty ARGS runs without arguments); EXPECT_REGEX is matched against
+# stdout and stderr together; the files of EXPECT_FILE ('|'-separated) are removed before the run
+# and must exist and be non-empty after it.
+cmake_minimum_required(VERSION 3.16)
+if(NOT DEFINED TOOL OR NOT DEFINED EXPECT_RC)
+  message(FATAL_ERROR "run_tool.cmake: TOOL and EXPECT_RC are required")
+endif()
+set(args "")
+if(NOT "${ARGS}" STREQUAL "")
+  string(REPLACE "|" ";" args "${ARGS}")
+endif()
+set(files "")
+if(DEFINED EXPECT_FILE)
+  string(REPLACE "|" ";" files "${EXPECT_FILE}")
+endif()
+foreach(f IN LISTS files)
+  file(REMOVE "${f}")
+endforeach()
+execute_process(COMMAND "${TOOL}" ${args}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_RC}\n--- output:\n${all}")
+endif()
+if(DEFINED EXPECT_REGEX AND NOT "${all}" MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "output does not match '${EXPECT_REGEX}'\n--- output:\n${all}")
+endif()
+foreach(f IN LISTS files)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "'${f}' was not written\n--- output:\n${all}")
+  endif()
+  file(SIZE "${f}" size)
+  if(size EQUAL 0)
+    message(FATAL_ERROR "'${f}' is empty")
+  endif()
+endforeach()
+message(STATUS "exit code ${rc} as expected")
