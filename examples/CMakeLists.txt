@@ -1,1 +1,3 @@
 intrinsic_simplification_program(geodesic_distances geodesic_distances.cpp)
+intrinsic_simplification_program(simplify_point_set simplify_point_set.cpp)
+

@@ -68,3 +68,10 @@ if(TARGET intrinsic_simplify)
                           "${_kitten}|-o|${_tool_dir}/kitten_rho.ply|--percent|5|--rho|0.05"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_rho.ply")
 endif()
+
+# The examples run on CGAL's data set.
+if(TARGET simplify_point_set AND TARGET geodesic_distances)
+  add_test(NAME example_geodesic_distances
+           COMMAND geodesic_distances ${INTRINSIC_SIMPLIFICATION_DATA}/points_3/kitten.xyz)
+  add_test(NAME example_simplify_point_set COMMAND simplify_point_set)
+endif()
