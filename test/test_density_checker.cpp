@@ -500,21 +500,35 @@ BOOST_AUTO_TEST_CASE(graph_distances_are_exact_on_a_line)
   for (int i : {0, 1000, 1499, 1500, 2999}) BOOST_TEST(d3[std::size_t(i)] == double((std::min)(i, 2999 - i)));
 }
 
+namespace {
+// Random points, a tight cluster and duplicates, in the checker's kd-tree.
+struct Kd_tree_points
+{
+  struct Entry { std::array<double, 3> p; std::uint32_t i; };
+  struct Positions { const std::vector<Entry>& e; const std::array<double, 3>& operator[](std::size_t t) const { return e[t].p; } };
+  std::vector<Entry> e;
+  IS::internal::Implicit_kd_tree_3 tree;
+  explicit Kd_tree_points(std::mt19937& gen)
+  {
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (std::uint32_t i = 0; i < 3000; ++i) e.push_back(Entry{{u(gen), u(gen), u(gen)}, i});
+    for (std::uint32_t i = 0; i < 500; ++i) e.push_back(Entry{{1e-6 * u(gen), 1e-6 * u(gen), 0}, 3000 + i});
+    for (std::uint32_t i = 0; i < 100; ++i) e.push_back(Entry{e[i].p, 3500 + i});
+    tree.build<Concurrency_tag>(e);
+  }
+};
+} // namespace
+
 BOOST_AUTO_TEST_CASE(kd_tree_finds_the_exact_nearest_neighbours)
 {
   // Random points, a tight cluster and duplicates; queries at random positions and at the
   // points themselves (excluded), against brute force.
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> u(-1, 1);
-  struct Entry { std::array<double, 3> p; std::uint32_t i; };
-  std::vector<Entry> e;
-  for (std::uint32_t i = 0; i < 3000; ++i) e.push_back(Entry{{u(gen), u(gen), u(gen)}, i});
-  for (std::uint32_t i = 0; i < 500; ++i) e.push_back(Entry{{1e-6 * u(gen), 1e-6 * u(gen), 0}, 3000 + i});
-  for (std::uint32_t i = 0; i < 100; ++i) e.push_back(Entry{e[i].p, 3500 + i});
-  IS::internal::Implicit_kd_tree_3 tree;
-  tree.build<Concurrency_tag>(e);
-  struct Positions { const std::vector<Entry>& e; const std::array<double, 3>& operator[](std::size_t t) const { return e[t].p; } };
-  const Positions pos{e};
+  const Kd_tree_points points(gen);
+  const std::vector<Kd_tree_points::Entry>& e = points.e;
+  const IS::internal::Implicit_kd_tree_3& tree = points.tree;
+  const Kd_tree_points::Positions pos{e};
   auto d2 = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
   };
@@ -551,15 +565,10 @@ BOOST_AUTO_TEST_CASE(kd_tree_counts_the_points_in_a_ball)
   // around random positions and around the points themselves (excluded), against brute force.
   std::mt19937 gen(6);
   std::uniform_real_distribution<double> u(-1, 1);
-  struct Entry { std::array<double, 3> p; std::uint32_t i; };
-  std::vector<Entry> e;
-  for (std::uint32_t i = 0; i < 3000; ++i) e.push_back(Entry{{u(gen), u(gen), u(gen)}, i});
-  for (std::uint32_t i = 0; i < 500; ++i) e.push_back(Entry{{1e-6 * u(gen), 1e-6 * u(gen), 0}, 3000 + i});
-  for (std::uint32_t i = 0; i < 100; ++i) e.push_back(Entry{e[i].p, 3500 + i});
-  IS::internal::Implicit_kd_tree_3 tree;
-  tree.build<Concurrency_tag>(e);
-  struct Positions { const std::vector<Entry>& e; const std::array<double, 3>& operator[](std::size_t t) const { return e[t].p; } };
-  const Positions pos{e};
+  const Kd_tree_points points(gen);
+  const std::vector<Kd_tree_points::Entry>& e = points.e;
+  const IS::internal::Implicit_kd_tree_3& tree = points.tree;
+  const Kd_tree_points::Positions pos{e};
   std::size_t mismatches = 0;
   for (int q = 0; q < 300; ++q) {
     const bool self = q % 2 == 0;

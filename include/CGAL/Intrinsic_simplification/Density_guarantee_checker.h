@@ -362,81 +362,39 @@ private:
 
 
 /*
-The smallest value offered per key, in an open-addressing table (linear probing, multiplicative
-hashing, at most half full); the key with all bits set marks an empty slot and is never offered.
+A value per key, +inf until set, in an open-addressing table (linear probing, multiplicative
+hashing, at most half full) that `clear()` empties in time proportional to what it holds, keeping
+its memory: the tentative distances of a bounded search, or the smallest estimate per pair of
+samples. The key with all bits set marks an empty slot and is never used.
 */
-class Minimum_per_key
+template <class Key>
+class Distance_per_key
 {
 public:
-  void offer(std::uint64_t key, double value)
-  {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    for (std::size_t i = slot(key);; i = (i + 1) & (keys_.size() - 1)) {
-      if (keys_[i] == key) {
-        if (value < values_[i]) values_[i] = value;
-        return;
-      }
-      if (keys_[i] == empty) {
-        keys_[i] = key;
-        values_[i] = value;
-        ++size_;
-        return;
-      }
-    }
-  }
-  std::size_t size() const { return size_; }
-  template <class Function>
-  void for_each(const Function& f) const
-  {
-    for (std::size_t i = 0; i < keys_.size(); ++i)
-      if (keys_[i] != empty) f(keys_[i], values_[i]);
-  }
-
-private:
-  static constexpr std::uint64_t empty = ~std::uint64_t(0);
-  std::size_t slot(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
-  void grow()
-  {
-    std::vector<std::uint64_t> keys;
-    std::vector<double> values;
-    keys.swap(keys_);
-    values.swap(values_);
-    const std::size_t capacity = keys.empty() ? 64 : 2 * keys.size();
-    shift_ = 64;
-    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
-    keys_.assign(capacity, empty);
-    values_.assign(capacity, 0.0);
-    size_ = 0;
-    for (std::size_t i = 0; i < keys.size(); ++i)
-      if (keys[i] != empty) offer(keys[i], values[i]);
-  }
-  std::vector<std::uint64_t> keys_;
-  std::vector<double> values_;
-  std::size_t size_ = 0;
-  int shift_ = 64;
-};
-
-/*
-The tentative distances of the nodes a bounded search has reached (+inf for the others), in an
-open-addressing table (linear probing, multiplicative hashing, at most half full) that a search
-clears in time proportional to what it reached: its memory follows the searches, not the graph.
-*/
-class Tentative_distances
-{
-public:
-  /// The entry of `node` (+inf when new); valid until the next call.
-  double& operator[](std::uint32_t node)
+  /// The entry of `key` (+inf when new); valid until the next call.
+  double& operator[](Key key)
   {
     if (2 * (used_.size() + 1) > keys_.size()) grow();
-    for (std::size_t i = slot(node);; i = (i + 1) & (keys_.size() - 1)) {
-      if (keys_[i] == node) return values_[i];
+    for (std::size_t i = slot(key);; i = (i + 1) & (keys_.size() - 1)) {
+      if (keys_[i] == key) return values_[i];
       if (keys_[i] == empty) {
-        keys_[i] = node;
+        keys_[i] = key;
         values_[i] = std::numeric_limits<double>::infinity();
         used_.push_back(std::uint32_t(i));
         return values_[i];
       }
     }
+  }
+  /// Keeps the smaller of `value` and the entry of `key`.
+  void offer(Key key, double value)
+  {
+    double& v = (*this)[key];
+    if (value < v) v = value;
+  }
+  template <class Function>
+  void for_each(const Function& f) const
+  {
+    for (std::uint32_t i : used_) f(keys_[i], values_[i]);
   }
   void clear()
   {
@@ -445,16 +403,17 @@ public:
   }
 
 private:
-  static constexpr std::uint32_t empty = ~std::uint32_t(0);
-  std::size_t slot(std::uint32_t node) const { return std::size_t((std::uint64_t(node) * 0x9E3779B97F4A7C15ull) >> shift_); }
+  static constexpr Key empty = ~Key(0);
+  std::size_t slot(Key key) const { return std::size_t((std::uint64_t(key) * 0x9E3779B97F4A7C15ull) >> shift_); }
   void grow()
   {
-    std::vector<std::uint32_t> keys, used;
+    std::vector<Key> keys;
     std::vector<double> values;
+    std::vector<std::uint32_t> used;
     keys.swap(keys_);
     values.swap(values_);
     used.swap(used_);
-    const std::size_t capacity = keys.empty() ? 256 : 2 * keys.size();
+    const std::size_t capacity = keys.empty() ? 64 : 2 * keys.size();
     shift_ = 64;
     for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
     keys_.assign(capacity, empty);
@@ -462,7 +421,7 @@ private:
     used_.reserve(capacity / 2);
     for (std::uint32_t i : used) (*this)[keys[i]] = values[i];
   }
-  std::vector<std::uint32_t> keys_;
+  std::vector<Key> keys_;
   std::vector<double> values_;
   std::vector<std::uint32_t> used_; // the occupied slots
   int shift_ = 64;
@@ -1012,7 +971,7 @@ private:
   };
   struct Search_buffers // a thread's, reused from search to search
   {
-    internal::Tentative_distances distance;
+    internal::Distance_per_key<std::uint32_t> distance;
     std::vector<std::pair<double, std::uint32_t> > heap;
   };
 
@@ -1245,7 +1204,7 @@ private:
   // of the samples into other cells.
   void neighbor_pairs(const std::vector<Sample>& s, const States& state, const Attachments& att, Density_report& r) const
   {
-    typedef internal::Minimum_per_key Pairs;
+    typedef internal::Distance_per_key<std::uint64_t> Pairs;
     const double inf = std::numeric_limits<double>::infinity();
     auto offer = [](Pairs& pairs, std::uint32_t a, std::uint32_t b, double est) {
       if (a > b) std::swap(a, b);
@@ -1278,7 +1237,7 @@ private:
       });
       for (std::size_t w = 0; w < count; ++w) {
         tables[w].for_each([&](std::uint64_t key, double est) { list.emplace_back(key, est); });
-        tables[w] = Pairs();
+        tables[w].clear();
       }
     }
     const std::size_t per = s.empty() ? 0 : att.node.size() / s.size();
