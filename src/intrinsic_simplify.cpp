@@ -1,15 +1,27 @@
 // Copyright (c) 2026 The Intrinsic_simplification developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P | --rho R] [--seed S] [--report FILE]
+// intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P] [--rho R] [--seed S] [--report FILE]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
-// property survives): the kept points in progressive order, each with its insertion radius, and a
-// density report (JSON). Without INPUT it runs on CGAL's building scan.
+// property survives in PLY): the kept points in progressive order, each with its insertion radius,
+// and a density report (JSON). Without INPUT it runs on CGAL's building scan; without --size,
+// --percent or --rho it keeps 10 % of the input.
+//
+// The input is checked before the computation (see point_set_file.h: declared counts against the
+// file size, every point read that the file declares, finite coordinates, x, y and z present) and
+// is never overwritten; the output and the report are written under temporary names and renamed
+// once complete (atomic_output_file.h), so that a failed run leaves no output behind.
+//
+// Exit codes:
+//   0  the output is written and the density report holds
+//   1  error (input, output or computation); no output file is left behind
+//   2  usage error (an option or its value), with a message naming the option
+//   3  the output is written but the density report fails (it says which clause)
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Point_set_3.h>
-#include <CGAL/Point_set_3/IO.h>
+#include "atomic_output_file.h"
+#include "point_set_file.h"
+
 #include <CGAL/intrinsic_simplify_point_set.h>
 
 #include <CLI/CLI.hpp>
@@ -23,6 +35,8 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <memory>
+#include <new>
 #include <functional>
 #include <iostream>
 #include <regex>
@@ -35,8 +49,7 @@ typedef CGAL::Parallel_tag Concurrency_tag;
 typedef CGAL::Sequential_tag Concurrency_tag;
 #endif
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
-typedef CGAL::Point_set_3<Kernel::Point_3> Point_set;
+typedef point_set_file::Point_set Point_set;
 namespace IS = CGAL::Intrinsic_simplification;
 namespace ISP = CGAL::Intrinsic_simplification::parameters;
 
@@ -82,23 +95,177 @@ bool parse_integer(const std::string& s, std::uint64_t lo, std::uint64_t hi, boo
 
 std::string got(const std::string& s) { return ", got '" + s + "'"; }
 
+std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if ((unsigned char)c < 0x20) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\u%04x", (unsigned)(unsigned char)c);
+      out += code;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+const char* const exit_codes =
+    "Exit codes:\n"
+    "  0  the output is written and the density report holds\n"
+    "  1  error (input, output or computation); no output file is left behind\n"
+    "  2  usage error (an option or its value)\n"
+    "  3  the output is written but the density report fails (it says which clause)\n"
+    "PLY output keeps every property of the input and adds insertion_radius; XYZ and OFF keep the\n"
+    "points and their normals only.";
+
+struct Options
+{
+  std::string input, output, report_file;
+  std::size_t size = 0;
+  double percent = 0, rho = 0;
+  unsigned int seed = 42;
+  bool has_size = false, has_percent = false, has_rho = false;
+};
+
+// Everything that can be refused without reading the points: formats, the input file, the input
+// named as an output, and outputs that cannot be created (their temporaries are made here).
+struct Files
+{
+  point_set_file::Format output_format;
+  std::unique_ptr<point_set_file::Atomic_output_file> output, report;
+};
+
+Files open_files(const Options& o)
+{
+  namespace PSF = point_set_file;
+  Files f;
+  PSF::check_input_file(o.input);
+  PSF::format_of(o.input, "input");
+  f.output_format = PSF::format_of(o.output, "output");
+  if (PSF::same_file(o.output, o.input))
+    throw PSF::Error("-o " + PSF::in_quotes(o.output) + " names the input file; the input is never overwritten, "
+                     "give another output name");
+  if (!o.report_file.empty()) {
+    if (PSF::same_file(o.report_file, o.input))
+      throw PSF::Error("--report " + PSF::in_quotes(o.report_file) + " names the input file; the input is never "
+                       "overwritten, give another report name");
+    if (PSF::same_file(o.report_file, o.output))
+      throw PSF::Error("--report " + PSF::in_quotes(o.report_file) + " names the output file too; give two names");
+    f.report = std::make_unique<PSF::Atomic_output_file>(o.report_file, "report");
+  }
+  f.output = std::make_unique<PSF::Atomic_output_file>(o.output, "output");
+  return f;
+}
+
+// Simplifies `points` in place (the kept points first, in progressive order); fills their radii.
+Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<double>& radii, IS::Density_report& report)
+{
+  int last_percent = -1;
+  auto progress = [&](double p) {
+    const int pc = int(p * 100);
+    if (pc != last_percent) {
+      last_percent = pc;
+      std::cerr << "\r[" << std::string(std::size_t(pc / 4), '#') << std::string(std::size_t(25 - pc / 4), ' ')
+                << "] " << pc << "%" << std::flush;
+    }
+    return true;
+  };
+  auto common = CGAL::parameters::point_map(points.point_map()).random_seed(o.seed).callback(std::function<bool(double)>(progress));
+  auto outputs = ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)));
+  if (o.has_rho && !o.has_size && !o.has_percent)
+    return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(ISP::density_bound(o.rho), outputs, common));
+  if (o.has_rho)
+    return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(
+        points, ISP::combine(ISP::density_bound(o.rho), outputs,
+                             o.has_size ? common.number_of_output_points(o.size).select_percentage(100.0)
+                                        : common.number_of_output_points(points.size()).select_percentage(o.percent)));
+  if (o.has_size)
+    return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(outputs, common.number_of_output_points(o.size)));
+  return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(outputs, common.select_percentage(o.percent)));
+}
+
+// Keeps the points before first_removed, each with its insertion radius (an input's own
+// insertion_radius, from an earlier run, is replaced, whatever its type: two properties of one
+// name would make a PLY that no reader takes).
+void keep_with_radii(Point_set& points, Point_set::iterator first_removed, const std::vector<double>& radii)
+{
+  points.remove(first_removed, points.end());
+  points.collect_garbage();
+  point_set_file::remove_property(points, "insertion_radius");
+  auto radius_map = points.add_property_map<double>("insertion_radius", 0).first;
+  if (radii.size() != points.size())
+    throw std::logic_error("the simplification returned " + std::to_string(radii.size()) + " radii for " +
+                           std::to_string(points.size()) + " points");
+  std::size_t k = 0;
+  for (auto it = points.begin(); it != points.end(); ++it, ++k) radius_map[*it] = radii[k];
+}
+
+int run(const Options& o)
+{
+  namespace PSF = point_set_file;
+  Files files = open_files(o);
+  Point_set points;
+  std::string comments;
+  PSF::read(o.input, points, comments);
+  std::cerr << program << o.input << ", " << points.size() << " points\n";
+
+  std::vector<double> radii;
+  IS::Density_report report;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Point_set::iterator first_removed = simplify(points, o, radii, report);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cerr << '\n';
+  keep_with_radii(points, first_removed, radii);
+
+  const std::vector<std::string> lost = PSF::properties_lost(points, files.output_format);
+  if (!lost.empty()) {
+    std::string list;
+    for (const auto& name : lost) list += (list.empty() ? "" : ", ") + name;
+    std::cerr << program << "note: " << std::filesystem::path(o.output).extension().string()
+              << " keeps the points and normals only; not written: " << list << " (write .ply to keep them)\n";
+  }
+  if (!PSF::write(files.output->stream(), files.output_format, points, comments))
+    throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
+  const std::string json = "{\"input\": " + json_string(o.input) + ", \"output\": " + json_string(o.output) +
+                           ", \"kept\": " + std::to_string(points.size()) + ", \"seconds\": " + std::to_string(seconds) +
+                           ", \"density\": " + report.to_json() + "}";
+  if (files.report) files.report->stream() << json << '\n';
+  files.output->commit();
+  if (files.report) files.report->commit();
+  std::cout << json << '\n';
+
+  if (report.number_of_close_pairs > 0)
+    std::cerr << program << report.number_of_close_pairs
+              << " pairs of samples closer than rho - tolerance in Euclidean distance; along the graph "
+              << (report.separation_ok ? "none that close (evidence, not a proof)"
+                                       : "the nearest " + std::to_string(report.min_close_pair_graph_distance) + " apart")
+              << '\n';
+  if (!report.ok()) {
+    std::cerr << program << "density check failed: " << report.failed_clauses() << " (the output '" << o.output
+              << "' is written; exit code 3)\n";
+    return 3;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  std::string input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply", output, report_file;
+  Options o;
+  o.input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply";
   std::vector<std::string> inputs;
   std::string size_text, percent_text, rho_text, seed_text;
-  std::size_t size = 0;
-  double percent = 0, rho = 0;
-  unsigned int seed = 42;
   constexpr std::uint64_t max_size = std::uint64_t(1) << 53, max_seed = 0xFFFFFFFFull;
 
   CLI::App app("Intrinsic simplification of a point set: the kept points in progressive order, each with its\n"
                "insertion radius, and a density report (JSON).", "intrinsic_simplify");
+  app.footer(exit_codes);
   app.add_option("INPUT", inputs, "input point set {ply,xyz,off}; default: CGAL's points_3/building.ply")
       ->type_name("");
-  app.add_option("-o", output, "output point set {ply,xyz,off}")->required()->type_name("OUTPUT");
+  app.add_option("-o", o.output, "output point set {ply,xyz,off}")->required()->type_name("OUTPUT");
   auto* size_opt = app.add_option("--size", size_text, "number of points to keep (integer, 1 to 2^53)")
       ->type_name("N")
       ->check(CLI::Validator(
@@ -106,15 +273,15 @@ int main(int argc, char** argv)
             std::uint64_t v = 0;
             if (!parse_integer(s, 1, max_size, true, v))
               return "must be an integer from 1 to 2^53 = " + std::to_string(max_size) + got(s);
-            size = std::size_t(v);
+            o.size = std::size_t(v);
             return {};
           },
           "", "size"));
-  auto* percent_opt = app.add_option("--percent", percent_text, "percentage of the input to keep, in (0, 100]; default 1")
+  auto* percent_opt = app.add_option("--percent", percent_text, "percentage of the input to keep, in (0, 100]; default 10")
       ->type_name("P")
       ->check(CLI::Validator(
           [&](std::string& s) -> std::string {
-            if (!parse_double(s, percent) || !(percent > 0) || !(percent <= 100))
+            if (!parse_double(s, o.percent) || !(o.percent > 0) || !(o.percent <= 100))
               return "must be a number greater than 0 and at most 100" + got(s);
             return {};
           },
@@ -124,7 +291,7 @@ int main(int argc, char** argv)
       ->type_name("R")
       ->check(CLI::Validator(
           [&](std::string& s) -> std::string {
-            if (!parse_double(s, rho) || !(rho > 0)) return "must be a finite number greater than 0" + got(s);
+            if (!parse_double(s, o.rho) || !(o.rho > 0)) return "must be a finite number greater than 0" + got(s);
             return {};
           },
           "", "rho"));
@@ -135,11 +302,11 @@ int main(int argc, char** argv)
             std::uint64_t v = 0;
             if (!parse_integer(s, 0, max_seed, false, v))
               return "must be an integer from 0 to 2^32 - 1 = " + std::to_string(max_seed) + got(s);
-            seed = static_cast<unsigned int>(v);
+            o.seed = static_cast<unsigned int>(v);
             return {};
           },
           "", "seed"));
-  app.add_option("--report", report_file, "also write the JSON report to this file")->type_name("REPORT.json");
+  app.add_option("--report", o.report_file, "also write the JSON report to this file")->type_name("REPORT.json");
   try {
     app.parse(argc, argv);
     if (inputs.size() > 1) {
@@ -154,104 +321,20 @@ int main(int argc, char** argv)
     std::cerr << program << e.what() << '\n'
               << "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
                  "         [--size N | --percent P] [--rho R] [--seed S] [--report REPORT.json]\n"
-                 "  default INPUT: CGAL's points_3/building.ply; default size: 1% of the input; --help for more\n";
+                 "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
     return 2;
   }
-  if (!inputs.empty()) input = inputs.front();
-  const bool has_size = size_opt->count() > 0, has_percent = percent_opt->count() > 0, has_rho = rho > 0;
-  if (!has_size && !has_percent && !has_rho) percent = 1;
-
-  // Open the report and check that the output is writable before the (possibly long) computation.
-  std::ofstream report_stream;
-  if (!report_file.empty()) {
-    report_stream.open(report_file);
-    if (!report_stream) {
-      std::cerr << program << "cannot open report file '" << report_file << "' for writing: " << std::strerror(errno) << '\n';
-      return 1;
-    }
-  }
-  {
-    std::ifstream existing(output);
-    const bool existed = bool(existing);
-    existing.close();
-    std::ofstream probe(output, std::ios::app);
-    if (!probe) {
-      std::cerr << program << "cannot open output file '" << output << "' for writing: " << std::strerror(errno) << '\n';
-      return 1;
-    }
-    probe.close();
-    if (!existed) std::remove(output.c_str());
-  }
+  if (!inputs.empty()) o.input = inputs.front();
+  o.has_size = size_opt->count() > 0;
+  o.has_percent = percent_opt->count() > 0;
+  o.has_rho = o.rho > 0;
+  if (!o.has_size && !o.has_percent && !o.has_rho) o.percent = 10;
   try {
-    Point_set points;
-    if (!CGAL::IO::read_point_set(input, points) || points.empty()) {
-      std::cerr << "intrinsic_simplify: cannot read points from '" << input << "'\n";
-      return 1;
-    }
-    std::cerr << "intrinsic_simplify: " << input << ", " << points.size() << " points\n";
-    std::vector<double> radii;
-    IS::Density_report report;
-    int last_percent = -1;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto progress = [&](double p) {
-      const int pc = int(p * 100);
-      if (pc != last_percent) {
-        last_percent = pc;
-        std::cerr << "\r[" << std::string(std::size_t(pc / 4), '#') << std::string(std::size_t(25 - pc / 4), ' ')
-                  << "] " << pc << "%" << std::flush;
-      }
-      return true;
-    };
-    auto common = CGAL::parameters::point_map(points.point_map()).random_seed(seed).callback(std::function<bool(double)>(progress));
-    auto outputs = ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)));
-    Point_set::iterator first_removed;
-    if (has_rho && !has_size && !has_percent)
-      first_removed = CGAL::intrinsic_simplify_point_set<Concurrency_tag>(
-          points, ISP::combine(ISP::density_bound(rho), outputs, common));
-    else if (has_rho)
-      first_removed = CGAL::intrinsic_simplify_point_set<Concurrency_tag>(
-          points, ISP::combine(ISP::density_bound(rho), outputs,
-                               has_size ? common.number_of_output_points(size).select_percentage(100.0)
-                                        : common.number_of_output_points(points.size()).select_percentage(percent)));
-    else if (has_size)
-      first_removed = CGAL::intrinsic_simplify_point_set<Concurrency_tag>(
-          points, ISP::combine(outputs, common.number_of_output_points(size)));
-    else
-      first_removed = CGAL::intrinsic_simplify_point_set<Concurrency_tag>(
-          points, ISP::combine(outputs, common.select_percentage(percent)));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cerr << '\n';
-    points.remove(first_removed, points.end());
-    points.collect_garbage();
-    auto radius_map = points.add_property_map<double>("insertion_radius", 0).first;
-    std::size_t k = 0;
-    for (auto it = points.begin(); it != points.end(); ++it, ++k) radius_map[*it] = radii[k];
-    if (!CGAL::IO::write_point_set(output, points, CGAL::parameters::stream_precision(17))) {
-      std::cerr << "intrinsic_simplify: cannot write '" << output << "'\n";
-      return 1;
-    }
-    const std::string json = "{\"input\": \"" + input + "\", \"output\": \"" + output + "\", \"kept\": " +
-                             std::to_string(points.size()) + ", \"seconds\": " + std::to_string(seconds) +
-                             ", \"density\": " + report.to_json() + "}";
-    std::cout << json << '\n';
-    if (report_stream.is_open()) {
-      report_stream << json << '\n';
-      report_stream.close();
-      if (!report_stream) {
-        std::cerr << program << "cannot write report file '" << report_file << "'\n";
-        return 1;
-      }
-    }
-    if (!report.ok()) std::cerr << "intrinsic_simplify: density check failed: " << report.failed_clauses() << '\n';
-    if (report.number_of_close_pairs > 0)
-      std::cerr << "intrinsic_simplify: " << report.number_of_close_pairs
-                << " pairs of samples closer than rho - tolerance in Euclidean distance; along the graph "
-                << (report.separation_ok ? "none that close (evidence, not a proof)"
-                                         : "the nearest " + std::to_string(report.min_close_pair_graph_distance) + " apart")
-                << '\n';
+    return run(o);
+  } catch (const std::bad_alloc&) {
+    std::cerr << '\n' << program << "out of memory on '" << o.input << "'; no output written\n";
   } catch (const std::exception& e) {
-    std::cerr << "\nintrinsic_simplify: " << e.what() << '\n';
-    return 1;
+    std::cerr << '\n' << program << e.what() << '\n';
   }
-  return 0;
+  return 1;
 }

@@ -1,0 +1,452 @@
+#!/usr/bin/env python3
+# Copyright (c) 2026 The Intrinsic_simplification developers.
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Bad and edge input for the command-line tool intrinsic_simplify (issue 14, item 5).
+
+Each case writes its input files into WORK/<case>/, runs the tool and asserts: the exit code, key
+words of the message (a regex over stdout and stderr), the number of points in the output when
+one is written (counted from the file; when none is, that none is left behind, temporaries
+included), and that every input file is unchanged (sha256 before and after).
+
+  bad_input.py list                                   the case names, one a line (for ctest)
+  bad_input.py --tool T --work W --data D run CASE... run cases (exit 77: a case marked pending)
+  bad_input.py --tool T --work W --data D all         run every case, print a table
+
+D is CGAL's data set (INTRINSIC_SIMPLIFICATION_DATA). Standard library only.
+"""
+
+import argparse
+import hashlib
+import math
+import os
+import re
+import shutil
+import struct
+import subprocess
+import sys
+
+SKIP = 77  # ctest SKIP_RETURN_CODE
+
+# ------------------------------------------------------------------------------------------------
+# Point sets and files
+
+
+def sphere(n, scale=1.0, shift=0.0):
+    """n Fibonacci points on the sphere of radius `scale`, moved by `shift` along every axis."""
+    golden = math.pi * (3.0 - math.sqrt(5.0))
+    out = []
+    for i in range(n):
+        z = 1.0 - 2.0 * (i + 0.5) / n
+        r = math.sqrt(max(0.0, 1.0 - z * z))
+        t = golden * i
+        out.append((scale * r * math.cos(t) + shift, scale * r * math.sin(t) + shift, scale * z + shift))
+    return out
+
+
+def xyz_text(points):
+    return "".join("%r %r %r\n" % p for p in points)
+
+
+PLY_STRUCT = {"char": "b", "uchar": "B", "short": "h", "ushort": "H", "int": "i", "uint": "I",
+              "float": "f", "double": "d", "int8": "b", "uint8": "B", "int16": "h", "uint16": "H",
+              "int32": "i", "uint32": "I", "float32": "f", "float64": "d"}
+
+
+def ply_bytes(properties, rows, fmt="ascii", count=None, header_extra=""):
+    """A PLY file of one vertex element: properties [(type, name)], rows of values."""
+    head = "ply\nformat %s 1.0\nelement vertex %s\n" % (fmt, len(rows) if count is None else count)
+    head += "".join("property %s %s\n" % p for p in properties) + header_extra + "end_header\n"
+    if fmt == "ascii":
+        body = "".join(" ".join(str(v) for v in row) + "\n" for row in rows).encode()
+    else:
+        order = "<" if fmt == "binary_little_endian" else ">"
+        layout = order + "".join(PLY_STRUCT[t] for t, _ in properties)
+        body = b"".join(struct.pack(layout, *row) for row in rows)
+    return head.encode() + body
+
+
+def read_ply(path):
+    """(properties [(type, name)], rows) of the vertex element of an ascii or binary PLY file;
+    raises ValueError when the data does not match the header."""
+    with open(path, "rb") as f:
+        data = f.read()
+    end = data.index(b"end_header\n") + len(b"end_header\n")
+    lines = data[:end].decode().splitlines()
+    fmt, count, props, elements = None, None, [], 0
+    for line in lines:
+        t = line.split()
+        if t[:1] == ["format"]:
+            fmt = t[1]
+        elif t[:1] == ["element"]:
+            elements += 1
+            if t[1] == "vertex":
+                count = int(t[2])
+        elif t[:1] == ["property"]:
+            props.append((t[1], t[2]))
+    if elements != 1 or count is None:
+        raise ValueError("%s: expected one vertex element" % path)
+    body = data[end:]
+    if fmt == "ascii":
+        rows = [tuple(float(v) for v in line.split()) for line in body.decode().splitlines() if line.strip()]
+    else:
+        order = "<" if fmt == "binary_little_endian" else ">"
+        layout = struct.Struct(order + "".join(PLY_STRUCT[t] for t, _ in props))
+        if len(body) != count * layout.size:
+            raise ValueError("%s: %d bytes of data, the header declares %d" % (path, len(body), count * layout.size))
+        rows = [layout.unpack_from(body, i * layout.size) for i in range(count)]
+    if len(rows) != count:
+        raise ValueError("%s: %d vertices, the header declares %d" % (path, len(rows), count))
+    return props, rows
+
+
+def count_points(path):
+    """The number of points in an output file, counted from its contents."""
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".ply":
+        return len(read_ply(path)[1])
+    with open(path) as f:
+        lines = [l for l in f.read().splitlines() if l.strip() and not l.lstrip().startswith("#")]
+    if ext == ".xyz":
+        return len(lines)
+    declared = int(lines[1].split()[0])  # OFF: signature, counts, then the vertices
+    if len(lines) - 2 < declared:
+        raise ValueError("%s: %d vertex lines, the header declares %d" % (path, len(lines) - 2, declared))
+    return declared
+
+
+def xyz_of(path):
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".ply":
+        props, rows = read_ply(path)
+        names = [n for _, n in props]
+        i = [names.index(c) for c in "xyz"]
+        return [(r[i[0]], r[i[1]], r[i[2]]) for r in rows]
+    with open(path) as f:
+        lines = [l.split() for l in f.read().splitlines() if l.strip() and not l.lstrip().startswith("#")]
+    if ext == ".off":
+        lines = lines[2:2 + int(lines[1][0])]
+    return [tuple(float(v) for v in l[:3]) for l in lines]
+
+
+# ------------------------------------------------------------------------------------------------
+# Checks beyond exit code, message and count (each returns an error string or None)
+
+
+def output_points_are_input_points(case_dir, out):
+    """Every output point is one of the input's (integer coordinates read as what they are)."""
+    inputs = set(xyz_of(os.path.join(case_dir, "in.ply")))
+    bad = [p for p in xyz_of(out) if p not in inputs]
+    return "%d output points are not input points, e.g. %r" % (len(bad), bad[0]) if bad else None
+
+
+def output_properties(*names):
+    def check(case_dir, out):
+        got = [n for _, n in read_ply(out)[0]]
+        missing = [n for n in names if n not in got]
+        twice = sorted(set(n for n in got if got.count(n) > 1))
+        if missing or twice:
+            return "output properties %r: missing %r, declared twice %r" % (got, missing, twice)
+        return None
+    return check
+
+
+# ------------------------------------------------------------------------------------------------
+# The cases. Each: files (name -> bytes, or a function of the data directory giving bytes), args
+# ({d}: the case directory, {data}: CGAL's data set), rc, regex, points (in the output {d}/out/...,
+# None when no output is expected), and optionally a check, a pending reason (the case is
+# registered but skipped), dirs (directories to make).
+
+
+class Case:
+    def __init__(self, name, args, rc, regex, files=None, points=None, output=None, check=None,
+                 pending=None, dirs=(), keep=()):
+        self.name, self.args, self.rc, self.regex = name, args, rc, regex
+        self.files, self.points, self.output, self.check = files or {}, points, output, check
+        self.pending, self.dirs, self.keep = pending, dirs, keep
+
+
+S2000 = sphere(2000)
+INT_ROWS = [tuple(int(round(1000 * c)) for c in p) for p in S2000]
+FLOAT = [("float", "x"), ("float", "y"), ("float", "z")]
+
+
+def float_rows(points):
+    return [tuple(struct.unpack("<f", struct.pack("<f", c))[0] for c in p) for p in points]
+
+
+def with_line(points, index, text):
+    """XYZ text of points with line `index` (0-based) replaced by text."""
+    lines = xyz_text(points).splitlines(True)
+    lines[index] = text + "\n"
+    return "".join(lines).encode()
+
+
+def off_text(points, declared=None, signature="OFF\n%d 0 0\n"):
+    return ((signature % (len(points) if declared is None else declared)) + xyz_text(points)).encode()
+
+
+def crlf_with_blank_line(points, index):
+    lines = ["%r %r %r\r\n" % p for p in points]
+    lines.insert(index, "\r\n")
+    return "".join(lines).encode()
+
+
+def nan_binary_rows():
+    rows = float_rows(S2000)
+    rows[6] = (float("nan"), 0.0, 0.0)
+    return rows
+
+
+def kitten(data):
+    with open(os.path.join(data, "points_3", "kitten.xyz"), "rb") as f:
+        return f.read()
+
+
+def kitten_points_only(data):
+    return b"".join(b" ".join(l.split()[:3]) + b"\n" for l in kitten(data).splitlines() if l.strip())
+
+
+OUT_PLY = ["-o", "{d}/out/out.ply", "--size", "100"]
+CASES = [
+    # --- PLY coordinates CGAL 5.5 crashes on (SIGSEGV in its Point_set_3 filler) ---------------
+    Case("ply_int_coordinates_ascii", ["{d}/in.ply"] + OUT_PLY, 0, r"in\.ply, 2000 points",
+         {"in.ply": ply_bytes([("int", "x"), ("int", "y"), ("int", "z")], INT_ROWS)}, points=100,
+         check=output_points_are_input_points),
+    Case("ply_int_coordinates_binary", ["{d}/in.ply"] + OUT_PLY, 0, r"in\.ply, 2000 points",
+         {"in.ply": ply_bytes([("int32", "x"), ("int32", "y"), ("int32", "z"), ("uchar", "red")],
+                              [r + (i % 256,) for i, r in enumerate(INT_ROWS)], "binary_little_endian")},
+         points=100, check=lambda d, o: output_points_are_input_points(d, o) or output_properties("red")(d, o)),
+    Case("ply_float_and_double_mixed", ["{d}/in.ply"] + OUT_PLY, 0, r"in\.ply, 2000 points",
+         {"in.ply": ply_bytes([("float", "x"), ("double", "y"), ("float", "z")], float_rows(S2000),
+                              "binary_big_endian")}, points=100, check=output_points_are_input_points),
+    Case("ply_short_normals", ["{d}/in.ply"] + OUT_PLY, 0, r"in\.ply, 2000 points",
+         {"in.ply": ply_bytes(FLOAT + [("short", "nx"), ("short", "ny"), ("short", "nz")],
+                              [p + tuple(int(round(100 * c)) for c in p) for p in float_rows(S2000)])},
+         points=100, check=output_properties("nx", "ny", "nz", "insertion_radius")),
+    Case("ply_insertion_radius_float", ["{d}/in.ply"] + OUT_PLY, 0, r"in\.ply, 2000 points",
+         {"in.ply": ply_bytes(FLOAT + [("float", "insertion_radius")], [p + (0.5,) for p in float_rows(S2000)],
+                              "binary_little_endian")},
+         points=100, check=output_properties("insertion_radius")),
+    # --- XYZ output of a set without normals (SIGSEGV in CGAL 5.5's write_XYZ) --------------------
+    Case("xyz_output_without_normals", ["{d}/in.xyz", "-o", "{d}/out/out.xyz", "--size", "100"], 0,
+         r"not written: insertion_radius", {"in.xyz": kitten_points_only}, points=100),
+    Case("off_output", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.off", "--size", "100"], 0,
+         r"kitten\.xyz, 5210 points", points=100),
+    # --- PLY header counts against the file size -----------------------------------------------
+    Case("ply_vertex_count_huge", ["{d}/in.ply"] + OUT_PLY, 1,
+         r"in\.ply': the PLY header declares 4000000000 vertices .* can hold at most \d+",
+         {"in.ply": ply_bytes(FLOAT, float_rows(S2000[:10]), count=4000000000)}),
+    Case("ply_vertex_count_negative", ["{d}/in.ply"] + OUT_PLY, 1,
+         r"in\.ply', header line 3: the vertex count '-5' is not a non-negative integer",
+         {"in.ply": ply_bytes(FLOAT, float_rows(S2000[:10]), count=-5)}),
+    Case("ply_binary_truncated", ["{d}/in.ply"] + OUT_PLY, 1,
+         r"declares 2000 vertices of 12 bytes each \(binary_little_endian\), but the 12000 bytes .* at most 1000",
+         {"in.ply": ply_bytes(FLOAT, float_rows(S2000), "binary_little_endian")[:-12000]}),
+    Case("ply_extra_data", ["{d}/in.ply"] + OUT_PLY, 1, r"data after the 1000 declared vertices",
+         {"in.ply": ply_bytes(FLOAT, float_rows(S2000), count=1000)}),
+    # --- PLY header structure -----------------------------------------------------------------------
+    Case("ply_no_xyz", ["{d}/in.ply"] + OUT_PLY, 1, r"have no 'x' property .*only: a, b, c",
+         {"in.ply": ply_bytes([("float", "a"), ("float", "b"), ("float", "c")], float_rows(S2000))}),
+    Case("ply_no_end_header", ["{d}/in.ply"] + OUT_PLY, 1, r"no end_header",
+         {"in.ply": ply_bytes(FLOAT, float_rows(S2000)).replace(b"end_header\n", b"")}),
+    Case("ply_property_before_element", ["{d}/in.ply"] + OUT_PLY, 1, r"header line 3: a property before any element",
+         {"in.ply": b"ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nproperty float y\n"
+                    b"property float z\nend_header\n1 2 3\n"}),
+    Case("ply_unknown_type", ["{d}/in.ply"] + OUT_PLY, 1, r"property type 'int64' is not one CGAL reads",
+         {"in.ply": ply_bytes([("int64", "x"), ("float", "y"), ("float", "z")], INT_ROWS)}),
+    Case("ply_duplicate_property", ["{d}/in.ply"] + OUT_PLY, 1, r"vertex property 'x' is declared twice",
+         {"in.ply": ply_bytes(FLOAT + [("float", "x")], [p + (0,) for p in float_rows(S2000)])}),
+    Case("ply_reserved_property_name", ["{d}/in.ply"] + OUT_PLY, 1, r"vertex property 'point' has a name",
+         {"in.ply": ply_bytes(FLOAT + [("float", "point")], [p + (0,) for p in float_rows(S2000)])}),
+    # --- non-finite and unreadable coordinates -------------------------------------------------------
+    Case("ply_nan_binary", ["{d}/in.ply"] + OUT_PLY, 1, r"vertex 7 \(counting from 1\) has a non-finite coordinate",
+         {"in.ply": ply_bytes(FLOAT, nan_binary_rows(), "binary_little_endian")}),
+    Case("ply_nan_ascii", ["{d}/in.ply"] + OUT_PLY, 1, r"cannot parse the PLY data after 4 of 2000 vertices",
+         {"in.ply": ply_bytes(FLOAT, [("nan", 0, 0) if i == 4 else r for i, r in enumerate(float_rows(S2000))])}),
+    Case("off_nan_vertex", ["{d}/in.off"] + OUT_PLY, 1, r"in\.off', line 13: non-finite coordinate 'nan'",
+         {"in.off": b"OFF\n2001 0 0\n" + with_line(S2000 + [(0, 0, 0)], 10, "nan nan nan")}),
+    Case("off_count_mismatch", ["{d}/in.off"] + OUT_PLY, 1, r"declares 2001 vertices, the file holds 2000",
+         {"in.off": off_text(S2000, declared=2001)}),
+    Case("off_counts_on_signature_line", ["{d}/in.off"] + OUT_PLY, 1, r"line 1: .*'OFF' alone on its line",
+         {"in.off": off_text(S2000, signature="OFF %d 0 0\n")}),
+    Case("off_vertex_not_a_number", ["{d}/in.off"] + OUT_PLY, 1, r"line 6: 'a' is not a number",
+         {"in.off": b"OFF\n2000 0 0\n" + with_line(S2000, 3, "a b c")}),
+    Case("xyz_nan", ["{d}/in.xyz"] + OUT_PLY, 1, r"in\.xyz', line 11: non-finite coordinate 'nan'",
+         {"in.xyz": with_line(S2000, 10, "nan 0 0")}),
+    Case("xyz_overflow", ["{d}/in.xyz"] + OUT_PLY, 1, r"in\.xyz', line 11: non-finite coordinate '1e400'",
+         {"in.xyz": with_line(S2000, 10, "1e400 0 0")}),
+    Case("xyz_four_numbers", ["{d}/in.xyz"] + OUT_PLY, 1, r"line 11: 4 numbers; expected x y z or x y z nx ny nz",
+         {"in.xyz": with_line(S2000, 10, "1 2 3 4")}),
+    Case("xyz_count_line_mismatch", ["{d}/in.xyz"] + OUT_PLY, 1, r"first line declares 5 points, the file holds 2000",
+         {"in.xyz": b"5\n" + xyz_text(S2000).encode()}),
+    Case("xyz_crlf_blank_line", ["{d}/in.xyz"] + OUT_PLY, 1, r"line 3: a blank line of tabs or carriage returns",
+         {"in.xyz": crlf_with_blank_line(S2000, 2)}),
+    # --- the input file itself --------------------------------------------------------------------------
+    Case("input_missing", ["{d}/missing.xyz"] + OUT_PLY, 1, r"cannot open input '.*missing\.xyz': No such file"),
+    Case("input_directory", ["{d}/dir.xyz"] + OUT_PLY, 1, r"input '.*dir\.xyz' is a directory", dirs=("dir.xyz",)),
+    Case("input_empty", ["{d}/in.xyz"] + OUT_PLY, 1, r"input '.*in\.xyz' is empty", {"in.xyz": b""}),
+    Case("input_only_comments", ["{d}/in.xyz"] + OUT_PLY, 1, r"in\.xyz' holds no points",
+         {"in.xyz": b"# nothing\n\n# here\n"}),
+    Case("input_unknown_extension", ["{d}/in.txt"] + OUT_PLY, 1, r"input '.*in\.txt': unknown format '\.txt'",
+         {"in.txt": xyz_text(S2000).encode()}),
+    # --- outputs -------------------------------------------------------------------------------------
+    Case("output_unknown_extension", ["{d}/in.xyz", "-o", "{d}/out/out.abc"], 1,
+         r"^(?!.*points\n).*output '.*out\.abc': unknown format '\.abc'", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("output_is_input", ["{d}/in.xyz", "-o", "{d}/in.xyz", "--size", "100"], 1,
+         r"-o '.*in\.xyz' names the input file; the input is never overwritten", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("output_is_input_through_link", ["{d}/in.xyz", "-o", "{d}/link.xyz", "--size", "100"], 1,
+         r"names the input file", {"in.xyz": xyz_text(S2000).encode(), "link.xyz": "->in.xyz"}),
+    Case("report_is_input", ["{d}/in.xyz", "--report", "{d}/in.xyz"] + OUT_PLY, 1,
+         r"--report '.*in\.xyz' names the input file", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("report_is_output", ["{d}/in.xyz", "--report", "{d}/out/out.ply"] + OUT_PLY, 1,
+         r"--report '.*out\.ply' names the output file too", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("output_is_directory", ["{d}/in.xyz", "-o", "{d}/out/dir.ply"], 1,
+         r"cannot open output file '.*dir\.ply' for writing: it is a directory", {"in.xyz": xyz_text(S2000).encode()},
+         dirs=("out/dir.ply",), keep=("dir.ply",)),
+    Case("existing_output_kept_on_failure", ["{d}/in.xyz"] + OUT_PLY, 1, r"line 11: non-finite",
+         {"in.xyz": with_line(S2000, 10, "nan 0 0"), "out/out.ply": b"an older output\n"}, keep=("out.ply",)),
+    # --- exit codes and defaults --------------------------------------------------------------------------
+    Case("help_exit_codes", ["--help"], 0, r"Exit codes:.*0 .*1 .*error.*2 .*usage.*3 .*density report fails"),
+    # The building scan at 100 points is a known limit of the report (README, issue 15).
+    Case("density_report_fails_exit_3", ["{data}/points_3/building.ply"] + OUT_PLY, 3,
+         r"density check failed: .*exit code 3", points=100),
+    Case("default_percent_10", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.ply"], 0, r'"kept": 521,', points=521),
+]
+
+# Coordinates far from the unit scale: the library's fix is being done in include/ (issue 14).
+# library fix pending: registered, skipped (exit 77) until the library handles them.
+PENDING = "library fix pending"
+for name, make in [("sphere_with_outlier", lambda: sphere(5000) + [(1000.0, 0.0, 0.0)]),
+                   ("sphere_scaled_1e150", lambda: sphere(5000, 1e150)),
+                   ("sphere_scaled_1e-150", lambda: sphere(5000, 1e-150)),
+                   ("sphere_scaled_1e40", lambda: sphere(5000, 1e40)),
+                   ("sphere_scaled_1e300", lambda: sphere(5000, 1e300)),
+                   ("sphere_translated_1e9", lambda: sphere(5000, 1.0, 1e9))]:
+    CASES.append(Case("coordinates_" + name, ["{d}/in.xyz", "-o", "{d}/out/out.ply", "--size", "200"], 0,
+                      r'"kept": 200,', {"in.xyz": lambda data, make=make: xyz_text(make()).encode()},
+                      points=200, pending=PENDING))
+
+# ------------------------------------------------------------------------------------------------
+# Running
+
+
+def sha256_tree(root, skip):
+    out = {}
+    for base, dirs, files in os.walk(root):
+        dirs[:] = [x for x in dirs if os.path.join(base, x) != skip]
+        for f in files:
+            p = os.path.join(base, f)
+            if os.path.islink(p):
+                continue
+            with open(p, "rb") as h:
+                out[os.path.relpath(p, root)] = hashlib.sha256(h.read()).hexdigest()
+    return out
+
+
+def prepare(case, work, data):
+    d = os.path.join(work, case.name)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(os.path.join(d, "out"))
+    for sub in case.dirs:
+        os.makedirs(os.path.join(d, sub), exist_ok=True)
+    for name, content in case.files.items():
+        path = os.path.join(d, name)
+        if isinstance(content, str) and content.startswith("->"):
+            os.symlink(content[2:], path)
+            continue
+        with open(path, "wb") as f:
+            f.write(content(data) if callable(content) else content)
+    return d
+
+
+def run_case(case, tool, work, data):
+    """Returns a list of failures (empty: the case passes) and the tool's output."""
+    d = prepare(case, work, data)
+    out_dir = os.path.join(d, "out")
+    before = sha256_tree(d, out_dir)
+    kept_before = {k: sha256_tree(out_dir, None).get(k) for k in case.keep}
+    args = [a.format(d=d, data=data) for a in case.args]
+    try:
+        p = subprocess.run([tool] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=300)
+        rc, text = p.returncode, p.stdout.decode(errors="replace") + p.stderr.decode(errors="replace")
+    except subprocess.TimeoutExpired:
+        return ["timed out after 300 s"], ""
+    failures = []
+    if rc != case.rc:
+        failures.append("exit code %d, expected %d" % (rc, case.rc))
+    if not re.search(case.regex, text, re.S):
+        failures.append("output does not match %r" % case.regex)
+    after = sha256_tree(d, out_dir)
+    if after != before:
+        changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
+        failures.append("input files changed: %s" % ", ".join(changed))
+    left = sorted(os.listdir(out_dir))
+    for k in case.keep:
+        if os.path.isfile(os.path.join(out_dir, k)) and sha256_tree(out_dir, None).get(k) != kept_before[k]:
+            failures.append("existing %s was changed" % k)
+    if case.points is None:
+        extra = [f for f in left if f not in case.keep]
+        if extra:
+            failures.append("files left in the output directory: %s" % ", ".join(extra))
+    else:
+        out = args[args.index("-o") + 1] if "-o" in args else None
+        if out is None or not os.path.isfile(out):
+            failures.append("no output written")
+        else:
+            try:
+                n = count_points(out)
+                if n != case.points:
+                    failures.append("%d points in the output, expected %d" % (n, case.points))
+                elif case.check:
+                    err = case.check(d, out)
+                    if err:
+                        failures.append(err)
+            except (ValueError, IndexError, UnicodeDecodeError) as e:
+                failures.append("output unreadable: %s" % e)
+            others = [f for f in left if os.path.join(out_dir, f) != out and f not in case.keep]
+            if others:
+                failures.append("other files left in the output directory: %s" % ", ".join(others))
+    return failures, text
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--tool")
+    ap.add_argument("--work")
+    ap.add_argument("--data")
+    ap.add_argument("--run-pending", action="store_true", help="run the cases marked pending too")
+    ap.add_argument("command", choices=["list", "run", "all"])
+    ap.add_argument("cases", nargs="*")
+    a = ap.parse_args()
+    if a.command == "list":
+        print("\n".join(c.name for c in CASES))
+        return 0
+    if not (a.tool and a.work and a.data):
+        ap.error("run and all need --tool, --work and --data")
+    by_name = {c.name: c for c in CASES}
+    unknown = [n for n in a.cases if n not in by_name]
+    if unknown:
+        ap.error("unknown cases: %s" % ", ".join(unknown))
+    chosen = [by_name[n] for n in a.cases] if a.command == "run" else CASES
+    if a.command == "run" and all(c.pending for c in chosen) and not a.run_pending:
+        for c in chosen:
+            print("%s: skipped (%s)" % (c.name, c.pending))
+        return SKIP
+    status = 0
+    for c in chosen:
+        if c.pending and not a.run_pending:
+            print("%-36s skipped (%s)" % (c.name, c.pending))
+            continue
+        failures, text = run_case(c, a.tool, a.work, a.data)
+        message = [l for l in re.split(r"[\r\n]+", text) if l and not l.startswith("[") and '"density"' not in l]
+        print("%-36s %s | %s" % (c.name, "FAIL: " + "; ".join(failures) if failures else "ok",
+                                 " / ".join(message[-2:])[:300]))
+        if failures:
+            status = 1
+            if a.command == "run":
+                print("--- output:\n" + text)
+    return status
+
+
+if __name__ == "__main__":
+    sys.exit(main())
