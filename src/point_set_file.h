@@ -26,6 +26,7 @@
 #include <CGAL/IO/write_xyz_points.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -38,8 +39,10 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <system_error>
 #include <streambuf>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace point_set_file {
@@ -54,7 +57,7 @@ struct Error : std::runtime_error
 
 enum class Format { ply, xyz, off };
 
-inline std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+inline std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
 // The format is told by the extension (any case), as CGAL's read_point_set() does, but an unknown
 // one is refused up front: CGAL would only say that it read no points, or wrote nothing, after the
@@ -107,46 +110,70 @@ namespace internal {
 // ------------------------------------------------------------------------------------------------
 // Text lines (XYZ, OFF)
 
-inline bool is_blank(const std::string& line)
-{
-  return std::all_of(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c) != 0; });
-}
+// White space as std::isspace() in the "C" locale, without its call per character.
+inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
-inline std::vector<std::string> tokens(const std::string& line)
+inline bool is_blank(const std::string& line) { return std::all_of(line.begin(), line.end(), is_space); }
+
+// The white-space separated tokens of a line, as views into it, into `out` (no allocation per
+// line: files have millions of lines).
+inline void tokens(const std::string& line, std::vector<std::string_view>& out)
 {
-  std::vector<std::string> out;
+  out.clear();
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && std::isspace((unsigned char)line[i])) ++i;
+    while (i < line.size() && is_space(line[i])) ++i;
     const std::size_t b = i;
-    while (i < line.size() && !std::isspace((unsigned char)line[i])) ++i;
-    if (i > b) out.push_back(line.substr(b, i - b));
+    while (i < line.size() && !is_space(line[i])) ++i;
+    if (i > b) out.emplace_back(line.data() + b, i - b);
   }
+}
+
+inline std::vector<std::string_view> tokens(const std::string& line)
+{
+  std::vector<std::string_view> out;
+  tokens(line, out);
   return out;
 }
 
 enum class Number { finite, non_finite, not_a_number };
 
+inline bool equal_ignoring_case(std::string_view a, const char* b)
+{
+  const std::size_t n = std::strlen(b);
+  if (a.size() != n) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::tolower((unsigned char)a[i]) != b[i]) return false;
+  return true;
+}
+
 // A number as CGAL's ascii readers take it (digits, sign, point, exponent), parsed in full; "nan",
 // "inf" and a value beyond the doubles (CGAL reads 1e400 as infinity) are non-finite.
-inline Number classify(const std::string& token)
+inline Number classify(std::string_view t)
 {
-  std::string t = token;
-  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  const std::string unsigned_t = (!t.empty() && (t[0] == '+' || t[0] == '-')) ? t.substr(1) : t;
-  if (unsigned_t == "nan" || unsigned_t == "inf" || unsigned_t == "infinity") return Number::non_finite;
-  if (t.empty() || t.find_first_not_of("0123456789+-.e") != std::string::npos) return Number::not_a_number;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(token.c_str(), &end);
-  if (end != token.c_str() + token.size()) return Number::not_a_number;
+  const std::string_view u = (!t.empty() && (t[0] == '+' || t[0] == '-')) ? t.substr(1) : t;
+  if (equal_ignoring_case(u, "nan") || equal_ignoring_case(u, "inf") || equal_ignoring_case(u, "infinity"))
+    return Number::non_finite;
+  if (t.empty() || t.find_first_not_of("0123456789+-.eE") != std::string_view::npos) return Number::not_a_number;
+  // from_chars: no locale, no copy, several times faster than strtod; it takes no '+'.
+  const std::string_view digits = t[0] == '+' ? t.substr(1) : t;
+  double v = 0;
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (r.ptr != digits.data() + digits.size() || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range))
+    return Number::not_a_number;
+  if (r.ec == std::errc::result_out_of_range) {  // beyond the doubles, or below them (then 0)
+    char* end = nullptr;
+    v = std::strtod(std::string(t).c_str(), &end);
+  }
   return std::isfinite(v) ? Number::finite : Number::non_finite;
 }
 
-inline bool is_count(const std::string& token)
+inline bool is_count(std::string_view token)
 {
-  return !token.empty() && token.size() <= 19 && token.find_first_not_of("0123456789") == std::string::npos;
+  return !token.empty() && token.size() <= 19 && token.find_first_not_of("0123456789") == std::string_view::npos;
 }
+
+inline std::uint64_t to_count(std::string_view token) { return std::strtoull(std::string(token).c_str(), nullptr, 10); }
 
 // One point line of XYZ or OFF: x y z, or x y z nx ny nz (required when normals_required), every
 // value finite. CGAL would stop at a bad value with a line number counted its own way, or (OFF)
@@ -154,22 +181,24 @@ inline bool is_count(const std::string& token)
 inline void check_point_line(const std::string& path, std::size_t line_number, const std::string& line,
                              bool normals_required)
 {
-  const std::vector<std::string> t = tokens(line);
-  const std::string where = "input " + in_quotes(path) + ", line " + std::to_string(line_number) + ": ";
-  const std::string shape = normals_required ? "x y z nx ny nz" : "x y z or x y z nx ny nz";
-  if (t.size() < 3) throw Error(where + "expected a point (" + shape + "), got " + in_quotes(line));
+  thread_local std::vector<std::string_view> t;
+  tokens(line, t);
+  // The message is made only when needed: this runs once per line.
+  auto where = [&] { return "input " + in_quotes(path) + ", line " + std::to_string(line_number) + ": "; };
+  const char* const shape = normals_required ? "x y z nx ny nz" : "x y z or x y z nx ny nz";
+  if (t.size() < 3) throw Error(where() + "expected a point (" + std::string(shape) + "), got " + in_quotes(line));
   auto check = [&](std::size_t i, const char* what) {
     const Number n = classify(t[i]);
     if (n == Number::non_finite)
-      throw Error(where + "non-finite " + what + " " + in_quotes(t[i]) + "; every value must be a finite number");
+      throw Error(where() + "non-finite " + what + " " + in_quotes(t[i]) + "; every value must be a finite number");
     if (n == Number::not_a_number)
-      throw Error(where + in_quotes(t[i]) + " is not a number; expected a point (" + shape + ")");
+      throw Error(where() + in_quotes(t[i]) + " is not a number; expected a point (" + std::string(shape) + ")");
   };
   for (std::size_t i = 0; i < 3; ++i) check(i, "coordinate");
   const bool has_normal = t.size() > 3 && classify(t[3]) != Number::not_a_number;
-  if (normals_required && !has_normal) throw Error(where + "expected a normal after the point (" + shape + ")");
+  if (normals_required && !has_normal) throw Error(where() + "expected a normal after the point (" + std::string(shape) + ")");
   if (!has_normal) return;
-  if (t.size() < 6) throw Error(where + std::to_string(t.size()) + " numbers; expected " + shape);
+  if (t.size() < 6) throw Error(where() + std::to_string(t.size()) + " numbers; expected " + shape);
   for (std::size_t i = 3; i < 6; ++i) check(i, "normal coordinate");
 }
 
@@ -189,10 +218,10 @@ inline std::uint64_t scan_xyz(const std::string& path, std::istream& in)
     if (is_blank(line))
       throw Error("input " + in_quotes(path) + ", line " + std::to_string(number) +
                   ": a blank line of tabs or carriage returns, which CGAL's XYZ reader refuses; remove it");
-    const std::vector<std::string> t = tokens(line);
-    if (number == 1 && t.size() == 1 && is_count(t[0])) {
+    if (number == 1 && tokens(line).size() == 1 && is_count(tokens(line)[0])) {
+      const std::vector<std::string_view> t = tokens(line);
       has_count = true;
-      declared = std::strtoull(t[0].c_str(), nullptr, 10);
+      declared = to_count(t[0]);
       continue;
     }
     check_point_line(path, number, line, false);
@@ -222,7 +251,7 @@ inline std::uint64_t scan_off(const std::string& path, std::istream& in)
                     ": a blank or indented comment line within the OFF header, which CGAL refuses; remove it");
       continue;
     }
-    const std::vector<std::string> t = tokens(line);
+    const std::vector<std::string_view> t = tokens(line);
     ++significant;
     if (significant == 1) {
       signature = t[0];
@@ -236,7 +265,7 @@ inline std::uint64_t scan_off(const std::string& path, std::istream& in)
       if (t.size() < 3 || !is_count(t[0]) || !is_count(t[1]) || !is_count(t[2]))
         throw Error(file + ", line " + std::to_string(number) +
                     ": expected the counts 'V F E' (three non-negative integers), got " + in_quotes(line));
-      declared = std::strtoull(t[0].c_str(), nullptr, 10);
+      declared = to_count(t[0]);
       if (declared == 0) throw Error(file + ": the header declares 0 vertices; the file holds no points");
     } else {
       check_point_line(path, number, line, signature == "NOFF");
@@ -301,9 +330,9 @@ inline Ply_header read_ply_header(const std::string& path, std::istream& in)
       continue;
     }
     h.lines.push_back(line);
-    const std::vector<std::string> t = tokens(line);
-    const std::string at = file + ", header line " + std::to_string(h.lines.size()) + ": ";
     line.clear();
+    const std::vector<std::string_view> t = tokens(h.lines.back());  // views, used in this pass only
+    const std::string at = file + ", header line " + std::to_string(h.lines.size()) + ": ";
     if (h.lines.size() == 1) {
       if (t.size() != 1 || t[0] != "ply") throw Error(file + ": its first line is not 'ply'; not a PLY file");
     } else if (h.lines.size() == 2) {
@@ -317,9 +346,9 @@ inline Ply_header read_ply_header(const std::string& path, std::istream& in)
     } else if (t[0] == "element") {
       if (t.size() < 3) throw Error(at + "expected 'element NAME COUNT', got " + in_quotes(h.lines.back()));
       if (!is_count(t[2]))
-        throw Error(at + "the " + t[1] + " count " + in_quotes(t[2]) +
-                    " is not a non-negative integer; fix the 'element " + t[1] + "' line");
-      h.elements.push_back(Ply_element{t[1], std::strtoull(t[2].c_str(), nullptr, 10), {}});
+        throw Error(at + "the " + std::string(t[1]) + " count " + in_quotes(t[2]) +
+                    " is not a non-negative integer; fix the 'element " + std::string(t[1]) + "' line");
+      h.elements.push_back(Ply_element{std::string(t[1]), to_count(t[2]), {}});
     } else if (t[0] == "property") {
       if (h.elements.empty()) throw Error(at + "a property before any element; fix the header");
       Ply_property p;
