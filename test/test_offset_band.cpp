@@ -10,6 +10,7 @@
 #include "analytic_surfaces.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 

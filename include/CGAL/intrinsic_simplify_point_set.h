@@ -8,10 +8,14 @@
 #include <CGAL/Intrinsic_simplification/Farthest_point_sampler_3.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Band_groups.h>
 #include <CGAL/Intrinsic_simplification/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+
+#include <boost/property_map/function_property_map.hpp>
+#include <boost/range/irange.hpp>
 
 #include <algorithm>
 #include <array>
@@ -20,8 +24,10 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -65,6 +71,64 @@ inline Offset_band_parameters simplification_band_parameters(double s, double ou
   return prm;
 }
 
+// The frame the function computes in: the points scaled by a power of two (exactly), so that the
+// largest half-extent of their bounding box lies in [0.5, 1). Every finite input then has
+// distances of order 1, far from the overflow and underflow of squared distances (double) and of
+// arrival times (float), and the result does not depend on the unit: points scaled by 2^k give
+// the same samples.
+struct Scaled_frame
+{
+  double scale = 1;                          // multiplies user coordinates and lengths
+  std::array<double, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}}; // bounding box, scaled
+};
+
+template <class PointAt>
+Scaled_frame scaled_frame(std::size_t n, const PointAt& user_point_at)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 3> lo{{inf, inf, inf}}, hi{{-inf, -inf, -inf}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto p = user_point_at(i);
+    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    for (int a = 0; a < 3; ++a) {
+      if (!std::isfinite(c[a]))
+        throw Invalid_input("intrinsic_simplify_point_set(): point " + std::to_string(i) +
+                            " has a non-finite coordinate; remove or repair it first.");
+      lo[a] = (std::min)(lo[a], c[a]);
+      hi[a] = (std::max)(hi[a], c[a]);
+    }
+  }
+  Scaled_frame f;
+  // Half-extents, computed without overflow (the extent of [-1e308, 1e308] is not a double).
+  const double half = (std::max)({hi[0] / 2 - lo[0] / 2, hi[1] / 2 - lo[1] / 2, hi[2] / 2 - lo[2] / 2});
+  if (half > 0) f.scale = std::ldexp(1.0, -(std::ilogb(half) + 1));
+  for (int a = 0; a < 3; ++a) {
+    f.lo[a] = lo[a] * f.scale;
+    f.hi[a] = hi[a] * f.scale;
+  }
+  return f;
+}
+
+// Lengths of a density report, computed in the scaled frame, back in user units.
+inline void scale_lengths(Density_report& r, double factor)
+{
+  for (double* v : {&r.rho, &r.tolerance, &r.coverage_tolerance, &r.neighbor_tolerance, &r.mean_edge_length,
+                    &r.neighbor_edge_limit, &r.min_separation, &r.min_close_pair_graph_distance, &r.coverage_radius,
+                    &r.coverage_radius_of_reached_points, &r.max_neighbor_distance, &r.min_neighbor_distance})
+    *v *= factor;
+}
+
+inline std::string number(double v)
+{
+  std::ostringstream o;
+  o.precision(6);
+  o << v;
+  return o.str();
+}
+
+/// The cell of an input point whose component has no sample (`voronoi_cells`).
+constexpr std::size_t no_cell = (std::numeric_limits<std::size_t>::max)();
+
 /// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
 std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np)
@@ -75,13 +139,17 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   typedef typename NP_helper::Const_point_map PointMap;
   typedef typename NP_helper::Geom_traits Kernel;
+  typedef typename Kernel::Point_3 Point_3;
   typedef Offset_band_grid_3<Kernel> Band;
-  double farthest_distance = 0;
+  typedef Farthest_point_sampler_3<Band> Sampler;
   namespace ip = Intrinsic_simplification::internal_np;
+  const std::string who = "intrinsic_simplify_point_set(): ";
 
   const PointMap point_map = NP_helper::get_const_point_map(points, np);
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
-  if (n == 0) throw Invalid_input("intrinsic_simplify_point_set(): the point range is empty.");
+  if (n == 0) throw Invalid_input(who + "the point range is empty.");
+  if (n >= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw Invalid_input(who + std::to_string(n) + " points; at most 4294967294 are supported: split the input.");
 
   // How many samples: number_of_output_points, else select_percentage (default 10%), capped by n.
   const bool has_size = !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_output_points_t>::value;
@@ -89,55 +157,36 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const bool has_rho = !is_default_parameter<NamedParameters, ip::density_bound_t>::value;
   const double rho = choose_parameter(get_parameter(np, ip::density_bound), 0.0);
   if (has_rho && !(rho > 0 && std::isfinite(rho)))
-    throw Invalid_input("intrinsic_simplify_point_set(): density_bound is " + std::to_string(rho) +
-                        "; it must be finite and > 0.");
+    throw Invalid_input(who + "density_bound is " + number(rho) + "; it must be finite and > 0.");
   std::size_t target = n;
   if (has_size) {
     const double m = double(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_output_points), 0));
-    if (!(m >= 1)) throw Invalid_input("intrinsic_simplify_point_set(): number_of_output_points must be >= 1.");
+    if (!(m >= 1)) throw Invalid_input(who + "number_of_output_points is " + number(m) + "; it must be >= 1.");
     target = std::size_t((std::min)(m, double(n)));
   } else if (has_percentage || !has_rho) {
     const double pct = choose_parameter(get_parameter(np, CGAL::internal_np::select_percentage), 10.0);
     if (!(pct > 0 && pct <= 100))
-      throw Invalid_input("intrinsic_simplify_point_set(): select_percentage is " + std::to_string(pct) +
-                          "; it must be in (0, 100].");
+      throw Invalid_input(who + "select_percentage is " + number(pct) + "; it must be in (0, 100].");
     target = (std::max)(std::size_t(1), std::size_t(std::llround(double(n) * pct / 100.0)));
   }
   const std::function<bool(double)> callback =
       choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
   const unsigned int seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
 
-  // The band, from the average input spacing s.
-  const double s = default_offset_band_parameters<ConcurrencyTag>(points, point_map, 1.0, 2.0, 0).spacing;
+  // The band parameters given, checked in the caller's units.
   constexpr bool given_spacing = !is_default_parameter<NamedParameters, ip::grid_spacing_t>::value;
   constexpr bool given_radius = !is_default_parameter<NamedParameters, ip::offset_radius_t>::value;
-  // The expected output spacing: s times the square root of the size ratio, or rho.
-  const bool has_target = has_size || has_percentage || !has_rho;
-  double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho;
-  if (has_rho) output_spacing = (std::min)(output_spacing, rho);
-  Offset_band_parameters prm = simplification_band_parameters(
-      s, output_spacing, given_spacing ? std::optional<double>(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0)) : std::nullopt);
-  if (given_radius)
-    prm.radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
-  // The default band holds at most about 14 nodes per input point (user manual, "The Default Band"): its
-  // node limit follows the input, so that the limit is never what refuses a default call.
-  prm.max_nodes = choose_parameter(get_parameter(np, ip::max_band_nodes), (std::max)(prm.max_nodes, 16 * n));
-  // The band's own message names its parameters; say where they came from and what the caller can change.
-  auto make_band = [&]() {
-    try {
-      return Band(points, prm, point_map, ConcurrencyTag());
-    } catch (const Band_size_exceeded& e) {
-      throw Band_size_exceeded(
-          std::string(e.what()) + " intrinsic_simplify_point_set(): " +
-              (!given_spacing && !given_radius ? "the default grid spacing is 0.8 to 1.5 times the average spacing of the points (" +
-                                                     std::to_string(s) + "), the radius 2.5 times: give a larger grid_spacing or max_band_nodes, or split the input."
-                                               : std::string("a larger grid_spacing or a smaller offset_radius shrinks the band.")),
-          e.estimated_nodes, e.node_limit);
-    }
-  };
+  const double user_spacing = double(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0));
+  const double user_radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
+  if (given_spacing && !(user_spacing > 0 && std::isfinite(user_spacing)))
+    throw Invalid_input(who + "grid_spacing is " + number(user_spacing) + "; it must be finite and > 0.");
+  if (given_radius && !(user_radius > 0 && std::isfinite(user_radius)))
+    throw Invalid_input(who + "offset_radius is " + number(user_radius) + "; it must be finite and > 0.");
+  if (given_spacing && given_radius && !(user_radius >= user_spacing && user_radius <= 64 * user_spacing))
+    throw Invalid_input(who + "offset_radius is " + number(user_radius) + " with grid_spacing " + number(user_spacing) +
+                        "; the radius must be 1 to 64 grid spacings, so that every point has band nodes around it.");
 
   // Random access to the points: through the range's own iterators when they allow it, else a copy.
-  typedef typename Kernel::Point_3 Point_3;
   std::vector<Point_3> coordinates;
   constexpr bool random_access = std::is_base_of<std::random_access_iterator_tag,
       typename std::iterator_traits<typename PointRange::const_iterator>::iterator_category>::value;
@@ -145,46 +194,142 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     coordinates.reserve(n);
     for (const auto& item : points) coordinates.push_back(get(point_map, item));
   }
-  const auto point_at = [&](std::size_t i) -> Point_3 {
+  const auto user_point_at = [&](std::size_t i) -> Point_3 {
     if constexpr (random_access)
       return get(point_map, *(points.begin() + std::ptrdiff_t(i)));
     else
       return coordinates[i];
   };
-  // Before every insertion: the target not reached, the density bound not reached, and the
-  // callback not refusing.
+  const Scaled_frame frame = scaled_frame(n, user_point_at);
+  const double S = frame.scale;
+  const auto point_at = [&](std::size_t i) -> Point_3 {
+    const Point_3 p = user_point_at(i);
+    return Point_3(CGAL::to_double(p.x()) * S, CGAL::to_double(p.y()) * S, CGAL::to_double(p.z()) * S);
+  };
+  const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(point_at);
+  const auto all_points = boost::irange<std::size_t>(0, n);
+
+  // The band, from the average input spacing s (not needed when both band parameters are given).
+  Offset_band_parameters prm;
+  double s = 0;
+  if (!(given_spacing && given_radius)) {
+    s = average_spacing<ConcurrencyTag>(all_points, scaled_map, n);
+    if (!(s > 0))
+      throw Invalid_input(who + std::to_string(n) + " points at fewer than 7 distinct positions: the default offset "
+                                "band needs 7 to estimate the spacing; give both grid_spacing and offset_radius.");
+    // The expected output spacing: s times the square root of the size ratio, or rho.
+    const bool has_target = has_size || has_percentage || !has_rho;
+    double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho * S;
+    if (has_rho) output_spacing = (std::min)(output_spacing, rho * S);
+    prm = simplification_band_parameters(s, output_spacing,
+                                         given_spacing ? std::optional<double>(user_spacing * S) : std::nullopt);
+  } else
+    prm.spacing = user_spacing * S;
+  if (given_radius) prm.radius = user_radius * S;
+  if (!(prm.radius >= prm.spacing && prm.radius <= 64 * prm.spacing))
+    throw Invalid_input(who + (given_spacing ? "grid_spacing is " : "offset_radius is ") +
+                        number((given_spacing ? prm.spacing : prm.radius) / S) + " with " +
+                        (given_spacing ? "offset_radius " : "grid_spacing ") +
+                        number((given_spacing ? prm.radius : prm.spacing) / S) + " (default: from the average spacing " +
+                        number(s / S) + "); the radius must be 1 to 64 grid spacings: change the one given.");
+  // The default band holds at most about 14 nodes per input point (user manual, "The Default Band"): its
+  // node limit follows the input, so that the limit is never what refuses a default call.
+  const std::size_t node_limit = choose_parameter(get_parameter(np, ip::max_band_nodes), (std::max)(prm.max_nodes, 16 * n));
+  const std::string band_origin = !given_spacing && !given_radius
+      ? "the default grid spacing is 0.8 to 1.5 times the average spacing of the points (" + number(s / S) +
+            "), the radius 2.5 times"
+      : std::string("grid_spacing ") + number(prm.spacing / S) + ", offset_radius " + number(prm.radius / S);
+
+  // Groups of points that each fit in one band grid (one group unless the points lie far apart).
+  const double h = prm.spacing, r = prm.radius;
+  const double max_extent = 0.99 * (double(Band::max_cells_per_axis) * h) - 2 * (r + h);
+  Band_groups groups = band_groups(n, point_at, frame.lo, frame.hi, 2 * (r + h), max_extent);
+  if (groups.oversized_extent > 0)
+    throw Invalid_input(who + "a connected part of the points spans " + number(groups.oversized_extent / S) +
+                        " along an axis, more than the band's " + std::to_string(Band::max_cells_per_axis) +
+                        " grid cells (" + band_origin + "): give a larger grid_spacing, or split the input.");
+  const std::size_t number_of_groups = groups.members.empty() ? 1 : groups.members.size();
+
+  // One band and one sampler per group; a group's local point j is the input point global(g, j).
+  const auto global = [&](std::size_t g, std::size_t j) { return groups.members.empty() ? j : groups.members[g][j]; };
+  std::vector<std::unique_ptr<Band> > bands;
+  std::vector<std::unique_ptr<Sampler> > samplers;
+  std::size_t nodes = 0;
+  for (std::size_t g = 0; g < number_of_groups; ++g) {
+    prm.max_nodes = node_limit - (std::min)(nodes, node_limit);
+    try {
+      if (groups.members.empty())
+        bands.push_back(std::make_unique<Band>(all_points, prm, scaled_map, ConcurrencyTag()));
+      else
+        bands.push_back(std::make_unique<Band>(groups.members[g], prm, scaled_map, ConcurrencyTag()));
+    } catch (const Band_size_exceeded& e) {
+      throw Band_size_exceeded(who + "the offset band would hold about " + std::to_string(nodes + e.estimated_nodes) +
+                                   " nodes, more than max_band_nodes = " + std::to_string(node_limit) + " (" +
+                                   band_origin + "): give a larger grid_spacing" + (given_radius ? " or a smaller offset_radius" : "") +
+                                   ", a larger max_band_nodes, or split the input.",
+                               nodes + e.estimated_nodes, node_limit);
+    }
+    nodes += bands.back()->number_of_nodes();
+    samplers.push_back(std::make_unique<Sampler>(
+        *bands.back(), [&, g](std::size_t j) { return point_at(global(g, j)); },
+        seed + 0x9E3779B9u * unsigned(g))); // the seed itself for the first group
+  }
+
+  // Farthest point sampling over the groups: while a component has no sample, a point of the
+  // largest such; then the group of the farthest point. Before every insertion: the target not
+  // reached, the density bound not reached, and the callback not refusing.
+  const auto next = [&]() -> std::pair<std::size_t, double> {
+    std::size_t best = number_of_groups, best_size = 0;
+    for (std::size_t g = 0; g < number_of_groups; ++g) {
+      const std::size_t c = samplers[g]->largest_unsampled_component();
+      if (c > best_size) best = g, best_size = c;
+    }
+    if (best != number_of_groups) return {best, std::numeric_limits<double>::infinity()};
+    double radius = -1;
+    for (std::size_t g = 0; g < number_of_groups; ++g) {
+      const double t = double(samplers[g]->next_insertion_radius());
+      if (t > radius) best = g, radius = t;
+    }
+    return {best, radius};
+  };
   std::vector<std::size_t> indices;
-  std::vector<double> radii;
-  {
-    const Band band = make_band();
-    typedef Farthest_point_sampler_3<Band> Sampler;
-    Sampler sampler(band, point_at, seed);
-    bool interrupted = false;
-    sampler.insert_while([&] {
-      const std::size_t done = sampler.samples().size();
-      if (done >= target || (has_rho && sampler.farthest_distance() < rho)) return false;
-      interrupted = callback && !callback(double(done) / double(target));
-      return !interrupted;
-    });
-    if (callback) callback(1.0);
-    for (const auto& smp : sampler.samples()) {
-      indices.push_back(smp.point);
-      radii.push_back(double(smp.insertion_radius));
-    }
-    if constexpr (!std::is_same<decltype(get_parameter(np, ip::voronoi_cells)), CGAL::internal_np::Param_not_found>::value) {
-      std::vector<std::size_t> cells(n);
-      for (std::size_t i = 0; i < n; ++i) cells[i] = sampler.cell(i);
-      get_parameter(np, ip::voronoi_cells).get() = cells;
-    }
-    farthest_distance = double(sampler.farthest_distance());
-  } // the band and the sampler freed before the check
+  std::vector<double> radii; // user units
+  std::vector<std::vector<std::size_t> > rank_in_output(number_of_groups); // per group, per local sample
+  for (;;) {
+    const std::size_t done = indices.size();
+    if (done >= target) break;
+    const auto [g, radius] = next();
+    if (!(radius > 0) || (has_rho && radius < rho * S)) break;
+    if (callback && !callback(double(done) / double(target))) break;
+    const auto* sample = samplers[g]->insert_next();
+    CGAL_assertion(sample != nullptr);
+    if (sample == nullptr) break;
+    rank_in_output[g].push_back(done);
+    indices.push_back(global(g, sample->point));
+    radii.push_back(double(sample->insertion_radius) / S);
+  }
+  if (callback) callback(1.0);
+  const double farthest_distance = next().second; // scaled frame
+  if constexpr (!std::is_same<decltype(get_parameter(np, ip::voronoi_cells)), CGAL::internal_np::Param_not_found>::value) {
+    std::vector<std::size_t>& cells = get_parameter(np, ip::voronoi_cells).get();
+    cells.assign(n, no_cell);
+    for (std::size_t g = 0; g < number_of_groups; ++g)
+      for (std::size_t j = 0, m = bands[g]->number_of_input_points(); j < m; ++j) {
+        const std::size_t c = samplers[g]->cell(j);
+        if (c < rank_in_output[g].size()) cells[global(g, j)] = rank_in_output[g][c];
+      }
+  }
+  samplers.clear(); // the bands and the samplers freed before the check
+  bands.clear();
   assign_output(np, ip::insertion_radii, radii);
   if constexpr (!std::is_same<decltype(get_parameter(np, ip::density_report)), CGAL::internal_np::Param_not_found>::value) {
     std::vector<Point_3> sample_points;
     for (std::size_t i : indices) sample_points.push_back(point_at(i));
-    get_parameter(np, ip::density_report).get() =
-        Neighbor_graph_density_checker<Kernel>(points, point_map, Neighbor_graph_density_checker<Kernel>::default_k,
-                                               ConcurrencyTag())(sample_points, farthest_distance);
+    typedef Neighbor_graph_density_checker<Kernel> Checker;
+    Density_report report = Checker(all_points, scaled_map, Checker::default_k, ConcurrencyTag())(
+        sample_points, farthest_distance);
+    scale_lengths(report, 1 / S);
+    get_parameter(np, ip::density_report).get() = report;
   }
   return indices;
 }

@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_DENSITY_GUARANTEE_CHECKER_H
 
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
+#include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
 
 #include <CGAL/number_utils.h>
 #include <CGAL/property_map.h>
@@ -47,7 +48,7 @@ struct Density_report
   double coverage_tolerance = 0;      ///< absolute tolerance of the coverage clause
   double neighbor_tolerance = 0;      ///< absolute tolerance of the neighbour clause
   unsigned int k = 0;                 ///< neighbours per input point in the graph
-  double mean_edge_length = 0;        ///< mean length of the graph's edges (the input's scale)
+  double mean_edge_length = 0;        ///< mean length of the graph's edges (the input's scale), outliers' edges left out: those longer than 4 times the median over points of their mean edge length
   double neighbor_edge_limit = 0;     ///< the longest shared edge that makes two samples neighbours
   std::size_t number_of_input_points = 0;
   std::size_t number_of_samples = 0;
@@ -877,13 +878,25 @@ private:
         }
     }
 
-    // Mean edge length: each edge appears in the rows of both its ends.
+    // Mean edge length (each edge appears in the rows of both its ends), of the edges no longer
+    // than internal::outlier_limit() of the nodes' mean neighbour distances: an outlier's edges,
+    // as long as its distance to the scan, would inflate the tolerances.
+    std::vector<double> row_mean(m, 0);
+    for (std::size_t t = 0; t < m && kk_ > 0; ++t) {
+      for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) row_mean[t] += knn_length_[e];
+      row_mean[t] /= double(kk_);
+    }
+    const double limit = internal::outlier_limit(std::move(row_mean));
     double sum = 0;
-    for (std::size_t e = 0; e < knn_length_.size(); ++e) sum += knn_length_[e];
-    for (std::size_t e = 0; e < extra_length_.size(); ++e) sum += extra_length_[e];
-    const std::size_t entries = knn_length_.size() + extra_length_.size();
-    number_of_edges_ = entries / 2;
-    mean_edge_length_ = entries > 0 ? sum / double(entries) : 0;
+    std::size_t kept = 0;
+    for (const auto* lengths : {&knn_length_, &extra_length_})
+      for (std::size_t e = 0; e < lengths->size(); ++e)
+        if ((*lengths)[e] <= limit) {
+          sum += (*lengths)[e];
+          ++kept;
+        }
+    number_of_edges_ = (knn_length_.size() + extra_length_.size()) / 2;
+    mean_edge_length_ = kept > 0 ? sum / double(kept) : 0;
     internal::release_free_memory();
   }
 

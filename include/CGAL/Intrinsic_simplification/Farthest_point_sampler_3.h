@@ -118,6 +118,25 @@ public:
     return farthest_.empty() ? Time(0) : farthest_.top().t;
   }
 
+  /*!
+  The insertion radius of the next sample, which `insert_next()` would insert: infinity while a
+  component has no sample, 0 when every input point is at distance 0 from the samples. Unlike
+  `farthest_distance()` (an upper bound), the top point is evaluated again first (see the class
+  documentation), so this is the largest distance from an input point to the samples.
+  */
+  Time next_insertion_radius()
+  {
+    if (!components_.all_sampled()) return Solver::infinity();
+    if (farthest_.empty()) return Time(0);
+    verify_top();
+    const Entry top = farthest_.top();
+    return is_sample_[point_of_slot_[top.slot]] ? Time(0) : top.t;
+  }
+
+  /// The size (in nodes) of the largest component without a sample, 0 when every one has one:
+  /// the next sample is a point of it.
+  std::size_t largest_unsampled_component() const { return components_.largest_unsampled_size(); }
+
   /// The distance of input point `i` to the samples.
   Time distance(std::size_t i) const { return Time(nearest(i).first); }
   /// The rank of the sample nearest to input point `i` (the Voronoi cell that holds it), or

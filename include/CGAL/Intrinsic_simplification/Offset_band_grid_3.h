@@ -6,11 +6,11 @@
 
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
+#include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
-#include <CGAL/compute_average_spacing.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
@@ -105,9 +105,12 @@ private:
   // A missing link holds index_mask, which is null_node(): decoding is one mask.
   static Node unlink(std::uint32_t link) { return Node(link & index_mask); }
   static constexpr int coordinate_bits = 21;
-  static constexpr std::int64_t max_cells_per_axis = (std::int64_t(1) << coordinate_bits) - 2;
 
 public:
+  /// The most grid cells along an axis: the points' extent plus twice the largest radius, in grid
+  /// spacings, must stay below it.
+  static constexpr std::int64_t max_cells_per_axis = (std::int64_t(1) << coordinate_bits) - 2;
+
   /// \name Creation
   /// @{
 
@@ -775,11 +778,11 @@ void Offset_band_grid_3<GeomTraits>::build(const PointRange& points, const Offse
 
 namespace internal {
 
-// The mean, over the query points `distinct[q * stride]` (q < `queries`), of the average distance
-// from the query to its 7 nearest points (itself, at distance 0, and 6 neighbours, as CGAL's
-// compute_average_spacing()), summed in ascending order. By a kd-tree over every point:
+// The spacing of each query point `distinct[q * stride]` (q < `queries`): the average distance
+// from it to its 7 nearest points (itself, at distance 0, and 6 neighbours, as CGAL's
+// compute_average_spacing()), by a kd-tree over every point.
 template <class ConcurrencyTag, class Point>
-double mean_neighbor_distance_by_tree(const std::vector<Point>& distinct, std::size_t stride, std::size_t queries)
+std::vector<double> neighbor_spacings(const std::vector<Point>& distinct, std::size_t stride, std::size_t queries)
 {
   typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
   typedef CGAL::Search_traits_3<Kernel> Traits;
@@ -787,19 +790,16 @@ double mean_neighbor_distance_by_tree(const std::vector<Point>& distinct, std::s
   // Leaves of 40 points instead of 10: the same neighbours, a 1.3 times faster build (1M points).
   typename Search::Tree tree(distinct.begin(), distinct.end(), typename Search::Splitter(40));
   tree.template build<ConcurrencyTag>();
-  std::vector<double> sums(queries, 0);
+  std::vector<double> spacing(queries, 0);
   for_each_index<ConcurrencyTag>(queries, [&](std::size_t q) {
     Search search(tree, distinct[q * stride], 7);
     double sum = 0;
     int count = 0;
     for (auto it = search.begin(); it != search.end(); ++it, ++count) sum += std::sqrt(CGAL::to_double(it->second));
-    sums[q] = count > 0 ? sum / count : 0;
+    spacing[q] = count > 0 ? sum / count : 0;
   });
-  double total = 0;
-  for (double v : sums) total += v;
-  return total / double(queries);
+  return spacing;
 }
-
 
 // The distinct positions of the `n` points, in Less_xyz_3 order: what the spacing estimates read.
 template <class ConcurrencyTag, class PointRange, class PointMap>
@@ -816,13 +816,12 @@ sorted_distinct_points(const PointRange& points, PointMap point_map, std::size_t
   return distinct;
 }
 
-// CGAL's average spacing over 6 neighbours, of the distinct positions: exact duplicates (merged
-// scans have many) would pull the estimate to 0, and a kd-tree cannot split a pile of identical
-// points (CGAL's recursion overflows the stack on 100k copies of one point). Above 200,000
-// distinct points the average is taken over 100,000 query points evenly spread in sorted order
+// The spacing of the distinct positions (robust_mean() of their neighbour spacings): exact
+// duplicates (merged scans have many) would pull it to 0, and a kd-tree cannot split a pile of
+// identical points (CGAL's recursion overflows the stack on 100k copies of one point). Above
+// 200,000 distinct points it is taken over 100,000 query points evenly spread in sorted order
 // (among every point): the same estimator on a sample, where querying every point costs seconds
-// per million (a grid of cells instead of the kd-tree was 1.02-1.08 times faster on a whole 1M-point
-// simplification: not kept).
+// per million.
 // Returns 0 when fewer than 7 positions are distinct.
 template <class ConcurrencyTag, class PointRange, class PointMap>
 double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
@@ -831,10 +830,8 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
   const std::size_t m = distinct.size();
   if (m < 7) return 0;
   const std::size_t sample_threshold = 200000, queries = 100000;
-  if (m <= sample_threshold)
-    return CGAL::to_double(CGAL::compute_average_spacing<ConcurrencyTag>(distinct, 6));
-  const std::size_t stride = m / queries;
-  return mean_neighbor_distance_by_tree<ConcurrencyTag>(distinct, stride, queries);
+  const std::size_t stride = m <= sample_threshold ? 1 : m / queries;
+  return robust_mean(neighbor_spacings<ConcurrencyTag>(distinct, stride, m <= sample_threshold ? m : queries));
 }
 
 } // namespace internal
@@ -842,10 +839,11 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
 /*!
 \ingroup PkgIntrinsicSimplificationRef
 
-Band parameters derived from the data. The grid spacing is `spacing_factor` times CGAL's
-average spacing `s` of the distinct point positions (`compute_average_spacing()` over 6
-neighbours, exact duplicates ignored; above 200,000 distinct points, averaged over 100,000 evenly
-spread query points), but no finer than the bounding-box diagonal divided by `cells_per_diagonal`
+Band parameters derived from the data. The grid spacing is `spacing_factor` times the average
+spacing `s` of the distinct point positions: each point's spacing is its average distance to its
+6 nearest neighbours (as `compute_average_spacing()`), and `s` is the mean of those at most 4 times
+their median, so that outliers do not inflate it (exact duplicates ignored; above 200,000 distinct
+points, over 100,000 evenly spread query points), but no finer than the bounding-box diagonal divided by `cells_per_diagonal`
 (0: no limit). The radius is `radius_factor` times the spacing. With the defaults (`h = s`,
 `r = 2.5 h`) the balls of neighbouring points overlap and the band is five nodes thick; since
 `Fast_marching_3` measures straight segments exactly, the grid only has to keep the band's shape.

@@ -87,13 +87,18 @@ public:
   std::size_t number_of_components() const { return size_.size(); }
   bool all_sampled() const { return number_sampled_ == size_.size(); }
 
+  /// The size of the largest component without a sample, 0 when every one has one.
+  std::size_t largest_unsampled_size() const
+  {
+    const std::size_t c = largest_unsampled();
+    return c == size_.size() ? 0 : size_[c];
+  }
+
   /// A random input point (from `random`) of the largest component without a sample (the first
   /// such on ties), whose component then counts as sampled. Precondition: `!all_sampled()`.
   std::size_t take_unsampled(std::mt19937& random)
   {
-    std::size_t best = size_.size();
-    for (std::size_t c = 0; c < size_.size(); ++c)
-      if (!sampled_[c] && (best == size_.size() || size_[c] > size_[best])) best = c;
+    const std::size_t best = largest_unsampled();
     const std::size_t first = points_begin_[best], count = points_begin_[best + 1] - first;
     const std::size_t point = points_[first + std::uniform_int_distribution<std::size_t>(0, count - 1)(random)];
     mark_sampled(best); // may free points_
@@ -107,6 +112,15 @@ public:
   }
 
 private:
+  // The largest component without a sample (the first such on ties), or size_.size().
+  std::size_t largest_unsampled() const
+  {
+    std::size_t best = size_.size();
+    for (std::size_t c = 0; c < size_.size(); ++c)
+      if (!sampled_[c] && (best == size_.size() || size_[c] > size_[best])) best = c;
+    return best;
+  }
+
   // Once every component has a sample the per-point lists are of no more use: freed (8 bytes per
   // input point, during the sampling's peak).
   void mark_sampled(std::size_t c)
