@@ -10,6 +10,7 @@ intrinsic_simplification_test(test_fast_marching)
 intrinsic_simplification_test(test_farthest_point_sampler)
 intrinsic_simplification_test(test_simplify)
 intrinsic_simplification_test(test_density_checker)
+intrinsic_simplification_test(test_bad_input)
 
 # The installed package works from a user's project (find_package + target_link_libraries).
 add_test(NAME install_and_use_package
@@ -70,29 +71,23 @@ if(TARGET intrinsic_simplify)
 
   # Bad and edge input files (issue 14): test/bad_input/bad_input.py makes each case's files in
   # the build tree, runs the tool and checks the exit code, the message, the output's point count
-  # and that the input is unchanged; one ctest test per case. Cases marked pending in its table
-  # exit 77 and are reported as skipped.
-  find_package(Python3 COMPONENTS Interpreter)
-  if(Python3_Interpreter_FOUND)
-    set(_bad_input "${CMAKE_CURRENT_SOURCE_DIR}/bad_input/bad_input.py")
-    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_bad_input}")
-    execute_process(COMMAND ${Python3_EXECUTABLE} "${_bad_input}" list
-                    OUTPUT_VARIABLE _bad_input_cases RESULT_VARIABLE _bad_input_rc)
-    if(NOT _bad_input_rc EQUAL 0)
-      message(FATAL_ERROR "bad_input.py list failed (${_bad_input_rc})")
-    endif()
-    string(REGEX REPLACE "\n$" "" _bad_input_cases "${_bad_input_cases}")
-    string(REPLACE "\n" ";" _bad_input_cases "${_bad_input_cases}")
-    foreach(_case IN LISTS _bad_input_cases)
-      add_test(NAME bad_input_${_case}
-               COMMAND ${Python3_EXECUTABLE} "${_bad_input}" --tool $<TARGET_FILE:intrinsic_simplify>
-                       --work "${CMAKE_CURRENT_BINARY_DIR}/bad_input" --data "${INTRINSIC_SIMPLIFICATION_DATA}"
-                       run ${_case})
-      set_tests_properties(bad_input_${_case} PROPERTIES SKIP_RETURN_CODE 77)
-    endforeach()
-  else()
-    message(WARNING "python3 not found: the bad_input_* tests of intrinsic_simplify are not registered")
+  # and that the input is unchanged; one ctest test per case.
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  set(_bad_input "${CMAKE_CURRENT_SOURCE_DIR}/bad_input/bad_input.py")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_bad_input}")
+  execute_process(COMMAND ${Python3_EXECUTABLE} "${_bad_input}" list
+                  OUTPUT_VARIABLE _bad_input_cases RESULT_VARIABLE _bad_input_rc)
+  if(NOT _bad_input_rc EQUAL 0)
+    message(FATAL_ERROR "bad_input.py list failed (${_bad_input_rc})")
   endif()
+  string(REGEX REPLACE "\n$" "" _bad_input_cases "${_bad_input_cases}")
+  string(REPLACE "\n" ";" _bad_input_cases "${_bad_input_cases}")
+  foreach(_case IN LISTS _bad_input_cases)
+    add_test(NAME bad_input_${_case}
+             COMMAND ${Python3_EXECUTABLE} "${_bad_input}" --tool $<TARGET_FILE:intrinsic_simplify>
+                     --work "${CMAKE_CURRENT_BINARY_DIR}/bad_input" --data "${INTRINSIC_SIMPLIFICATION_DATA}"
+                     run ${_case})
+  endforeach()
 endif()
 
 # The examples run on CGAL's data set.

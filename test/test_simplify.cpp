@@ -609,7 +609,7 @@ BOOST_AUTO_TEST_CASE(close_sheets_defeat_euclidean_farthest_point_sampling)
 }
 
 // Every reduction at the defaults, from 50 % to 0.1 %: never refused, the band within its stated
-// size (at most 14 nodes per input point, user manual "The Default Band"), the independent report
+// size (at most 12 nodes per input point, user manual "The Default Band"), the independent report
 // satisfied on the kitten scan from 0.1 to 10 % and on an armadillo sampling from 2.5 to 10 %.
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -641,7 +641,7 @@ BOOST_AUTO_TEST_CASE(every_reduction_at_the_defaults)
                          << " nodes per input point, report " << (report.ok() ? "ok" : "fails " + report.failed_clauses())
                          << ", min separation / rho " << report.min_separation / report.rho);
       BOOST_TEST(out.size() == m);
-      BOOST_TEST(nodes_per_point <= 14.0); // 13.4 measured on the armadillo at the finest grid, 0.8 s (50 %)
+      BOOST_TEST(nodes_per_point <= 12.0); // 9.4 measured on the armadillo at the finest grid, 0.9 s (50 %)
       // Known limits, warned about rather than asserted: the building scan at 1 % and less (issue
       // 15: where the scan is sparse the band is porous); the armadillo at 0.1 %, where rho spans
       // parts of the body that come within a band's width of each other, which the band joins and

@@ -52,21 +52,23 @@ void assign_output(const NP& np, Tag tag, const T& value)
 
 /// The default band of points of average spacing `s` simplified to an expected output spacing
 /// `output_spacing`: balls of radius `2.5 s`, so that the balls of neighbouring points overlap,
-/// on a grid of spacing `output_spacing / 2`, but no finer than `0.8 s` and no coarser than
+/// on a grid of spacing `output_spacing / 2`, but no finer than `0.9 s` and no coarser than
 /// `1.5 s`. Distances do not depend on the grid where segments are straight (`Fast_marching_3`),
 /// and every point is evaluated from the anchors of the nodes around it
 /// (`Farthest_point_sampler_3`), so the grid serves the band's shape (connected where the scan is,
 /// apart where the surface is: at most 1.5 s, then at least 2.5 nodes across) and the Voronoi
 /// cells: at about two nodes across, a cell may own no node next to a point it holds. Measured on
 /// a sphere of 200k points in exact geodesics: every insertion radius is the exact distance to the
-/// earlier samples from 50 % to 1 % kept. Nodes per input point: about 2 at 1.5 s (10 % kept and
-/// less), 6 at s, 11-13 at 0.8 s (50 %). A given `spacing` replaces the grid's, and the radius is
-/// then at least `2.5 / 1.5` of it.
+/// earlier samples from 50 % to 1 % kept (at 50 % on a grid of s, one radius was 0.968 of it: the
+/// floor 0.9 s keeps a margin). Nodes per input point: about 2 at 1.5 s (10 % kept and less), 6 at
+/// s, 7.7-9.4 at 0.9 s (50 %) on CGAL's kitten, ball and building scans and the armadillo, 12.6 on
+/// the radar scan. A given `spacing` replaces the grid's, and the radius is then at least
+/// `2.5 / 1.5` of it.
 inline Offset_band_parameters simplification_band_parameters(double s, double output_spacing,
                                                              std::optional<double> spacing = std::nullopt)
 {
   Offset_band_parameters prm;
-  prm.spacing = spacing ? *spacing : (std::min)(1.5 * s, (std::max)(0.8 * s, output_spacing / 2));
+  prm.spacing = spacing ? *spacing : (std::min)(1.5 * s, (std::max)(0.9 * s, output_spacing / 2));
   prm.radius = (std::max)(prm.spacing * 2.5 / 1.5, 2.5 * s);
   return prm;
 }
@@ -125,9 +127,6 @@ inline std::string number(double v)
   o << v;
   return o.str();
 }
-
-/// The cell of an input point whose component has no sample (`voronoi_cells`).
-constexpr std::size_t no_cell = (std::numeric_limits<std::size_t>::max)();
 
 /// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
@@ -232,11 +231,12 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
                         (given_spacing ? "offset_radius " : "grid_spacing ") +
                         number((given_spacing ? prm.radius : prm.spacing) / S) + " (default: from the average spacing " +
                         number(s / S) + "); the radius must be 1 to 64 grid spacings: change the one given.");
-  // The default band holds at most about 14 nodes per input point (user manual, "The Default Band"): its
-  // node limit follows the input, so that the limit is never what refuses a default call.
+  // The default band holds about 10 nodes per input point at most (13 on a scan as non-uniform as
+  // CGAL's radar; user manual, "The Default Band"): its node limit follows the input, so that the
+  // limit is never what refuses a default call.
   const std::size_t node_limit = choose_parameter(get_parameter(np, ip::max_band_nodes), (std::max)(prm.max_nodes, 16 * n));
   const std::string band_origin = !given_spacing && !given_radius
-      ? "the default grid spacing is 0.8 to 1.5 times the average spacing of the points (" + number(s / S) +
+      ? "the default grid spacing is 0.9 to 1.5 times the average spacing of the points (" + number(s / S) +
             "), the radius 2.5 times"
       : std::string("grid_spacing ") + number(prm.spacing / S) + ", offset_radius " + number(prm.radius / S);
 
@@ -370,7 +370,7 @@ the band (`Neighbor_graph_density_checker`).
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing half the expected output spacing within [0.8 s, 1.5 s]: about 2 nodes per input point at 11 % kept and less, 6 at 25 %, at most 14 at 50 %; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing half the expected output spacing within [0.9 s, 1.5 s]: about 2 nodes per input point at 11 % kept and less, 6 at 25 %, 8 to 10 at 50 % (13 on CGAL's radar scan, whose sparse parts hold whole balls); the node limit 16 per input point, at least 10^8) \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 

@@ -9,7 +9,7 @@ one is written (counted from the file; when none is, that none is left behind, t
 included), and that every input file is unchanged (sha256 before and after).
 
   bad_input.py list                                   the case names, one a line (for ctest)
-  bad_input.py --tool T --work W --data D run CASE... run cases (exit 77: a case marked pending)
+  bad_input.py --tool T --work W --data D run CASE... run cases
   bad_input.py --tool T --work W --data D all         run every case, print a table
 
 D is CGAL's data set (INTRINSIC_SIMPLIFICATION_DATA). Standard library only.
@@ -25,7 +25,6 @@ import struct
 import subprocess
 import sys
 
-SKIP = 77  # ctest SKIP_RETURN_CODE
 
 # ------------------------------------------------------------------------------------------------
 # Point sets and files
@@ -153,16 +152,16 @@ def output_properties(*names):
 # ------------------------------------------------------------------------------------------------
 # The cases. Each: files (name -> bytes, or a function of the data directory giving bytes), args
 # ({d}: the case directory, {data}: CGAL's data set), rc, regex, points (in the output {d}/out/...,
-# None when no output is expected), and optionally a check, a pending reason (the case is
-# registered but skipped), dirs (directories to make).
+# None when no output is expected), and optionally a check, dirs (directories to make) and keep
+# (files the tool must leave in the output directory).
 
 
 class Case:
     def __init__(self, name, args, rc, regex, files=None, points=None, output=None, check=None,
-                 pending=None, dirs=(), keep=()):
+                 dirs=(), keep=()):
         self.name, self.args, self.rc, self.regex = name, args, rc, regex
         self.files, self.points, self.output, self.check = files or {}, points, output, check
-        self.pending, self.dirs, self.keep = pending, dirs, keep
+        self.dirs, self.keep = dirs, keep
 
 
 S2000 = sphere(2000)
@@ -313,9 +312,8 @@ CASES = [
     Case("default_percent_10", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.ply"], 0, r'"kept": 521,', points=521),
 ]
 
-# Coordinates far from the unit scale: the library's fix is being done in include/ (issue 14).
-# library fix pending: registered, skipped (exit 77) until the library handles them.
-PENDING = "library fix pending"
+# Coordinates far from the unit scale, and an outlier: the library computes in a frame scaled by a
+# power of two and estimates the spacing robustly.
 for name, make in [("sphere_with_outlier", lambda: sphere(5000) + [(1000.0, 0.0, 0.0)]),
                    ("sphere_scaled_1e150", lambda: sphere(5000, 1e150)),
                    ("sphere_scaled_1e-150", lambda: sphere(5000, 1e-150)),
@@ -324,7 +322,7 @@ for name, make in [("sphere_with_outlier", lambda: sphere(5000) + [(1000.0, 0.0,
                    ("sphere_translated_1e9", lambda: sphere(5000, 1.0, 1e9))]:
     CASES.append(Case("coordinates_" + name, ["{d}/in.xyz", "-o", "{d}/out/out.ply", "--size", "200"], 0,
                       r'"kept": 200,', {"in.xyz": lambda data, make=make: xyz_text(make()).encode()},
-                      points=200, pending=PENDING))
+                      points=200))
 
 # ------------------------------------------------------------------------------------------------
 # Running
@@ -414,7 +412,6 @@ def main():
     ap.add_argument("--tool")
     ap.add_argument("--work")
     ap.add_argument("--data")
-    ap.add_argument("--run-pending", action="store_true", help="run the cases marked pending too")
     ap.add_argument("command", choices=["list", "run", "all"])
     ap.add_argument("cases", nargs="*")
     a = ap.parse_args()
@@ -428,15 +425,8 @@ def main():
     if unknown:
         ap.error("unknown cases: %s" % ", ".join(unknown))
     chosen = [by_name[n] for n in a.cases] if a.command == "run" else CASES
-    if a.command == "run" and all(c.pending for c in chosen) and not a.run_pending:
-        for c in chosen:
-            print("%s: skipped (%s)" % (c.name, c.pending))
-        return SKIP
     status = 0
     for c in chosen:
-        if c.pending and not a.run_pending:
-            print("%-36s skipped (%s)" % (c.name, c.pending))
-            continue
         failures, text = run_case(c, a.tool, a.work, a.data)
         message = [l for l in re.split(r"[\r\n]+", text) if l and not l.startswith("[") and '"density"' not in l]
         print("%-36s %s | %s" % (c.name, "FAIL: " + "; ".join(failures) if failures else "ok",

@@ -164,10 +164,16 @@ public:
     }
     is_sample_[s.point] = true;
     samples_.push_back(s);
-    // The sample is at distance 0 of itself, even when its home node is nearer to another sample.
+    // The sample is at distance 0 of itself, even when its home node is nearer to another sample,
+    // and so are the points at its position (same home node and offset): where cells are smaller
+    // than a node's spacing no front may reach them from it.
     const std::uint32_t slot = slot_of_point(s.point);
-    distance_[slot] = 0;
-    cell_[slot] = std::uint32_t(samples_.size() - 1);
+    const std::size_t tile = tile_of_slot(slot);
+    for (std::uint32_t k = tile_first_slot_[tile]; k != tile_first_slot_[tile + 1]; ++k)
+      if (k == slot || (node_in_tile_[k] == node_in_tile_[slot] && offset_[k] == offset_[slot])) {
+        distance_[k] = 0;
+        cell_[k] = std::uint32_t(samples_.size() - 1);
+      }
     mark_tile()(domain_.home_node(s.point));
     fmm_.add_source(point_at_slot(slot), typename Solver::Label(samples_.size() - 1));
     fmm_.sweep(mark_tile(), [this](Node m, Node n) { reach_across(m, n); });

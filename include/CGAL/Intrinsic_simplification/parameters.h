@@ -6,7 +6,9 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <cstddef>
 #include <functional>
+#include <limits>
 
 namespace CGAL {
 namespace Intrinsic_simplification {
@@ -21,6 +23,9 @@ enum insertion_radii_t { insertion_radii };
 enum voronoi_cells_t { voronoi_cells };
 enum density_report_t { density_report };
 } // namespace internal_np
+
+/// In `voronoi_cells`: the cell of an input point whose component of the band has no sample.
+constexpr std::size_t no_cell = (std::numeric_limits<std::size_t>::max)();
 
 /*!
 \ingroup PkgIntrinsicSimplificationRef
@@ -51,7 +56,7 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(offset_radius)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_band_nodes)
 /// Output: `std::vector<double>&` receiving the insertion radius of every sample, in output order.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(insertion_radii)
-/// Output: `std::vector<std::size_t>&` receiving, per input point (input order), the output rank of the sample whose Voronoi cell holds it.
+/// Output: `std::vector<std::size_t>&` receiving, per input point (input order), the output rank of the sample whose Voronoi cell holds it (`no_cell` when its component has no sample: the sampling was interrupted, or the components outnumber the points asked).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(voronoi_cells)
 /// Output: `Density_report&` receiving the independent check of the result.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
