@@ -13,6 +13,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
+#include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
+#include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 
 #include <algorithm>
 #include <cmath>
@@ -270,4 +272,24 @@ BOOST_AUTO_TEST_CASE(non_finite_points_are_refused_by_index)
   BOOST_TEST(std::equal(pts.begin(), pts.end(), copy.begin(), [](const Point& a, const Point& b) {
     return (a == b) || (std::isnan(a.x()) && std::isnan(b.x()));
   }));
+}
+
+// The engine's classes compute in the caller's unit: each refuses, up front and saying why, the
+// scales where its numbers would overflow or underflow (the function scales the points first).
+BOOST_AUTO_TEST_CASE(engine_classes_refuse_scales_they_cannot_compute)
+{
+  const std::vector<Point> sphere = analytic::sphere<Point>(2000, 1.0);
+  for (double scale : {1e-32, 1e32}) {
+    const std::vector<Point> pts = transformed(sphere, scale, 0);
+    IS::Offset_band_parameters prm;
+    prm.spacing = 0.05 * scale;
+    prm.radius = 0.125 * scale;
+    const std::string what = refusal<IS::Invalid_input>([&] { IS::Offset_band_grid_3<K> band(pts, prm); });
+    BOOST_TEST((contains(what, "outside [1e-30, 1e30]") && contains(what, "scale the points")));
+  }
+  for (double scale : {1e-32, 1e32}) {
+    const std::vector<Point> pts = transformed(sphere, scale, 0);
+    const std::string what = refusal<IS::Invalid_input>([&] { IS::Neighbor_graph_density_checker<K> checker(pts); });
+    BOOST_TEST((contains(what, "edge lengths (float)") && contains(what, "scale the points")));
+  }
 }

@@ -4,6 +4,7 @@
 #ifndef CGAL_INTRINSIC_SIMPLIFICATION_DENSITY_GUARANTEE_CHECKER_H
 #define CGAL_INTRINSIC_SIMPLIFICATION_DENSITY_GUARANTEE_CHECKER_H
 
+#include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 #include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
 
@@ -741,6 +742,9 @@ private:
     return dx * dx + dy * dy + dz * dz;
   }
 
+  // Where edge lengths (float) keep their precision: coordinates up to 1e30, edges from 1e-30.
+  static constexpr double max_coordinate = 1e30, min_edge_length = 1e-30;
+
   template <class ConcurrencyTag, class PointRange, class PointMap>
   void build(const PointRange& points, PointMap point_map, unsigned int k)
   {
@@ -764,7 +768,12 @@ private:
       for (auto it = points.begin(); it != points.end(); ++it, ++i) {
         const auto& q = get(point_map, *it);
         const Point p{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-        if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) sorted.push_back(Entry{p, i});
+        if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) continue;
+        if ((std::max)({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])}) > max_coordinate)
+          throw Invalid_input("Neighbor_graph_density_checker: point " + std::to_string(i) +
+                              " has a coordinate of magnitude above 1e30, where edge lengths (float) overflow;"
+                              " scale the points and rho first (intrinsic_simplify_point_set() does).");
+        sorted.push_back(Entry{p, i});
       }
     }
     internal::sort<ConcurrencyTag>(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
@@ -897,6 +906,13 @@ private:
         }
     number_of_edges_ = (knn_length_.size() + extra_length_.size()) / 2;
     mean_edge_length_ = kept > 0 ? sum / double(kept) : 0;
+    if (m > 1 && !(mean_edge_length_ >= min_edge_length)) {
+      std::ostringstream o;
+      o << "Neighbor_graph_density_checker: the mean edge length is " << mean_edge_length_
+        << ", below 1e-30, where edge lengths (float) underflow; scale the points and rho first"
+           " (intrinsic_simplify_point_set() does).";
+      throw Invalid_input(o.str());
+    }
     internal::release_free_memory();
   }
 

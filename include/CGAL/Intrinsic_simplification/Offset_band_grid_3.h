@@ -414,6 +414,15 @@ private:
     if (!(prm.spacing > 0) || !std::isfinite(prm.spacing))
       throw Invalid_input("Offset_band_grid_3: grid spacing is " + std::to_string(prm.spacing) +
                           "; it must be finite and > 0.");
+    // Arrival times are floats in the points' unit: a grid of 2^21 spacings of at most 1e30 keeps
+    // them far from overflow (3.4e38), spacings of at least 1e-30 far from underflow.
+    if (!(prm.spacing >= 1e-30 && prm.spacing <= 1e30)) {
+      std::ostringstream o;
+      o << "Offset_band_grid_3: grid spacing is " << prm.spacing
+        << ", outside [1e-30, 1e30], where arrival times (float) keep their precision; scale the points"
+           " first (intrinsic_simplify_point_set() does).";
+      throw Invalid_input(o.str());
+    }
     if (!prm.radii.empty() && prm.radii.size() != n)
       throw Invalid_input("Offset_band_grid_3: got " + std::to_string(prm.radii.size()) + " radii for " +
                           std::to_string(n) + " points; give one radius per point, or none.");
