@@ -293,3 +293,19 @@ BOOST_AUTO_TEST_CASE(engine_classes_refuse_scales_they_cannot_compute)
     BOOST_TEST((contains(what, "edge lengths (float)") && contains(what, "scale the points")));
   }
 }
+
+// Keeping every point cost 275 s and 5 GB on 20k points when the grid followed the output's
+// spacing down to an eighth of it: the default grid is now no finer than 0.9 input spacings, so the
+// band holds a bounded number of nodes per input point at any reduction, 100 % included.
+BOOST_AUTO_TEST_CASE(keeping_every_point_has_a_bounded_band)
+{
+  const std::vector<Point> sphere = analytic::sphere<Point>(20000, 1.0);
+  const double s = IS::default_offset_band_parameters(sphere, CGAL::Identity_property_map<Point>(), 1.0, 2.5, 0).spacing;
+  const IS::Offset_band_grid_3<K> band(sphere, IS::internal::simplification_band_parameters(s, s));
+  const double nodes_per_point = double(band.number_of_nodes()) / double(sphere.size());
+  BOOST_TEST_MESSAGE("keeping every point: " << nodes_per_point << " nodes per input point");
+  BOOST_TEST(nodes_per_point <= 12.0);
+  const Result all = simplify(sphere, sphere.size());
+  BOOST_TEST(all.out.size() == sphere.size());
+  BOOST_TEST(all.report.ok(), "fails " << all.report.failed_clauses());
+}
