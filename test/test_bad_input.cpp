@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(outliers_do_not_coarsen_the_band)
 }
 
 // Any finite coordinates: scaled by powers of two the result is the same bit for bit (radii
-// scaled exactly); scaled by 1e-300 to 1e300 or moved by 1e14, all points asked and a report that
+// scaled exactly); scaled by 1e-320 to 1e300 or moved by 1e14, all points asked and a report that
 // holds. Before the scaled frame: 1 point ("ok") at 1e-150, a refusal at 1e150 and 1e300, a failed
 // check at 1e40 (float times overflowed).
 BOOST_AUTO_TEST_CASE(any_finite_scale_or_position)
@@ -115,7 +115,7 @@ BOOST_AUTO_TEST_CASE(any_finite_scale_or_position)
     BOOST_TEST(same, "scaled by 2^" << exponent);
     BOOST_TEST(r.report.ok(), "2^" << exponent << ": fails " << r.report.failed_clauses());
   }
-  for (double scale : {1e-300, 1e-150, 1e40, 1e150, 1e300}) {
+  for (double scale : {1e-320, 1e-300, 1e-150, 1e40, 1e150, 1e300}) { // 1e-320: subnormal coordinates
     const Result r = simplify(transformed(sphere, scale, 0), 200);
     BOOST_TEST(r.out.size() == 200u, "scale " << scale);
     BOOST_TEST(r.report.ok(), "scale " << scale << ": fails " << r.report.failed_clauses());

@@ -80,8 +80,12 @@ inline Offset_band_parameters simplification_band_parameters(double s, double ou
 // the same samples.
 struct Scaled_frame
 {
-  double scale = 1;                          // multiplies user coordinates and lengths
+  // The scale 2^e as two factors, each a double even when 2^e is not (extents of subnormal size).
+  double factor[2] = {1, 1};
   std::array<double, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}}; // bounding box, scaled
+
+  double to_frame(double x) const { return x * factor[0] * factor[1]; }
+  double to_user(double x) const { return x / factor[0] / factor[1]; }
 };
 
 template <class PointAt>
@@ -103,21 +107,25 @@ Scaled_frame scaled_frame(std::size_t n, const PointAt& user_point_at)
   Scaled_frame f;
   // Half-extents, computed without overflow (the extent of [-1e308, 1e308] is not a double).
   const double half = (std::max)({hi[0] / 2 - lo[0] / 2, hi[1] / 2 - lo[1] / 2, hi[2] / 2 - lo[2] / 2});
-  if (half > 0) f.scale = std::ldexp(1.0, -(std::ilogb(half) + 1));
+  if (half > 0) {
+    const int e = -(std::ilogb(half) + 1);
+    f.factor[0] = std::ldexp(1.0, e / 2);
+    f.factor[1] = std::ldexp(1.0, e - e / 2);
+  }
   for (int a = 0; a < 3; ++a) {
-    f.lo[a] = lo[a] * f.scale;
-    f.hi[a] = hi[a] * f.scale;
+    f.lo[a] = f.to_frame(lo[a]);
+    f.hi[a] = f.to_frame(hi[a]);
   }
   return f;
 }
 
 // Lengths of a density report, computed in the scaled frame, back in user units.
-inline void scale_lengths(Density_report& r, double factor)
+inline void to_user_units(Density_report& r, const Scaled_frame& frame)
 {
   for (double* v : {&r.rho, &r.tolerance, &r.coverage_tolerance, &r.neighbor_tolerance, &r.mean_edge_length,
                     &r.neighbor_edge_limit, &r.min_separation, &r.min_close_pair_graph_distance, &r.coverage_radius,
                     &r.coverage_radius_of_reached_points, &r.max_neighbor_distance, &r.min_neighbor_distance})
-    *v *= factor;
+    *v = frame.to_user(*v);
 }
 
 inline std::string number(double v)
@@ -200,10 +208,11 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
       return coordinates[i];
   };
   const Scaled_frame frame = scaled_frame(n, user_point_at);
-  const double S = frame.scale;
+  const auto to_frame = [&](double x) { return frame.to_frame(x); }; // user units to the frame's
+  const auto to_user = [&](double x) { return frame.to_user(x); };   // and back
   const auto point_at = [&](std::size_t i) -> Point_3 {
     const Point_3 p = user_point_at(i);
-    return Point_3(CGAL::to_double(p.x()) * S, CGAL::to_double(p.y()) * S, CGAL::to_double(p.z()) * S);
+    return Point_3(to_frame(CGAL::to_double(p.x())), to_frame(CGAL::to_double(p.y())), to_frame(CGAL::to_double(p.z())));
   };
   const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(point_at);
   const auto all_points = boost::irange<std::size_t>(0, n);
@@ -218,34 +227,34 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
                                 "band needs 7 to estimate the spacing; give both grid_spacing and offset_radius.");
     // The expected output spacing: s times the square root of the size ratio, or rho.
     const bool has_target = has_size || has_percentage || !has_rho;
-    double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : rho * S;
-    if (has_rho) output_spacing = (std::min)(output_spacing, rho * S);
+    double output_spacing = has_target ? s * std::sqrt(double(n) / double(target)) : to_frame(rho);
+    if (has_rho) output_spacing = (std::min)(output_spacing, to_frame(rho));
     prm = simplification_band_parameters(s, output_spacing,
-                                         given_spacing ? std::optional<double>(user_spacing * S) : std::nullopt);
+                                         given_spacing ? std::optional<double>(to_frame(user_spacing)) : std::nullopt);
   } else
-    prm.spacing = user_spacing * S;
-  if (given_radius) prm.radius = user_radius * S;
+    prm.spacing = to_frame(user_spacing);
+  if (given_radius) prm.radius = to_frame(user_radius);
   if (!(prm.radius >= prm.spacing && prm.radius <= 64 * prm.spacing))
     throw Invalid_input(who + (given_spacing ? "grid_spacing is " : "offset_radius is ") +
-                        number((given_spacing ? prm.spacing : prm.radius) / S) + " with " +
+                        number(to_user(given_spacing ? prm.spacing : prm.radius)) + " with " +
                         (given_spacing ? "offset_radius " : "grid_spacing ") +
-                        number((given_spacing ? prm.radius : prm.spacing) / S) + " (default: from the average spacing " +
-                        number(s / S) + "); the radius must be 1 to 64 grid spacings: change the one given.");
+                        number(to_user(given_spacing ? prm.radius : prm.spacing)) + " (default: from the average spacing " +
+                        number(to_user(s)) + "); the radius must be 1 to 64 grid spacings: change the one given.");
   // The default band holds about 10 nodes per input point at most (13 on a scan as non-uniform as
   // CGAL's radar; user manual, "The Default Band"): its node limit follows the input, so that the
   // limit is never what refuses a default call.
   const std::size_t node_limit = choose_parameter(get_parameter(np, ip::max_band_nodes), (std::max)(prm.max_nodes, 16 * n));
   const std::string band_origin = !given_spacing && !given_radius
-      ? "the default grid spacing is 0.9 to 1.5 times the average spacing of the points (" + number(s / S) +
+      ? "the default grid spacing is 0.9 to 1.5 times the average spacing of the points (" + number(to_user(s)) +
             "), the radius 2.5 times"
-      : std::string("grid_spacing ") + number(prm.spacing / S) + ", offset_radius " + number(prm.radius / S);
+      : std::string("grid_spacing ") + number(to_user(prm.spacing)) + ", offset_radius " + number(to_user(prm.radius));
 
   // Groups of points that each fit in one band grid (one group unless the points lie far apart).
   const double h = prm.spacing, r = prm.radius;
   const double max_extent = 0.99 * (double(Band::max_cells_per_axis) * h) - 2 * (r + h);
   Band_groups groups = band_groups(n, point_at, frame.lo, frame.hi, 2 * (r + h), max_extent);
   if (groups.oversized_extent > 0)
-    throw Invalid_input(who + "a connected part of the points spans " + number(groups.oversized_extent / S) +
+    throw Invalid_input(who + "a connected part of the points spans " + number(to_user(groups.oversized_extent)) +
                         " along an axis, more than the band's " + std::to_string(Band::max_cells_per_axis) +
                         " grid cells (" + band_origin + "): give a larger grid_spacing, or split the input.");
   const std::size_t number_of_groups = groups.members.empty() ? 1 : groups.members.size();
@@ -299,14 +308,14 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     const std::size_t done = indices.size();
     if (done >= target) break;
     const auto [g, radius] = next();
-    if (!(radius > 0) || (has_rho && radius < rho * S)) break;
+    if (!(radius > 0) || (has_rho && radius < to_frame(rho))) break;
     if (callback && !callback(double(done) / double(target))) break;
     const auto* sample = samplers[g]->insert_next();
     CGAL_assertion(sample != nullptr);
     if (sample == nullptr) break;
     rank_in_output[g].push_back(done);
     indices.push_back(global(g, sample->point));
-    radii.push_back(double(sample->insertion_radius) / S);
+    radii.push_back(to_user(double(sample->insertion_radius)));
   }
   if (callback) callback(1.0);
   const double farthest_distance = next().second; // scaled frame
@@ -328,7 +337,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     typedef Neighbor_graph_density_checker<Kernel> Checker;
     Density_report report = Checker(all_points, scaled_map, Checker::default_k, ConcurrencyTag())(
         sample_points, farthest_distance);
-    scale_lengths(report, 1 / S);
+    to_user_units(report, frame);
     get_parameter(np, ip::density_report).get() = report;
   }
   return indices;
