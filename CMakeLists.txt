@@ -34,14 +34,46 @@ add_library(intrinsic_simplification_warnings INTERFACE)
 target_compile_options(intrinsic_simplification_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wno-unused-parameter -Wno-deprecated-declarations>)
 
-# Programs link the package, TBB when present, and the warnings; they find CGAL's data set
-# through INTRINSIC_SIMPLIFICATION_DATA.
+# Sanitizers for everything built here (not propagated to users: the installed package carries no
+# such flag): a comma-separated list for -fsanitize=, e.g.
+#   -DINTRINSIC_SIMPLIFICATION_SANITIZE=address,undefined
+# (scripts/test.sh runs the whole suite so in BUILD_DIR-sanitize/). Every finding is fatal
+# (-fno-sanitize-recover=all: a UBSan report fails the test as an ASan one does). -O1 -g1 come
+# after the build type's flags, so they win over its -O level: a short run with stacks that name
+# every frame, inlined ones included, with file and line (-g1 is line tables and function names;
+# full -g would add a sixth to the compile time for local variables only a debugger reads).
+# NDEBUG follows the build type. The benchmarks, which ctest does not run, are left out of `all`
+# (a quarter of the sanitized compile time); `--target benchmark_...` builds one.
+set(INTRINSIC_SIMPLIFICATION_SANITIZE "" CACHE STRING
+    "Sanitizers for the programs built here, as for -fsanitize= (e.g. address,undefined); empty: none")
+add_library(intrinsic_simplification_sanitize INTERFACE)
+if(INTRINSIC_SIMPLIFICATION_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "INTRINSIC_SIMPLIFICATION_SANITIZE needs GCC or Clang")
+  endif()
+  if(NOT INTRINSIC_SIMPLIFICATION_SANITIZE MATCHES "^[a-z-]+(,[a-z-]+)*$")
+    message(FATAL_ERROR "INTRINSIC_SIMPLIFICATION_SANITIZE: a comma-separated list of sanitizers, "
+                        "e.g. address,undefined; got '${INTRINSIC_SIMPLIFICATION_SANITIZE}'")
+  endif()
+  set(_sanitize_flags -fsanitize=${INTRINSIC_SIMPLIFICATION_SANITIZE} -fno-sanitize-recover=all)
+  target_compile_options(intrinsic_simplification_sanitize INTERFACE
+    ${_sanitize_flags} -fno-omit-frame-pointer -O1 -g1)
+  target_link_options(intrinsic_simplification_sanitize INTERFACE ${_sanitize_flags})
+  message(STATUS "Sanitizers: ${INTRINSIC_SIMPLIFICATION_SANITIZE} (-O1 -g1; benchmarks not in all)")
+endif()
+
+# Programs link the package, TBB when present, the warnings and the sanitizers; they find CGAL's
+# data set through INTRINSIC_SIMPLIFICATION_DATA.
 function(intrinsic_simplification_program name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE Intrinsic_simplification intrinsic_simplification_warnings)
+  target_link_libraries(${name} PRIVATE Intrinsic_simplification intrinsic_simplification_warnings
+                                        intrinsic_simplification_sanitize)
   target_compile_definitions(${name} PRIVATE INTRINSIC_SIMPLIFICATION_DATA="${INTRINSIC_SIMPLIFICATION_DATA}")
   if(TARGET CGAL::TBB_support)
     target_link_libraries(${name} PRIVATE CGAL::TBB_support)
+  endif()
+  if(INTRINSIC_SIMPLIFICATION_SANITIZE AND name MATCHES "^benchmark_")
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
   endif()
 endfunction()
 
