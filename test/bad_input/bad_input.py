@@ -309,6 +309,10 @@ CASES = [
     # The building scan at 100 points is a known limit of the report (README, issue 15).
     Case("density_report_fails_exit_3", ["{data}/points_3/building.ply"] + OUT_PLY, 3,
          r"density check failed: .*exit code 3", points=100),
+    # A density bound finer than the points: every distinct position, the band's defaults unchanged
+    # (on 641d607 a message about an offset radius and a grid spacing the tool has no option for).
+    Case("rho_finer_than_the_points", ["{d}/in.xyz", "-o", "{d}/out/out.ply", "--rho", "1e-9"], 0,
+         r'"kept": 2000,', {"in.xyz": xyz_text(S2000).encode()}, points=2000),
     Case("default_percent_10", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.ply"], 0, r'"kept": 521,', points=521),
 ]
 
