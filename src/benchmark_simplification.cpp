@@ -83,7 +83,6 @@ namespace ISP = CGAL::Intrinsic_simplification::parameters;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
-typedef IS::Offset_band_grid_3<K> Band;
 typedef IS::Neighbor_graph_density_checker<K> Checker;
 // <const Point>: with <Point>, CGAL 5.5's compute_average_spacing() on a const range does not compile.
 typedef CGAL::Identity_property_map<const Point> Point_map;
@@ -291,7 +290,9 @@ std::vector<Point> run_ours(const std::vector<Point>& points, std::size_t M, Mea
   return out;
 }
 
-// The default band of ours for N -> M, as intrinsic_simplify_point_set() builds it.
+// The default band of ours for N -> M: its grid spacing h and smallest ball radius r (the uniform
+// one, from the spacing s; the adaptive balls grow from it), and its node count, from an untimed
+// call of intrinsic_simplify_point_set().
 struct Band_info
 {
   double s = 0, h = 0, r = 0;
@@ -306,7 +307,10 @@ Band_info ours_band(const std::vector<Point>& points, std::size_t M)
       IS::internal::simplification_band_parameters(b.s, b.s * std::sqrt(double(points.size()) / double(M)));
   b.h = prm.spacing;
   b.r = prm.radius;
-  b.nodes = Band(points, prm, Point_map(), Fast_tag()).number_of_nodes();
+  std::vector<Point> out;
+  CGAL::intrinsic_simplify_point_set<Fast_tag>(
+      points, std::back_inserter(out),
+      ISP::combine(ISP::number_of_band_nodes(std::ref(b.nodes)), CGAL::parameters::number_of_output_points(M)));
   return b;
 }
 
@@ -541,7 +545,7 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
 
   // Untimed: ours' band (for its node count), the tunings.
   const Band_info band = ours_band(points, M);
-  std::printf("ours' default band: average spacing s = %.5g, h = %.5g (%.2f s), r = %.5g (%.2f s), %s nodes"
+  std::printf("ours' default band: average spacing s = %.5g, h = %.5g (%.2f s), balls from r = %.5g (%.2f s), %s nodes"
               " (%.2f per input point)\n",
               band.s, band.h, band.h / band.s, band.r, band.r / band.s, count(band.nodes).c_str(),
               double(band.nodes) / double(N));

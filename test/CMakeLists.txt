@@ -11,6 +11,7 @@ intrinsic_simplification_test(test_farthest_point_sampler)
 intrinsic_simplification_test(test_simplify)
 intrinsic_simplification_test(test_density_checker)
 intrinsic_simplification_test(test_bad_input)
+intrinsic_simplification_test(test_enhanced_neighborhoods)
 
 # The installed package works from a user's project (find_package + target_link_libraries).
 add_test(NAME install_and_use_package

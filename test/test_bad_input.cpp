@@ -154,8 +154,29 @@ BOOST_AUTO_TEST_CASE(far_apart_parts_get_bands_of_their_own)
   const Result two = simplify(spheres, 200);
   BOOST_TEST(two.out.size() == 200u);
   BOOST_TEST(two.report.ok(), "fails " << two.report.failed_clauses());
-  const auto far = std::count_if(two.out.begin(), two.out.end(), [](const Point& p) { return p.x() > 1e5; });
-  BOOST_TEST(std::abs(far - 100) <= 2);
+  // Each sphere a farthest point sampling of its own: every insertion radius (from the 20th of the
+  // sphere on) within 2 % of the exact great-circle distance to the earlier samples of that
+  // sphere (measured: -1.6 % at worst, the band's straight segments cutting inside the sphere),
+  // and the two shares about equal (two random samplings of the same sphere: the sequences differ,
+  // 96 and 104 measured).
+  for (const bool far_sphere : {false, true}) {
+    std::vector<Point> own;
+    std::vector<double> radius;
+    for (std::size_t k = 0; k < two.out.size(); ++k)
+      if ((two.out[k].x() > 1e5) == far_sphere) {
+        own.emplace_back(far_sphere ? two.out[k].x() - 1e6 : two.out[k].x(), two.out[k].y(), two.out[k].z());
+        radius.push_back(two.radii[k]);
+      }
+    double worst = 0;
+    for (std::size_t k = 20; k < own.size(); ++k) {
+      double exact = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < k; ++j) exact = (std::min)(exact, analytic::sphere_geodesic(own[k], own[j], 1.0));
+      worst = (std::max)(worst, std::abs(radius[k] / exact - 1));
+    }
+    BOOST_TEST_MESSAGE("sphere " << far_sphere << ": " << own.size() << " samples, radii within " << worst << " of exact");
+    BOOST_TEST(worst <= 0.02);
+    BOOST_TEST(std::abs(double(own.size()) - 100) <= 6);
+  }
 }
 
 // The count contract: min(m, number of distinct positions) points, whatever the distribution.

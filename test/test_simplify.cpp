@@ -26,6 +26,7 @@
 #include <list>
 #include <map>
 #include <stdexcept>
+#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -172,13 +173,11 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
   check_density_guarantee({"sphere 1000", analytic::sphere<Point>(50000, 1.0), 1000});
 }
 
-// Known failure, issue 15: the building scan's density varies, and with one ball radius for the
-// whole band (2.5 times the average spacing) the band is porous where the scan is sparse: the
-// fronts detour, and two samples the k-NN graph finds 0.91 apart were measured at least rho = 1.04
-// apart in the band (the separation and neighbour clauses fail; a uniform radius of 4 s passes here
-// but bridges gaps elsewhere). Adaptive radii are the fix; this case then passes, and the expected
-// failure count must go.
-BOOST_AUTO_TEST_CASE(density_guarantee_on_the_building_scan, *boost::unit_test::expected_failures(1))
+// The building scan's density varies (scan lines): with one ball radius for the whole band the
+// band was porous where the scan is sparse, the fronts detoured, and two samples the k-NN graph
+// finds 0.91 apart were measured at least rho = 1.04 apart in the band. The adaptive balls
+// (Enhanced_neighborhoods, adaptive_offset_radii) close it.
+BOOST_AUTO_TEST_CASE(density_guarantee_on_the_building_scan)
 {
   check_density_guarantee({"building 2000", read_data_points("points_3/building.ply"), 2000});
 }
@@ -261,6 +260,60 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
       coverage = (std::max)(coverage, d);
     }
     check_in_exact_geodesics(c.name, c.pts, r, to_predecessors, coverage);
+  }
+}
+
+namespace {
+// Points on the unit sphere with a density growing linearly in z, `ratio` times higher at the
+// north pole than at the south pole (rejection sampling of a uniform sampling).
+std::vector<Point> sphere_with_density_ratio(std::size_t n, double ratio, std::uint32_t seed)
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1, 1), phi(0, 2 * analytic::pi), accept(0, 1);
+  std::vector<Point> pts;
+  while (pts.size() < n) {
+    const double z = u(gen), a = phi(gen), s = std::sqrt(1 - z * z);
+    if (accept(gen) * ratio <= 1 + (ratio - 1) * (z + 1) / 2) pts.emplace_back(s * std::cos(a), s * std::sin(a), z);
+  }
+  return pts;
+}
+} // namespace
+
+// Non-uniform density (paper 3.3.3): on spheres whose density varies 1:10 and 1:30 from pole to
+// pole, the simplification is as even in exact great-circle distances as on a uniform sampling
+// of the same size (exact coverage / separation within 10 %), and its samples are at least
+// 0.95 rho apart. With one ball radius for the whole band (2.5 times the average spacing) the
+// sparse pole's balls barely overlap, the band is porous there and the fronts detour: measured
+// at 50k -> 500, exact separation 0.89 rho at 1:10 and 0.65 rho at 1:30; with adaptive radii
+// 1.0006 rho at both, coverage / separation 0.999 (uniform 1.000).
+BOOST_AUTO_TEST_CASE(non_uniform_density_is_simplified_evenly)
+{
+  const std::size_t n = 50000, M = 500;
+  double uniform_ratio = 0;
+  for (double ratio : {1.0, 10.0, 30.0}) {
+    const std::vector<Point> pts = sphere_with_density_ratio(n, ratio, 7);
+    const Reported_result r = simplify_with_report(pts, M);
+    BOOST_REQUIRE(r.out.size() == M);
+    const double rho = r.radii.back();
+    double separation = std::numeric_limits<double>::infinity(), coverage = 0;
+    for (std::size_t a = 0; a < M; ++a)
+      for (std::size_t b = a + 1; b < M; ++b)
+        separation = (std::min)(separation, analytic::sphere_geodesic(r.out[a], r.out[b], 1.0));
+    for (const Point& p : pts) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const Point& q : r.out) d = (std::min)(d, analytic::sphere_geodesic(p, q, 1.0));
+      coverage = (std::max)(coverage, d);
+    }
+    const double even = coverage / separation;
+    if (ratio == 1) uniform_ratio = even;
+    BOOST_TEST_MESSAGE("density 1:" << ratio << ": rho " << rho << ", exact separation " << separation / rho
+                                    << " rho, coverage / separation " << even);
+    BOOST_TEST_CONTEXT("density 1:" << ratio)
+    {
+      BOOST_TEST(separation >= 0.95 * rho);
+      BOOST_TEST(even <= 1.1 * uniform_ratio);
+      BOOST_TEST(r.report.ok(), r.report.failed_clauses());
+    }
   }
 }
 
@@ -557,8 +610,10 @@ BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
   compare_with_cgal_simplifications({"kitten", read_data_points("points_3/kitten.xyz"), 500});
 }
 
-// Known failure, issue 15 (see density_guarantee_on_the_building_scan): the report fails, and the
-// porous band leaves ours less even than Euclidean sampling there (2.36 against 1.48).
+// Known failure, issue 15: at 1,000 points (1 %) the report's coverage and neighbour clauses fail
+// along the 12-nearest-neighbour graph, whose paths zigzag between the scan lines (on this scan
+// its coverage radius is 1.33 times the 48-neighbour graph's), and ours is less even than
+// Euclidean sampling in that metric (1.63 against 1.50). Separation holds (0.993 rho).
 BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification_on_the_building_scan, *boost::unit_test::expected_failures(2))
 {
   compare_with_cgal_simplifications({"building", read_data_points("points_3/building.ply"), 1000});
@@ -627,16 +682,16 @@ BOOST_AUTO_TEST_CASE(every_reduction_at_the_defaults)
       {"kitten", read_data_points("points_3/kitten.xyz")}, {"armadillo 60k", armadillo}, {"building", read_data_points("points_3/building.ply")}};
   for (const auto& scan : scans) {
     const std::vector<Point>& pts = scan.second;
-    const double s = IS::default_offset_band_parameters(pts, CGAL::Identity_property_map<Point>(), 1.0, 2.5, 0).spacing;
     for (double percent : {50.0, 25.0, 10.0, 5.0, 2.5, 1.0, 0.1}) {
       const std::size_t m = std::max<std::size_t>(1, std::size_t(std::llround(double(pts.size()) * percent / 100)));
-      const Band band(pts, IS::internal::simplification_band_parameters(s, s * std::sqrt(double(pts.size()) / double(m))));
-      const double nodes_per_point = double(band.number_of_nodes()) / double(pts.size());
       std::vector<Point> out;
       IS::Density_report report;
+      std::size_t nodes = 0;
       BOOST_CHECK_NO_THROW(CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(
           pts, std::back_inserter(out),
-          ISP::combine(ISP::density_report(std::ref(report)), CGAL::parameters::select_percentage(percent))));
+          ISP::combine(ISP::density_report(std::ref(report)), ISP::number_of_band_nodes(std::ref(nodes)),
+                       CGAL::parameters::select_percentage(percent))));
+      const double nodes_per_point = double(nodes) / double(pts.size());
       BOOST_TEST_MESSAGE(scan.first << " at " << percent << " %: " << out.size() << " points, " << nodes_per_point
                          << " nodes per input point, report " << (report.ok() ? "ok" : "fails " + report.failed_clauses())
                          << ", min separation / rho " << report.min_separation / report.rho);

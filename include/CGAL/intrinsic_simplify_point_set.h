@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFY_POINT_SET_H
 
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
+#include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
 #include <CGAL/Intrinsic_simplification/Farthest_point_sampler_3.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
@@ -183,6 +184,10 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   // The band parameters given, checked in the caller's units.
   constexpr bool given_spacing = !is_default_parameter<NamedParameters, ip::grid_spacing_t>::value;
   constexpr bool given_radius = !is_default_parameter<NamedParameters, ip::offset_radius_t>::value;
+  constexpr bool given_max_radius = !is_default_parameter<NamedParameters, ip::max_offset_radius_t>::value;
+  const double user_max_radius = double(choose_parameter(get_parameter(np, ip::max_offset_radius), 0.0));
+  if (given_max_radius && !(user_max_radius > 0 && std::isfinite(user_max_radius)))
+    throw Invalid_input(who + "max_offset_radius is " + number(user_max_radius) + "; it must be finite and > 0.");
   const double user_spacing = double(choose_parameter(get_parameter(np, ip::grid_spacing), 0.0));
   const double user_radius = double(choose_parameter(get_parameter(np, ip::offset_radius), 0.0));
   if (given_spacing && !(user_spacing > 0 && std::isfinite(user_spacing)))
@@ -218,10 +223,27 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const auto all_points = boost::irange<std::size_t>(0, n);
 
   // The band, from the average input spacing s (not needed when both band parameters are given).
+  // Without a given radius the balls are adaptive (paper 3.3.3): the enhanced neighbourhoods give
+  // both the radii and the spacing.
   Offset_band_parameters prm;
   double s = 0;
-  if (!(given_spacing && given_radius)) {
+  std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
+  if (!given_radius) {
+    const Enhanced_neighborhood_parameters enhanced;
+    if (n > enhanced.min_neighbors) // else too few positions: uniform balls
+      try {
+        neighborhoods.emplace(all_points, scaled_map, enhanced, ConcurrencyTag());
+      } catch (const Invalid_input&) { // fewer distinct positions than a neighbourhood needs
+      }
+    if (neighborhoods) {
+      std::vector<double> spacings(neighborhoods->number_of_positions());
+      for (std::size_t t = 0; t < spacings.size(); ++t) spacings[t] = neighborhoods->position_spacing(t);
+      s = robust_mean(std::move(spacings));
+    }
+  }
+  if (!neighborhoods && !(given_spacing && given_radius))
     s = average_spacing<ConcurrencyTag>(all_points, scaled_map, n);
+  if (!(given_spacing && given_radius)) {
     if (!(s > 0))
       throw Invalid_input(who + std::to_string(n) + " points at fewer than 7 distinct positions: the default offset "
                                 "band needs 7 to estimate the spacing; give both grid_spacing and offset_radius.");
@@ -249,6 +271,13 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
             "), the radius 2.5 times"
       : std::string("grid_spacing ") + number(to_user(prm.spacing)) + ", offset_radius " + number(to_user(prm.radius));
 
+  // Adaptive radii: from the uniform radius up to max_offset_radius (default 2 times it).
+  if (neighborhoods) {
+    const double max_radius = given_max_radius ? to_frame(user_max_radius) : 2 * prm.radius;
+    prm.radii = adaptive_offset_radii(*neighborhoods, prm.radius, (std::max)(max_radius, prm.radius));
+    neighborhoods.reset();
+    prm.radius = *std::max_element(prm.radii.begin(), prm.radii.end());
+  }
   // Groups of points that each fit in one band grid (one group unless the points lie far apart).
   const double h = prm.spacing, r = prm.radius;
   const double max_extent = 0.99 * (double(Band::max_cells_per_axis) * h) - 2 * (r + h);
@@ -269,8 +298,14 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     try {
       if (groups.members.empty())
         bands.push_back(std::make_unique<Band>(all_points, prm, scaled_map, ConcurrencyTag()));
-      else
-        bands.push_back(std::make_unique<Band>(groups.members[g], prm, scaled_map, ConcurrencyTag()));
+      else {
+        Offset_band_parameters group_prm = prm;
+        if (!prm.radii.empty()) {
+          group_prm.radii.clear();
+          for (std::size_t i : groups.members[g]) group_prm.radii.push_back(prm.radii[i]);
+        }
+        bands.push_back(std::make_unique<Band>(groups.members[g], group_prm, scaled_map, ConcurrencyTag()));
+      }
     } catch (const Band_size_exceeded& e) {
       throw Band_size_exceeded(who + "the offset band would hold about " + std::to_string(nodes + e.estimated_nodes) +
                                    " nodes, more than max_band_nodes = " + std::to_string(node_limit) + " (" +
@@ -283,6 +318,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
         *bands.back(), [&, g](std::size_t j) { return point_at(global(g, j)); },
         seed + 0x9E3779B9u * unsigned(g))); // the seed itself for the first group
   }
+
+  assign_output(np, ip::number_of_band_nodes, nodes);
 
   // Farthest point sampling over the groups: while a component has no sample, a point of the
   // largest such; then the group of the farthest point. Before every insertion: the target not
@@ -379,8 +416,8 @@ the band (`Neighbor_graph_density_checker`).
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_band_nodes} the offset band (defaults: the radius is 2.5 times the average spacing `s` of the points, the grid spacing half the expected output spacing within [0.9 s, 1.5 s]: about 2 nodes per input point at 11 % kept and less, 6 at 25 %, 8 to 10 at 50 % (13 on CGAL's radar scan, whose sparse parts hold whole balls); the node limit 16 per input point, at least 10^8) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report} outputs (pass `std::ref(x)`) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_offset_radius, max_band_nodes} the offset band (defaults: the grid spacing half the expected output spacing within [0.9 s, 1.5 s], `s` the average spacing of the points; adaptive balls (`adaptive_offset_radii()`) from the uniform radius `r0 = max(2.5 s, 2.5 h / 1.5)` up to `max_offset_radius`, default `2 r0`, reaching each point's enhanced neighbourhood (`Enhanced_neighborhoods`); a given `offset_radius` gives every ball that radius instead; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report, number_of_band_nodes} outputs (pass `std::ref(x)`) \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters.

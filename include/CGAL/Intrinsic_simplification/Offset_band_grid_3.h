@@ -850,7 +850,7 @@ double average_spacing(const PointRange& points, PointMap point_map, std::size_t
 
 Band parameters derived from the data. The grid spacing is `spacing_factor` times the average
 spacing `s` of the distinct point positions: each point's spacing is its average distance to its
-6 nearest neighbours (as `compute_average_spacing()`), and `s` is the mean of those at most 4 times
+6 nearest neighbours (as `compute_average_spacing()`), and `s` is the mean of those at most 8 times
 their median, so that outliers do not inflate it (exact duplicates ignored; above 200,000 distinct
 points, over 100,000 evenly spread query points), but no finer than the bounding-box diagonal divided by `cells_per_diagonal`
 (0: no limit). The radius is `radius_factor` times the spacing. With the defaults (`h = s`,

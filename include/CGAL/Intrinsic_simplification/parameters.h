@@ -18,10 +18,12 @@ namespace internal_np {
 enum density_bound_t { density_bound };
 enum grid_spacing_t { grid_spacing };
 enum offset_radius_t { offset_radius };
+enum max_offset_radius_t { max_offset_radius };
 enum max_band_nodes_t { max_band_nodes };
 enum insertion_radii_t { insertion_radii };
 enum voronoi_cells_t { voronoi_cells };
 enum density_report_t { density_report };
+enum number_of_band_nodes_t { number_of_band_nodes };
 } // namespace internal_np
 
 /// In `voronoi_cells`: the cell of an input point whose component of the band has no sample.
@@ -52,6 +54,8 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_bound)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(grid_spacing)
 /// Radius r of the offset balls.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(offset_radius)
+/// Largest radius of the adaptive balls (default: twice the uniform radius); ignored with `offset_radius`.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_offset_radius)
 /// Refuse bands of more nodes (default 10^8).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_band_nodes)
 /// Output: `std::vector<double>&` receiving the insertion radius of every sample, in output order.
@@ -60,6 +64,8 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(insertion_radii)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(voronoi_cells)
 /// Output: `Density_report&` receiving the independent check of the result.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
+/// Output: `std::size_t&` receiving the number of nodes of the offset band (of all its groups).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(number_of_band_nodes)
 
 #undef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER
 

@@ -1,0 +1,490 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_ENHANCED_NEIGHBORHOODS_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_ENHANCED_NEIGHBORHOODS_H
+
+#include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/parallel.h>
+
+#include <CGAL/Intrinsic_simplification/internal/Implicit_kd_tree_3.h>
+
+#include <CGAL/property_map.h>
+
+#include <Eigen/Dense>
+
+#include <boost/range/iterator_range.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+How `Enhanced_neighborhoods` grows a neighbourhood (paper section 3.3.1).
+*/
+struct Enhanced_neighborhood_parameters
+{
+  /// The neighbourhood starts with this many nearest neighbours (the paper: 8 to 18).
+  std::size_t min_neighbors = 8;
+  /// It grows up to this many; a point whose neighbours still leave an angular gap is a border point.
+  std::size_t max_neighbors = 64;
+  /// The largest angle allowed between successive neighbours around the point, projected on its
+  /// tangent plane (radians; default 120 degrees). On a uniformly random sampling (CGAL's
+  /// armadillo, 1M points) 90 degrees sends 13 % of the points past 18 neighbours, 120 degrees
+  /// 1.9 %; a point on a straight border sees a gap of 180 degrees.
+  double max_angle_gap = 2.0943951023931957;
+  /// The normal is reliable when the smallest eigenvalue of the weighted covariance is at most
+  /// this fraction of the middle one (an elongated neighbourhood, one row of a scan, is not).
+  double max_normal_eigenvalue_ratio = 0.25;
+  /// Neighbours farther than this are never taken (in the points' unit; infinite: no limit).
+  double max_radius = std::numeric_limits<double>::infinity();
+};
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Enhanced k-nearest neighbourhoods (paper section 3.3.1): each point's nearest neighbours,
+grown from `min_neighbors` until the normal of their weighted covariance is reliable and no
+angle between successive neighbours, projected on the tangent plane, exceeds `max_angle_gap`.
+
+On a scan whose rows are much denser than its columns, the standard k nearest neighbours of a point
+lie on its own row; the enhanced neighbourhood reaches the rows beside it. A point that cannot
+close its neighbourhood within `max_neighbors` neighbours and `max_radius` is a *border point*: the
+rim of a legitimate boundary, or of a hole larger than the neighbourhood can bridge.
+
+The weights are the paper's quadratic B-spline (its equation 6), `B(3 d / (2 r))` with `d` the
+distance to the point and `r` the distance of the farthest neighbour, around the weighted
+centroid. The neighbourhoods grow in steps (`min_neighbors`, 1.5 times, 2 times, ... up to
+`max_neighbors`), so a neighbourhood is the smallest step that closes, not the smallest count.
+
+Costs: a kd-tree over the distinct positions (`internal::Implicit_kd_tree_3`), then per point one
+query of 1.5 `min_neighbors` neighbours, doubled while the neighbourhood does not close, and a
+3x3 eigen-decomposition per step. On CGAL's armadillo sampled to 1M points: 1.9 s on 2 cores
+with `CGAL::Parallel_tag`; 54 % of the points close at 8 neighbours, 86 % within 12. Memory: the
+neighbour lists (4 bytes per neighbour) and 70 bytes per distinct position.
+
+Exact duplicates share one neighbourhood (their position's) and are not each other's neighbours:
+a copy at distance 0 says nothing of the surface around the point. Neighbours are reported by the
+index of the first point at their position.
+
+\tparam Kernel a CGAL kernel
+*/
+template <class Kernel>
+class Enhanced_neighborhoods
+{
+public:
+  typedef typename Kernel::FT FT;
+  typedef typename Kernel::Point_3 Point_3;
+  typedef typename Kernel::Vector_3 Vector_3;
+
+  /// Computes the neighbourhoods of `points` (any forward range, through `point_map`), in
+  /// parallel with `CGAL::Parallel_tag`. The result does not depend on the tag.
+  /// \throws Invalid_input for non-finite coordinates, fewer than `min_neighbors + 1` distinct
+  ///         positions, or parameters out of range.
+  template <class ConcurrencyTag, class PointRange, class PointMap>
+  Enhanced_neighborhoods(const PointRange& points, PointMap point_map,
+                         const Enhanced_neighborhood_parameters& parameters, ConcurrencyTag)
+  {
+    compute<ConcurrencyTag>(points, point_map, parameters);
+  }
+
+  /// The same with the range's value type as the point.
+  template <class ConcurrencyTag, class PointRange>
+  Enhanced_neighborhoods(const PointRange& points, const Enhanced_neighborhood_parameters& parameters, ConcurrencyTag tag)
+      : Enhanced_neighborhoods(points, CGAL::Identity_property_map<Point_3>(), parameters, tag)
+  {}
+
+  /// Number of input points.
+  std::size_t size() const { return position_of_.size(); }
+
+  /// The neighbours of point `i`, nearest first (indices of input points; `i` itself is not among them).
+  boost::iterator_range<const std::uint32_t*> neighbors(std::size_t i) const
+  {
+    const std::size_t d = position_of_[i];
+    return boost::make_iterator_range(neighbors_.data() + offsets_[d], neighbors_.data() + offsets_[d + 1]);
+  }
+
+  /// The unit normal of the neighbourhood's weighted covariance (its orientation is arbitrary).
+  Vector_3 normal(std::size_t i) const
+  {
+    const auto& n = normals_[position_of_[i]];
+    return Vector_3(n[0], n[1], n[2]);
+  }
+
+  /// Whether point `i` could not close its neighbourhood (a border point).
+  bool is_border(std::size_t i) const { return border_[position_of_[i]] != 0; }
+
+  /// The distance from point `i` to its farthest neighbour.
+  FT radius(std::size_t i) const { return FT(radius_[position_of_[i]]); }
+
+  /// The distance from point `i` to its `min_neighbors`-th nearest neighbour (the standard neighbourhood's radius).
+  FT standard_radius(std::size_t i) const { return FT(plain_radius_[position_of_[i]]); }
+
+  /// The spacing of distinct position `t` (`position(i)`): the mean distance from it to its 6
+  /// nearest neighbours and itself, as `compute_average_spacing()` counts it (within `max_radius`).
+  double position_spacing(std::size_t t) const { return spacing_[t]; }
+
+  /// The distinct position of point `i`, in `[0, number_of_positions())`.
+  std::size_t position(std::size_t i) const { return position_of_[i]; }
+
+  /// The largest angle between successive neighbours of `i` around it, on its tangent plane (radians).
+  double max_angle_gap(std::size_t i) const { return gap_[position_of_[i]]; }
+
+  /// Whether the normal of `i` passed the eigenvalue test (false at creases and corners that no
+  /// step could resolve; the neighbourhood is then the largest step's).
+  bool has_reliable_normal(std::size_t i) const { return reliable_[position_of_[i]] != 0; }
+
+  /// Number of distinct positions.
+  std::size_t number_of_positions() const { return representative_.size(); }
+
+  /// The distance from point `i` to the nearest neighbour off its tangent plane (more than 60
+  /// degrees from it) among the candidates examined, or infinity: another part of the surface,
+  /// which a ball of radius half that distance does not reach.
+  FT off_sheet_distance(std::size_t i) const { return FT(off_sheet_[position_of_[i]]); }
+
+private:
+  typedef internal::Implicit_kd_tree_3::Point Point;
+
+  struct Candidate
+  {
+    std::size_t position;
+    double distance;
+  };
+
+  struct Verdict
+  {
+    std::size_t count = 0; // neighbours kept
+    std::array<double, 3> normal{{0, 0, 1}};
+    double gap = 0;
+    bool closed = false, reliable = false;
+    double radius = 0;     // distance of the farthest kept neighbour
+    double plain_radius = 0; // distance of the min_neighbors-th nearest neighbour
+    double spacing = 0;      // mean distance to the 6 nearest, the point itself counted
+    double off_sheet = std::numeric_limits<double>::infinity();
+  };
+
+  template <class ConcurrencyTag, class PointRange, class PointMap>
+  void compute(const PointRange& points, PointMap point_map, const Enhanced_neighborhood_parameters& prm)
+  {
+    const std::string who = "Enhanced_neighborhoods: ";
+    if (prm.min_neighbors < 3 || prm.max_neighbors < prm.min_neighbors || prm.max_neighbors > 4096)
+      throw Invalid_input(who + "min_neighbors is " + std::to_string(prm.min_neighbors) + " and max_neighbors " +
+                          std::to_string(prm.max_neighbors) + "; they must satisfy 3 <= min <= max <= 4096.");
+    if (!(prm.max_angle_gap > 0 && prm.max_angle_gap <= 2 * CGAL_PI))
+      throw Invalid_input(who + "max_angle_gap is " + std::to_string(prm.max_angle_gap) + "; it must be in (0, 2 pi].");
+    if (!(prm.max_normal_eigenvalue_ratio > 0 && prm.max_normal_eigenvalue_ratio <= 1))
+      throw Invalid_input(who + "max_normal_eigenvalue_ratio must be in (0, 1].");
+    if (!(prm.max_radius > 0))
+      throw Invalid_input(who + "max_radius must be > 0.");
+
+    // Distinct positions, sorted by position then input index: duplicates become runs.
+    struct Entry
+    {
+      Point p;
+      std::uint32_t i;
+    };
+    std::vector<Entry> sorted;
+    for (const auto& item : points) {
+      const Point_3& q = get(point_map, item);
+      const Point p{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+      if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+        throw Invalid_input(who + "point " + std::to_string(sorted.size()) +
+                            " has a non-finite coordinate; remove or repair it first.");
+      if (sorted.size() >= std::size_t(internal::Implicit_kd_tree_3::none))
+        throw Invalid_input(who + "too many points (at most 2^32 - 2).");
+      sorted.push_back(Entry{p, std::uint32_t(sorted.size())});
+    }
+    const std::size_t n = sorted.size();
+    internal::sort<ConcurrencyTag>(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
+      return a.p < b.p || (a.p == b.p && a.i < b.i);
+    });
+    // One entry per run (its `i` the run's number), position_of_ holding run numbers for now.
+    position_of_.assign(n, 0);
+    std::vector<std::uint32_t> first_of_run;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::uint32_t i = sorted[j].i;
+      if (j == 0 || sorted[j].p != sorted[first_of_run.size() - 1].p) {
+        sorted[first_of_run.size()] = Entry{sorted[j].p, std::uint32_t(first_of_run.size())};
+        first_of_run.push_back(i);
+      }
+      position_of_[i] = first_of_run.size() - 1;
+    }
+    const std::size_t m = first_of_run.size();
+    sorted.resize(m);
+    if (m < prm.min_neighbors + 1)
+      throw Invalid_input(who + std::to_string(m) + " distinct positions; at least min_neighbors + 1 = " +
+                          std::to_string(prm.min_neighbors + 1) + " are needed.");
+    // Positions in tree order (spatially coherent): position t is slot t of the tree.
+    internal::Implicit_kd_tree_3 tree;
+    tree.template build<ConcurrencyTag>(sorted);
+    std::vector<Point> position(m);
+    std::vector<std::size_t> slot_of_run(m);
+    representative_.resize(m);
+    for (std::size_t t = 0; t < m; ++t) {
+      position[t] = sorted[t].p;
+      slot_of_run[sorted[t].i] = t;
+      representative_[t] = first_of_run[sorted[t].i];
+    }
+    std::vector<Entry>().swap(sorted);
+    for (auto& d : position_of_) d = slot_of_run[d];
+
+    // The growth steps: min, then 1.5 times per step, up to max; the queries double from twice
+    // the minimum (most points close within it) until they reach the maximum.
+    std::vector<std::size_t> steps{prm.min_neighbors};
+    while (steps.back() < prm.max_neighbors)
+      steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
+    std::vector<std::size_t> queries{(std::min)(prm.max_neighbors, prm.min_neighbors * 3 / 2)};
+    while (queries.back() < prm.max_neighbors) queries.push_back((std::min)(prm.max_neighbors, 2 * queries.back()));
+
+    std::vector<Verdict> verdicts(m);
+    std::vector<std::vector<std::uint32_t> > lists(m);
+    struct Scratch
+    {
+      std::vector<std::uint32_t> index;
+      std::vector<double> d2;
+      std::vector<Candidate> candidates;
+    };
+    internal::Per_thread<Scratch> scratch;
+    internal::for_each_index<ConcurrencyTag>(m, [&](std::size_t i) {
+      Scratch& sc = scratch.local();
+      std::vector<Candidate>& c = sc.candidates;
+      Verdict v;
+      double plain_radius = 0, spacing = 0;
+      std::size_t done = 0;
+      for (std::size_t query : queries) {
+        const std::size_t k = (std::min)(query, m - 1);
+        sc.index.resize(k);
+        sc.d2.resize(k);
+        const int found = tree.nearest_to_slot(position, i, int(k), sc.index.data(), sc.d2.data());
+        c.clear();
+        for (int j = 0; j < found; ++j) {
+          const double d = std::sqrt(sc.d2[std::size_t(j)]);
+          if (d > prm.max_radius) break;
+          c.push_back(Candidate{sc.index[std::size_t(j)], d});
+        }
+        if (done == 0 && !c.empty()) {
+          plain_radius = c[(std::min)(prm.min_neighbors, c.size()) - 1].distance;
+          for (std::size_t j = 0; j < (std::min)(std::size_t(6), c.size()); ++j) spacing += c[j].distance;
+          spacing /= 7; // with the point itself, as compute_average_spacing()
+        }
+        const Verdict more = grow(position, i, c, steps, done, query, prm);
+        if (more.count > 0) v = more;
+        done = query;
+        // Closed, or no more candidates (all points, or the radius reached).
+        if ((v.closed && v.reliable) || c.size() < k || k < query) break;
+      }
+      v.plain_radius = plain_radius;
+      v.spacing = spacing;
+      verdicts[i] = v;
+      lists[i].resize(v.count);
+      for (std::size_t k = 0; k < v.count; ++k) lists[i][k] = representative_[c[k].position];
+    });
+
+    offsets_.assign(m + 1, 0);
+    for (std::size_t i = 0; i < m; ++i) offsets_[i + 1] = offsets_[i] + lists[i].size();
+    neighbors_.resize(offsets_[m]);
+    normals_.resize(m);
+    border_.resize(m);
+    reliable_.resize(m);
+    radius_.resize(m);
+    gap_.resize(m);
+    off_sheet_.resize(m);
+    plain_radius_.resize(m);
+    spacing_.resize(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      std::copy(lists[i].begin(), lists[i].end(), neighbors_.begin() + std::ptrdiff_t(offsets_[i]));
+      std::vector<std::uint32_t>().swap(lists[i]);
+      const Verdict& v = verdicts[i];
+      normals_[i] = v.normal;
+      border_[i] = !v.closed;
+      reliable_[i] = v.reliable;
+      gap_[i] = v.gap;
+      off_sheet_[i] = v.off_sheet;
+      radius_[i] = v.radius;
+      plain_radius_[i] = v.plain_radius;
+      spacing_[i] = v.spacing;
+    }
+  }
+
+  // A monotone function of the polar angle of (a, b) != 0, in [0, 4): no trigonometry.
+  static double diamond_angle(double a, double b)
+  {
+    const double t = b / (std::abs(a) + std::abs(b));
+    return a >= 0 ? (b >= 0 ? t : 4 + t) : 2 - t;
+  }
+
+  // The first step in (`after`, `upto`] whose neighbours `c` give a reliable normal and no angular
+  // gap above the limit; else the verdict of the last step tried (count 0 if none).
+  static Verdict grow(const std::vector<Point>& position, std::size_t i, const std::vector<Candidate>& c,
+                      const std::vector<std::size_t>& steps, std::size_t after, std::size_t upto,
+                      const Enhanced_neighborhood_parameters& prm)
+  {
+    Verdict last;
+    std::vector<std::array<double, 3> > directions; // pseudo-angle, then the direction on the plane
+    const Point& p = position[i];
+    for (std::size_t k : steps) {
+      if (k <= after) continue;
+      if (k > upto) break;
+      const std::size_t count = (std::min)(k, c.size());
+      if (count < 3) {
+        last.count = count;
+        last.radius = count > 0 ? c[count - 1].distance : 0;
+        last.gap = 2 * CGAL_PI;
+        break;
+      }
+      Verdict v;
+      v.count = count;
+      v.radius = c[count - 1].distance;
+      // Weighted covariance around the weighted centroid, the point itself included.
+      const double support = c[count - 1].distance * (1 + 1e-9);
+      auto weight = [&](double d) {
+        const double t = std::abs(1.5 * d / support); // B-spline of support [-1.5, 1.5]
+        return t <= 0.5 ? 0.75 - t * t : t < 1.5 ? 0.5 * (1.5 - t) * (1.5 - t) : 0.0;
+      };
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      double total = weight(0);
+      const Eigen::Vector3d origin(p[0], p[1], p[2]);
+      auto offset = [&](std::size_t j) -> Eigen::Vector3d { // a value: Eigen expressions of temporaries dangle
+        const Point& q = position[c[j].position];
+        return Eigen::Vector3d(q[0], q[1], q[2]) - origin;
+      };
+      for (std::size_t j = 0; j < count; ++j) {
+        const double w = weight(c[j].distance);
+        centroid += w * offset(j);
+        total += w;
+      }
+      centroid /= total;
+      Eigen::Matrix3d cov = weight(0) * centroid * centroid.transpose();
+      for (std::size_t j = 0; j < count; ++j) {
+        const Eigen::Vector3d e = offset(j) - centroid;
+        cov += weight(c[j].distance) * e * e.transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+      eigen.computeDirect(cov);
+      const Eigen::Vector3d lambda = eigen.eigenvalues(); // ascending
+      const Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
+      v.normal = {{n[0], n[1], n[2]}};
+      v.reliable = lambda[1] > 0 && lambda[0] <= prm.max_normal_eigenvalue_ratio * lambda[1];
+      // Directions of the neighbours on the tangent plane, sorted by a pseudo-angle (monotone in
+      // the polar angle, no atan2), and the largest angle between successive ones.
+      const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), w = n.cross(u);
+      directions.clear();
+      for (std::size_t j = 0; j < count; ++j) {
+        const Eigen::Vector3d e = offset(j);
+        const double a = e.dot(u), b = e.dot(w), along = std::abs(e.dot(n));
+        if (along > 0.8660254037844386 * c[j].distance) {
+          v.off_sheet = (std::min)(v.off_sheet, c[j].distance);
+          continue; // no direction on the plane
+        }
+        if (a == 0 && b == 0) continue;
+        directions.push_back({diamond_angle(a, b), a, b});
+      }
+      std::sort(directions.begin(), directions.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
+      // The largest gap by the pseudo-angle of (dot, cross) of successive directions, which is
+      // monotone in the angle from one to the next: one atan2 per step. Two directions sorted in
+      // one order whose cross product rounds to the other sign (nearly parallel) are 0 apart: the
+      // difference of their sorted pseudo-angles tells (below 1, a quarter turn at most).
+      v.gap = 2 * CGAL_PI;
+      if (directions.size() >= 2) {
+        double widest = -1, dot = 0, cross = 0;
+        for (std::size_t j = 0; j < directions.size(); ++j) {
+          const bool wraps = j + 1 == directions.size();
+          const auto& x = directions[j];
+          const auto& y = directions[wraps ? 0 : j + 1];
+          const double d = x[1] * y[1] + x[2] * y[2], cr = x[1] * y[2] - x[2] * y[1];
+          double g = diamond_angle(d, cr);
+          if (g > 2 && y[0] - x[0] + (wraps ? 4 : 0) < 1) g = 0;
+          if (g > widest) widest = g, dot = d, cross = cr;
+        }
+        v.gap = widest == 0 ? 0 : std::atan2(cross, dot);
+        if (v.gap < 0) v.gap += 2 * CGAL_PI;
+      }
+      v.closed = v.gap <= prm.max_angle_gap;
+      if (v.closed && v.reliable) return v;
+      last = v;
+      if (count < k) break; // no more candidates
+    }
+    // No step both closed and reliable: closed by the angles alone (a crease, a corner) counts as
+    // closed; otherwise a border point, with its largest neighbourhood.
+    return last;
+  }
+
+  std::vector<std::size_t> position_of_;      // input point -> distinct position
+  std::vector<std::uint32_t> representative_; // position -> its first input point
+  std::vector<std::size_t> offsets_;          // position -> its neighbours in neighbors_
+  std::vector<std::uint32_t> neighbors_;
+  std::vector<std::array<double, 3> > normals_;
+  std::vector<char> border_, reliable_;
+  std::vector<double> radius_, plain_radius_, spacing_, gap_, off_sheet_;
+};
+
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Adaptive offset radii (paper section 3.3.3): each point's ball reaches `reach` times the
+distance to its enhanced neighbourhood's farthest neighbour, and that neighbour's ball reaches as
+far back (the distance is shared by both ends), so that the balls of a sparse part of the scan
+overlap as those of a dense part do.
+
+The radius `r_i` of point `i` is the largest of `min_radius`, `reach` times its own neighbourhood
+radius and `reach` times the radii of the points whose farthest neighbour it is, then bounded by
+`max_radius` and by half the distance to the nearest neighbour off its tangent plane (another
+part of the surface; never below `min_radius`). Border points (`Enhanced_neighborhoods::is_border()`)
+grow their balls only to their standard neighbourhood (`standard_radius()`), which
+follows the border without reaching across it: a legitimate boundary, or a hole too large for the
+neighbourhoods, stays open.
+
+The paper's balls reach the farthest neighbour (`reach` = 1). The default, 0.75, leaves two balls
+whose centres are `d` apart a lens `1.1 d` across (the band stays open to the front there, a grid
+spacing being at most `0.6 d` where the balls grow: `intrinsic_simplify_point_set()` grows them
+from 2.5 spacings), and keeps the band smaller and apart from other parts of the surface: on
+CGAL's building scan at 50 % kept, 11.5 nodes per input point against 13.2 at `reach` = 1, and
+the density report at 2 % kept holds (at 1 it fails its neighbour clause); on spheres whose
+density varies 1:30, the same exact separation (1.0006 rho) at both.
+
+\returns one radius per input point, in input order.
+\pre `0 < reach`, `min_radius <= max_radius`
+*/
+template <class Kernel>
+std::vector<double> adaptive_offset_radii(const Enhanced_neighborhoods<Kernel>& neighborhoods, double min_radius,
+                                          double max_radius, double reach = 0.75)
+{
+  const std::size_t n = neighborhoods.size();
+  std::vector<double> r(n, min_radius);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto nb = neighborhoods.neighbors(i);
+    if (nb.empty()) continue;
+    if (neighborhoods.is_border(i)) {
+      r[i] = (std::max)(r[i], CGAL::to_double(neighborhoods.standard_radius(i)));
+      continue;
+    }
+    const double d = reach * CGAL::to_double(neighborhoods.radius(i));
+    r[i] = (std::max)(r[i], d);
+    const std::size_t far = nb.back();
+    r[far] = (std::max)(r[far], d);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double apart = 0.5 * CGAL::to_double(neighborhoods.off_sheet_distance(i));
+    r[i] = (std::max)(min_radius, (std::min)({r[i], max_radius, apart}));
+  }
+  return r;
+}
+
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_ENHANCED_NEIGHBORHOODS_H

@@ -1,0 +1,209 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Enhanced k-nearest neighbourhoods (paper 3.3.1) and adaptive offset radii (3.3.3), against
+// configurations whose answer is known: scan rows much denser than the columns, the rim of a
+// disc, a sphere's normals, duplicates, a density step.
+
+#define BOOST_TEST_MODULE enhanced_neighborhoods
+#include <boost/test/included/unit_test.hpp>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
+
+#include "analytic_surfaces.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+namespace IS = CGAL::Intrinsic_simplification;
+
+namespace {
+IS::Enhanced_neighborhoods<K> neighborhoods(const std::vector<Point>& pts,
+                                            const IS::Enhanced_neighborhood_parameters& prm = {})
+{
+  return IS::Enhanced_neighborhoods<K>(pts, prm, CGAL::Parallel_tag());
+}
+
+// The largest angle between successive directions from p to qs, projected on the plane z = 0.
+double planar_gap(const Point& p, const std::vector<Point>& qs)
+{
+  std::vector<double> a;
+  for (const Point& q : qs) a.push_back(std::atan2(q.y() - p.y(), q.x() - p.x()));
+  std::sort(a.begin(), a.end());
+  double gap = a.front() + 2 * analytic::pi - a.back();
+  for (std::size_t j = 1; j < a.size(); ++j) gap = (std::max)(gap, a[j] - a[j - 1]);
+  return gap;
+}
+} // namespace
+
+// Rows along x, 0.05 apart along the row and 0.8 apart across: the 8 nearest neighbours of a point
+// lie on its own row (gap pi), the enhanced neighbourhood reaches the rows beside it.
+BOOST_AUTO_TEST_CASE(anisotropic_rows_are_surrounded)
+{
+  std::vector<Point> pts;
+  for (int row = 0; row < 11; ++row)
+    for (int i = 0; i < 200; ++i) pts.emplace_back(i * 0.05, row * 0.8, 0);
+  const IS::Enhanced_neighborhood_parameters prm;
+  const auto nb = neighborhoods(pts, prm);
+  std::size_t interior = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const int row = int(i / 200), col = int(i % 200);
+    if (row < 2 || row > 8 || col < 40 || col > 160) continue; // well inside
+    ++interior;
+    // The standard neighbourhood: the 8 nearest, by brute force.
+    std::vector<std::pair<double, std::size_t> > by_distance;
+    for (std::size_t j = 0; j < pts.size(); ++j)
+      if (j != i) by_distance.emplace_back(CGAL::squared_distance(pts[i], pts[j]), j);
+    std::partial_sort(by_distance.begin(), by_distance.begin() + 8, by_distance.end());
+    std::vector<Point> standard;
+    for (int k = 0; k < 8; ++k) standard.push_back(pts[by_distance[std::size_t(k)].second]);
+    BOOST_TEST(planar_gap(pts[i], standard) > 3.1);
+    std::vector<Point> enhanced;
+    bool above = false, below = false;
+    for (std::uint32_t j : nb.neighbors(i)) {
+      enhanced.push_back(pts[j]);
+      above |= pts[j].y() > pts[i].y() + 0.5;
+      below |= pts[j].y() < pts[i].y() - 0.5;
+    }
+    BOOST_TEST_CONTEXT("point " << i)
+    {
+      BOOST_TEST(!nb.is_border(i));
+      BOOST_TEST((above && below));
+      BOOST_TEST(planar_gap(pts[i], enhanced) <= prm.max_angle_gap + 1e-12);
+      BOOST_TEST(std::abs(nb.max_angle_gap(i) - planar_gap(pts[i], enhanced)) < 1e-9);
+      BOOST_TEST(nb.radius(i) >= 0.8);
+      BOOST_TEST(std::abs(std::abs(nb.normal(i).z()) - 1) < 1e-9);
+    }
+  }
+  BOOST_TEST(interior > 500u);
+}
+
+// A disc, uniformly random: the points on its rim are border points, the interior ones are not.
+// (A point a quarter spacing inside the rim may still have a neighbour nearer than the rim in
+// the outward direction, which closes its gap: 1 of 94 here.)
+BOOST_AUTO_TEST_CASE(the_rim_of_a_disc_is_a_border)
+{
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point> pts;
+  while (pts.size() < 20000) {
+    const double x = u(gen), y = u(gen);
+    if (x * x + y * y <= 1) pts.emplace_back(x, y, 0);
+  }
+  const double s = std::sqrt(analytic::pi / 20000.0); // spacing
+  const auto nb = neighborhoods(pts);
+  std::size_t rim = 0, rim_border = 0, inner = 0, inner_border = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double r = std::sqrt(pts[i].x() * pts[i].x() + pts[i].y() * pts[i].y());
+    if (r > 1 - 0.25 * s) {
+      ++rim;
+      rim_border += nb.is_border(i);
+    } else if (r < 1 - 5 * s) {
+      ++inner;
+      inner_border += nb.is_border(i);
+    }
+  }
+  BOOST_TEST_MESSAGE("rim: " << rim_border << " of " << rim << " border; interior: " << inner_border << " of " << inner);
+  BOOST_TEST(rim > 50u);
+  BOOST_TEST(double(rim_border) >= 0.95 * double(rim));
+  BOOST_TEST(inner_border == 0u);
+}
+
+// On a sphere: normals radial, no border, the enhanced neighbourhood at least the standard one;
+// the same result with either concurrency tag.
+BOOST_AUTO_TEST_CASE(sphere_normals_and_determinism)
+{
+  const std::vector<Point> pts = analytic::sphere<Point>(20000, 1.0);
+  const auto nb = neighborhoods(pts);
+  const IS::Enhanced_neighborhoods<K> sequential(pts, IS::Enhanced_neighborhood_parameters(), CGAL::Sequential_tag());
+  double worst = 1;
+  std::size_t border = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto n = nb.normal(i);
+    worst = (std::min)(worst, std::abs(n.x() * pts[i].x() + n.y() * pts[i].y() + n.z() * pts[i].z()));
+    border += nb.is_border(i);
+    BOOST_TEST(nb.neighbors(i).size() >= 8u);
+    BOOST_TEST(nb.radius(i) >= nb.standard_radius(i));
+    BOOST_TEST(std::equal(nb.neighbors(i).begin(), nb.neighbors(i).end(), sequential.neighbors(i).begin(),
+                          sequential.neighbors(i).end()));
+  }
+  BOOST_TEST(worst > 0.99);
+  BOOST_TEST(border == 0u);
+}
+
+// Copies of a position share its neighbourhood and are not each other's neighbours.
+BOOST_AUTO_TEST_CASE(duplicates_share_a_neighborhood)
+{
+  std::vector<Point> pts = analytic::plane<Point>(2000, 1.0);
+  const std::size_t n = pts.size();
+  for (std::size_t i = 0; i < n; i += 10) pts.push_back(pts[i]);
+  const auto nb = neighborhoods(pts);
+  BOOST_TEST(nb.number_of_positions() == n);
+  for (std::size_t c = n; c < pts.size(); ++c) {
+    const std::size_t original = (c - n) * 10;
+    BOOST_TEST(std::equal(nb.neighbors(c).begin(), nb.neighbors(c).end(), nb.neighbors(original).begin(),
+                          nb.neighbors(original).end()));
+    for (std::uint32_t j : nb.neighbors(c)) BOOST_TEST(pts[j] != pts[c]);
+  }
+}
+
+// Adaptive radii on a plane whose right half is 16 times sparser (spacing 4 times larger): the
+// sparse balls grow with their neighbourhoods (three quarters of the way to the farthest
+// neighbour, whose ball reaches as far back), bounded by the maximum; border points keep their
+// standard radius. One radius for the whole band would give a ratio of 1 between the halves.
+BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
+{
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> pts;
+  while (pts.size() < 17000) {
+    const double x = 2 * u(gen), y = u(gen);
+    if (x < 1 || u(gen) < 1.0 / 16) pts.emplace_back(x, y, 0);
+  }
+  const auto nb = neighborhoods(pts);
+  const double dense = 1.0 / std::sqrt(16000.0), r_min = 2.5 * dense, r_max = 8 * r_min;
+  const std::vector<double> r = IS::adaptive_offset_radii(nb, r_min, r_max);
+  BOOST_REQUIRE(r.size() == pts.size());
+  double sparse_mean = 0, dense_mean = 0;
+  std::size_t sparse = 0, dense_count = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    BOOST_TEST(r[i] >= r_min);
+    BOOST_TEST(r[i] <= r_max);
+    if (nb.is_border(i))
+      BOOST_TEST(r[i] >= (std::min)(r_max, std::max(r_min, double(nb.standard_radius(i)))) - 1e-15);
+    else {
+      BOOST_TEST(r[i] >= (std::min)(r_max, 0.75 * double(nb.radius(i))) - 1e-15);
+      const std::uint32_t far = nb.neighbors(i).back();
+      BOOST_TEST(r[far] >= (std::min)(r_max, 0.75 * double(nb.radius(i))) - 1e-15);
+    }
+    if (pts[i].x() > 1.2 && pts[i].x() < 1.8 && pts[i].y() > 0.2 && pts[i].y() < 0.8) sparse_mean += r[i], ++sparse;
+    if (pts[i].x() > 0.2 && pts[i].x() < 0.8 && pts[i].y() > 0.2 && pts[i].y() < 0.8) dense_mean += r[i], ++dense_count;
+  }
+  sparse_mean /= double(sparse);
+  dense_mean /= double(dense_count);
+  BOOST_TEST_MESSAGE("mean radius: dense " << dense_mean / dense << " dense spacings, sparse " << sparse_mean / dense);
+  BOOST_TEST(sparse_mean >= 0.5 * 4 * dense_mean); // the radii follow at least half the spacing ratio, 4
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused)
+{
+  std::vector<Point> pts = analytic::plane<Point>(100, 1.0);
+  pts[7] = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  BOOST_CHECK_THROW(neighborhoods(pts), IS::Invalid_input);
+  const std::vector<Point> few(20, Point(1, 2, 3));
+  BOOST_CHECK_THROW(neighborhoods(few), IS::Invalid_input);
+  IS::Enhanced_neighborhood_parameters prm;
+  prm.min_neighbors = 2;
+  BOOST_CHECK_THROW(neighborhoods(analytic::plane<Point>(100, 1.0), prm), IS::Invalid_input);
+  prm = {};
+  prm.max_angle_gap = 0;
+  BOOST_CHECK_THROW(neighborhoods(analytic::plane<Point>(100, 1.0), prm), IS::Invalid_input);
+  prm = {};
+  prm.max_radius = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_THROW(neighborhoods(analytic::plane<Point>(100, 1.0), prm), IS::Invalid_input);
+}
