@@ -75,9 +75,9 @@ BOOST_AUTO_TEST_CASE(anisotropic_rows_are_surrounded)
       BOOST_TEST(!nb.is_border(i));
       BOOST_TEST((above && below));
       BOOST_TEST(planar_gap(pts[i], enhanced) <= prm.max_angle_gap + 1e-12);
-      BOOST_TEST(std::abs(nb.max_angle_gap(i) - planar_gap(pts[i], enhanced)) < 1e-9);
+      BOOST_TEST(std::abs(nb.max_angle_gap(i) - planar_gap(pts[i], enhanced)) < 1e-6); // stored as a float
       BOOST_TEST(nb.radius(i) >= 0.8);
-      BOOST_TEST(std::abs(std::abs(nb.normal(i).z()) - 1) < 1e-9);
+      BOOST_TEST(std::abs(std::abs(nb.normal(i).z()) - 1) < 1e-6);
     }
   }
   BOOST_TEST(interior > 500u);

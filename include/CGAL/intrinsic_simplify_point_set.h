@@ -401,7 +401,7 @@ are at least `rho` apart, every input point is within `rho` of a kept point, and
 points are at most `2 rho` apart; `density_report` checks this in metrics that share nothing with
 the band (`Neighbor_graph_density_checker`).
 
-\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the spacing estimate, the
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the enhanced neighbourhoods, the
         band construction and the density report on all cores; the same result either way)
 \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`, for instance
         `std::vector<Point_3>` or `CGAL::Point_set_3`

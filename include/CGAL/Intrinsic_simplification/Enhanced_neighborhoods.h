@@ -73,8 +73,10 @@ centroid. The neighbourhoods grow in steps (`min_neighbors`, 1.5 times, 2 times,
 Costs: a kd-tree over the distinct positions (`internal::Implicit_kd_tree_3`), then per point one
 query of 1.5 `min_neighbors` neighbours, doubled while the neighbourhood does not close, and a
 3x3 eigen-decomposition per step. On CGAL's armadillo sampled to 1M points: 1.9 s on 2 cores
-with `CGAL::Parallel_tag`; 54 % of the points close at 8 neighbours, 86 % within 12. Memory: the
-neighbour lists (4 bytes per neighbour) and 70 bytes per distinct position.
+with `CGAL::Parallel_tag`; 54 % of the points close at 8 neighbours, 86 % within 12 (11 on
+average). Memory: 40 bytes per distinct position (normal, radii, spacing and gap as floats), 4 per
+input point and 4 per neighbour: about 90 bytes per point on that sampling; 60 more per position
+while they are computed (the positions and the kd-tree).
 
 Exact duplicates share one neighbourhood (their position's) and are not each other's neighbours:
 a copy at distance 0 says nothing of the surface around the point. Neighbours are reported by the
@@ -113,47 +115,49 @@ public:
   /// The neighbours of point `i`, nearest first (indices of input points; `i` itself is not among them).
   boost::iterator_range<const std::uint32_t*> neighbors(std::size_t i) const
   {
-    const std::size_t d = position_of_[i];
-    return boost::make_iterator_range(neighbors_.data() + offsets_[d], neighbors_.data() + offsets_[d + 1]);
+    const std::size_t t = position_of_[i];
+    const Block& b = blocks_[t / block_size];
+    const std::uint32_t* base = b.neighbors.data();
+    return boost::make_iterator_range(base + b.first[t % block_size], base + b.first[t % block_size + 1]);
   }
 
   /// The unit normal of the neighbourhood's weighted covariance (its orientation is arbitrary).
   Vector_3 normal(std::size_t i) const
   {
-    const auto& n = normals_[position_of_[i]];
-    return Vector_3(n[0], n[1], n[2]);
+    const Summary& m = summary_[position_of_[i]];
+    return Vector_3(m.normal[0], m.normal[1], m.normal[2]);
   }
 
   /// Whether point `i` could not close its neighbourhood (a border point).
-  bool is_border(std::size_t i) const { return border_[position_of_[i]] != 0; }
+  bool is_border(std::size_t i) const { return summary_[position_of_[i]].border != 0; }
 
   /// The distance from point `i` to its farthest neighbour.
-  FT radius(std::size_t i) const { return FT(radius_[position_of_[i]]); }
+  FT radius(std::size_t i) const { return FT(summary_[position_of_[i]].radius); }
 
   /// The distance from point `i` to its `min_neighbors`-th nearest neighbour (the standard neighbourhood's radius).
-  FT standard_radius(std::size_t i) const { return FT(plain_radius_[position_of_[i]]); }
+  FT standard_radius(std::size_t i) const { return FT(summary_[position_of_[i]].standard_radius); }
 
   /// The spacing of distinct position `t` (`position(i)`): the mean distance from it to its 6
   /// nearest neighbours and itself, as `compute_average_spacing()` counts it (within `max_radius`).
-  double position_spacing(std::size_t t) const { return spacing_[t]; }
+  double position_spacing(std::size_t t) const { return summary_[t].spacing; }
 
   /// The distinct position of point `i`, in `[0, number_of_positions())`.
   std::size_t position(std::size_t i) const { return position_of_[i]; }
 
   /// The largest angle between successive neighbours of `i` around it, on its tangent plane (radians).
-  double max_angle_gap(std::size_t i) const { return gap_[position_of_[i]]; }
+  double max_angle_gap(std::size_t i) const { return summary_[position_of_[i]].gap; }
 
   /// Whether the normal of `i` passed the eigenvalue test (false at creases and corners that no
   /// step could resolve; the neighbourhood is then the largest step's).
-  bool has_reliable_normal(std::size_t i) const { return reliable_[position_of_[i]] != 0; }
+  bool has_reliable_normal(std::size_t i) const { return summary_[position_of_[i]].reliable != 0; }
 
   /// Number of distinct positions.
-  std::size_t number_of_positions() const { return representative_.size(); }
+  std::size_t number_of_positions() const { return summary_.size(); }
 
   /// The distance from point `i` to the nearest neighbour off its tangent plane (more than 60
   /// degrees from it) among the candidates examined, or infinity: another part of the surface,
   /// which a ball of radius half that distance does not reach.
-  FT off_sheet_distance(std::size_t i) const { return FT(off_sheet_[position_of_[i]]); }
+  FT off_sheet_distance(std::size_t i) const { return FT(summary_[position_of_[i]].off_sheet); }
 
 private:
   typedef internal::Implicit_kd_tree_3::Point Point;
@@ -171,8 +175,6 @@ private:
     double gap = 0;
     bool closed = false, reliable = false;
     double radius = 0;     // distance of the farthest kept neighbour
-    double plain_radius = 0; // distance of the min_neighbors-th nearest neighbour
-    double spacing = 0;      // mean distance to the 6 nearest, the point itself counted
     double off_sheet = std::numeric_limits<double>::infinity();
   };
 
@@ -220,7 +222,7 @@ private:
         sorted[first_of_run.size()] = Entry{sorted[j].p, std::uint32_t(first_of_run.size())};
         first_of_run.push_back(i);
       }
-      position_of_[i] = first_of_run.size() - 1;
+      position_of_[i] = std::uint32_t(first_of_run.size() - 1);
     }
     const std::size_t m = first_of_run.size();
     sorted.resize(m);
@@ -231,26 +233,29 @@ private:
     internal::Implicit_kd_tree_3 tree;
     tree.template build<ConcurrencyTag>(sorted);
     std::vector<Point> position(m);
-    std::vector<std::size_t> slot_of_run(m);
-    representative_.resize(m);
-    for (std::size_t t = 0; t < m; ++t) {
-      position[t] = sorted[t].p;
-      slot_of_run[sorted[t].i] = t;
-      representative_[t] = first_of_run[sorted[t].i];
+    std::vector<std::uint32_t> representative(m); // position -> its first input point
+    {
+      std::vector<std::uint32_t> slot_of_run(m);
+      for (std::size_t t = 0; t < m; ++t) {
+        position[t] = sorted[t].p;
+        slot_of_run[sorted[t].i] = std::uint32_t(t);
+        representative[t] = first_of_run[sorted[t].i];
+      }
+      std::vector<Entry>().swap(sorted);
+      std::vector<std::uint32_t>().swap(first_of_run);
+      for (auto& d : position_of_) d = slot_of_run[d];
     }
-    std::vector<Entry>().swap(sorted);
-    for (auto& d : position_of_) d = slot_of_run[d];
 
-    // The growth steps: min, then 1.5 times per step, up to max; the queries double from twice
-    // the minimum (most points close within it) until they reach the maximum.
+    // The growth steps: min, then 1.5 times per step, up to max; the queries grow from 1.5 times
+    // the minimum (most points close within it), doubling until they reach the maximum.
     std::vector<std::size_t> steps{prm.min_neighbors};
     while (steps.back() < prm.max_neighbors)
       steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
     std::vector<std::size_t> queries{(std::min)(prm.max_neighbors, prm.min_neighbors * 3 / 2)};
     while (queries.back() < prm.max_neighbors) queries.push_back((std::min)(prm.max_neighbors, 2 * queries.back()));
 
-    std::vector<Verdict> verdicts(m);
-    std::vector<std::vector<std::uint32_t> > lists(m);
+    summary_.resize(m);
+    blocks_.resize((m + block_size - 1) / block_size);
     struct Scratch
     {
       std::vector<std::uint32_t> index;
@@ -258,65 +263,53 @@ private:
       std::vector<Candidate> candidates;
     };
     internal::Per_thread<Scratch> scratch;
-    internal::for_each_index<ConcurrencyTag>(m, [&](std::size_t i) {
+    internal::for_each_index<ConcurrencyTag>(blocks_.size(), [&](std::size_t block) {
       Scratch& sc = scratch.local();
       std::vector<Candidate>& c = sc.candidates;
-      Verdict v;
-      double plain_radius = 0, spacing = 0;
-      std::size_t done = 0;
-      for (std::size_t query : queries) {
-        const std::size_t k = (std::min)(query, m - 1);
-        sc.index.resize(k);
-        sc.d2.resize(k);
-        const int found = tree.nearest_to_slot(position, i, int(k), sc.index.data(), sc.d2.data());
-        c.clear();
-        for (int j = 0; j < found; ++j) {
-          const double d = std::sqrt(sc.d2[std::size_t(j)]);
-          if (d > prm.max_radius) break;
-          c.push_back(Candidate{sc.index[std::size_t(j)], d});
+      Block& out = blocks_[block];
+      const std::size_t begin = block * block_size, end = (std::min)(m, begin + block_size);
+      out.first.reserve(end - begin + 1);
+      out.first.push_back(0);
+      for (std::size_t i = begin; i < end; ++i) {
+        Verdict v;
+        double standard_radius = 0, spacing = 0;
+        std::size_t done = 0;
+        for (std::size_t query : queries) {
+          const std::size_t k = (std::min)(query, m - 1);
+          sc.index.resize(k);
+          sc.d2.resize(k);
+          const int found = tree.nearest_to_slot(position, i, int(k), sc.index.data(), sc.d2.data());
+          c.clear();
+          for (int j = 0; j < found; ++j) {
+            const double d = std::sqrt(sc.d2[std::size_t(j)]);
+            if (d > prm.max_radius) break;
+            c.push_back(Candidate{sc.index[std::size_t(j)], d});
+          }
+          if (done == 0 && !c.empty()) {
+            standard_radius = c[(std::min)(prm.min_neighbors, c.size()) - 1].distance;
+            for (std::size_t j = 0; j < (std::min)(std::size_t(6), c.size()); ++j) spacing += c[j].distance;
+            spacing /= 7; // with the point itself, as compute_average_spacing()
+          }
+          const Verdict more = grow(position, i, c, steps, done, query, prm);
+          if (more.count > 0) v = more;
+          done = query;
+          // Closed, or no more candidates (all points, or the radius reached).
+          if ((v.closed && v.reliable) || c.size() < k || k < query) break;
         }
-        if (done == 0 && !c.empty()) {
-          plain_radius = c[(std::min)(prm.min_neighbors, c.size()) - 1].distance;
-          for (std::size_t j = 0; j < (std::min)(std::size_t(6), c.size()); ++j) spacing += c[j].distance;
-          spacing /= 7; // with the point itself, as compute_average_spacing()
-        }
-        const Verdict more = grow(position, i, c, steps, done, query, prm);
-        if (more.count > 0) v = more;
-        done = query;
-        // Closed, or no more candidates (all points, or the radius reached).
-        if ((v.closed && v.reliable) || c.size() < k || k < query) break;
+        for (std::size_t k = 0; k < v.count; ++k) out.neighbors.push_back(representative[c[k].position]);
+        out.first.push_back(std::uint32_t(out.neighbors.size()));
+        Summary& sum = summary_[i];
+        for (int a = 0; a < 3; ++a) sum.normal[a] = float(v.normal[std::size_t(a)]);
+        sum.radius = float(v.radius);
+        sum.standard_radius = float(standard_radius);
+        sum.spacing = float(spacing);
+        sum.gap = float(v.gap);
+        sum.off_sheet = float(v.off_sheet);
+        sum.border = !v.closed;
+        sum.reliable = v.reliable;
       }
-      v.plain_radius = plain_radius;
-      v.spacing = spacing;
-      verdicts[i] = v;
-      lists[i].resize(v.count);
-      for (std::size_t k = 0; k < v.count; ++k) lists[i][k] = representative_[c[k].position];
+      out.neighbors.shrink_to_fit();
     });
-
-    offsets_.assign(m + 1, 0);
-    for (std::size_t i = 0; i < m; ++i) offsets_[i + 1] = offsets_[i] + lists[i].size();
-    neighbors_.resize(offsets_[m]);
-    normals_.resize(m);
-    border_.resize(m);
-    reliable_.resize(m);
-    radius_.resize(m);
-    gap_.resize(m);
-    off_sheet_.resize(m);
-    plain_radius_.resize(m);
-    spacing_.resize(m);
-    for (std::size_t i = 0; i < m; ++i) {
-      std::copy(lists[i].begin(), lists[i].end(), neighbors_.begin() + std::ptrdiff_t(offsets_[i]));
-      std::vector<std::uint32_t>().swap(lists[i]);
-      const Verdict& v = verdicts[i];
-      normals_[i] = v.normal;
-      border_[i] = !v.closed;
-      reliable_[i] = v.reliable;
-      gap_[i] = v.gap;
-      off_sheet_[i] = v.off_sheet;
-      radius_[i] = v.radius;
-      plain_radius_[i] = v.plain_radius;
-      spacing_[i] = v.spacing;
-    }
   }
 
   // A monotone function of the polar angle of (a, b) != 0, in [0, 4): no trigonometry.
@@ -422,13 +415,24 @@ private:
     return last;
   }
 
-  std::vector<std::size_t> position_of_;      // input point -> distinct position
-  std::vector<std::uint32_t> representative_; // position -> its first input point
-  std::vector<std::size_t> offsets_;          // position -> its neighbours in neighbors_
-  std::vector<std::uint32_t> neighbors_;
-  std::vector<std::array<double, 3> > normals_;
-  std::vector<char> border_, reliable_;
-  std::vector<double> radius_, plain_radius_, spacing_, gap_, off_sheet_;
+  // What is kept of a position's neighbourhood (floats: 36 bytes).
+  struct Summary
+  {
+    float normal[3];
+    float radius, standard_radius, spacing, gap, off_sheet;
+    std::uint8_t border, reliable;
+  };
+  // The neighbour lists of `block_size` consecutive positions in one array (no allocation per point).
+  static constexpr std::size_t block_size = 4096;
+  struct Block
+  {
+    std::vector<std::uint32_t> first; // per position of the block, where its list starts; one more at the end
+    std::vector<std::uint32_t> neighbors;
+  };
+
+  std::vector<std::uint32_t> position_of_; // input point -> distinct position
+  std::vector<Summary> summary_;           // per position
+  std::vector<Block> blocks_;
 };
 
 
