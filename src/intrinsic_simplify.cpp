@@ -160,7 +160,8 @@ Files open_files(const Options& o)
 }
 
 // Simplifies `points` in place (the kept points first, in progressive order); fills their radii.
-Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<double>& radii, IS::Density_report& report)
+Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<double>& radii, std::vector<bool>& border,
+                             IS::Density_report& report)
 {
   int last_percent = -1;
   auto progress = [&](double p) {
@@ -173,7 +174,8 @@ Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<do
     return true;
   };
   auto common = CGAL::parameters::point_map(points.point_map()).random_seed(o.seed).callback(std::function<bool(double)>(progress));
-  auto outputs = ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)));
+  auto outputs = ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::border_points(std::ref(border)),
+                              ISP::density_report(std::ref(report)));
   if (o.has_rho && !o.has_size && !o.has_percent)
     return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(ISP::density_bound(o.rho), outputs, common));
   if (o.has_rho)
@@ -186,20 +188,30 @@ Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<do
   return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(outputs, common.select_percentage(o.percent)));
 }
 
-// Keeps the points before first_removed, each with its insertion radius (an input's own
-// insertion_radius, from an earlier run, is replaced, whatever its type: two properties of one
-// name would make a PLY that no reader takes).
-void keep_with_radii(Point_set& points, Point_set::iterator first_removed, const std::vector<double>& radii)
+// Keeps the points before first_removed, each with its insertion radius and border label (an
+// input's own insertion_radius or border, from an earlier run, is replaced, whatever its type: two
+// properties of one name would make a PLY that no reader takes). `border` is per input point: a
+// point set read from a file has the indices 0 .. n-1, which the in-place simplification reorders
+// without moving the properties.
+void keep_with_radii(Point_set& points, Point_set::iterator first_removed, const std::vector<double>& radii,
+                     const std::vector<bool>& border)
 {
+  std::vector<unsigned char> kept_border;
+  for (auto it = points.begin(); it != first_removed; ++it) kept_border.push_back(border.at(std::size_t(*it)) ? 1 : 0);
   points.remove(first_removed, points.end());
   points.collect_garbage();
   point_set_file::remove_property(points, "insertion_radius");
+  point_set_file::remove_property(points, "border");
   auto radius_map = points.add_property_map<double>("insertion_radius", 0).first;
-  if (radii.size() != points.size())
+  auto border_map = points.add_property_map<unsigned char>("border", 0).first;
+  if (radii.size() != points.size() || kept_border.size() != points.size())
     throw std::logic_error("the simplification returned " + std::to_string(radii.size()) + " radii for " +
                            std::to_string(points.size()) + " points");
   std::size_t k = 0;
-  for (auto it = points.begin(); it != points.end(); ++it, ++k) radius_map[*it] = radii[k];
+  for (auto it = points.begin(); it != points.end(); ++it, ++k) {
+    radius_map[*it] = radii[k];
+    border_map[*it] = kept_border[k];
+  }
 }
 
 int run(const Options& o)
@@ -212,12 +224,13 @@ int run(const Options& o)
   std::cerr << program << o.input << ", " << points.size() << " points\n";
 
   std::vector<double> radii;
+  std::vector<bool> border;
   IS::Density_report report;
   const auto t0 = std::chrono::steady_clock::now();
-  const Point_set::iterator first_removed = simplify(points, o, radii, report);
+  const Point_set::iterator first_removed = simplify(points, o, radii, border, report);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << '\n';
-  keep_with_radii(points, first_removed, radii);
+  keep_with_radii(points, first_removed, radii, border);
 
   const std::vector<std::string> lost = PSF::properties_lost(points, files.output_format);
   if (!lost.empty()) {
@@ -229,7 +242,8 @@ int run(const Options& o)
   if (!PSF::write(files.output->stream(), files.output_format, points, comments))
     throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
   const std::string json = "{\"input\": " + json_string(o.input) + ", \"output\": " + json_string(o.output) +
-                           ", \"kept\": " + std::to_string(points.size()) + ", \"seconds\": " + std::to_string(seconds) +
+                           ", \"kept\": " + std::to_string(points.size()) + ", \"border_points\": " +
+                           std::to_string(std::count(border.begin(), border.end(), true)) + ", \"seconds\": " + std::to_string(seconds) +
                            ", \"density\": " + report.to_json() + "}";
   if (files.report) files.report->stream() << json << '\n';
   files.output->commit();

@@ -10,6 +10,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
+#include <CGAL/intrinsic_simplify_point_set.h>
 
 #include "analytic_surfaces.h"
 
@@ -188,6 +189,46 @@ BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
   dense_mean /= double(dense_count);
   BOOST_TEST_MESSAGE("mean radius: dense " << dense_mean / dense << " dense spacings, sparse " << sparse_mean / dense);
   BOOST_TEST(sparse_mean >= 0.5 * 4 * dense_mean); // the radii follow at least half the spacing ratio, 4
+}
+
+// intrinsic_simplify_point_set() returns the border label of every input point: the same as the
+// neighbourhoods', with the adaptive band or a given radius; the rim of a disc is sampled.
+BOOST_AUTO_TEST_CASE(the_function_returns_border_points)
+{
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point> pts;
+  while (pts.size() < 20000) {
+    const double x = u(gen), y = u(gen);
+    if (x * x + y * y <= 1) pts.emplace_back(x, y, 0);
+  }
+  namespace ISP = IS::parameters;
+  const auto nb = neighborhoods(pts);
+  std::size_t expected = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) expected += nb.is_border(i);
+  BOOST_TEST(expected > 200u);
+  for (const bool given_radius : {false, true}) {
+    std::vector<bool> border;
+    std::vector<Point> out;
+    if (given_radius)
+      CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+          pts, std::back_inserter(out),
+          ISP::combine(ISP::border_points(std::ref(border)), ISP::offset_radius(0.04),
+                       CGAL::parameters::number_of_output_points(500)));
+    else
+      CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+          pts, std::back_inserter(out),
+          ISP::combine(ISP::border_points(std::ref(border)), CGAL::parameters::number_of_output_points(500)));
+    BOOST_REQUIRE(border.size() == pts.size());
+    std::size_t agree = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) agree += border[i] == nb.is_border(i);
+    BOOST_TEST(agree == pts.size(), "given radius " << given_radius);
+    // Samples within a spacing of the rim: the border is covered, not skipped.
+    const std::size_t near_rim = std::size_t(std::count_if(out.begin(), out.end(), [](const Point& p) {
+      return std::sqrt(p.x() * p.x() + p.y() * p.y()) > 1 - 0.02;
+    }));
+    BOOST_TEST(near_rim >= 20u, "given radius " << given_radius << ": " << near_rim << " samples near the rim");
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_refused)

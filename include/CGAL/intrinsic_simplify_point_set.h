@@ -228,20 +228,22 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   Offset_band_parameters prm;
   double s = 0;
   std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
-  if (!given_radius) {
+  constexpr bool wants_borders =
+      !std::is_same<decltype(get_parameter(np, ip::border_points)), CGAL::internal_np::Param_not_found>::value;
+  if (!given_radius || wants_borders) {
     const Enhanced_neighborhood_parameters enhanced;
     if (n > enhanced.min_neighbors) // else too few positions: uniform balls
       try {
         neighborhoods.emplace(all_points, scaled_map, enhanced, ConcurrencyTag());
       } catch (const Invalid_input&) { // fewer distinct positions than a neighbourhood needs
       }
-    if (neighborhoods) {
+    if (neighborhoods && !given_radius) {
       std::vector<double> spacings(neighborhoods->number_of_positions());
       for (std::size_t t = 0; t < spacings.size(); ++t) spacings[t] = neighborhoods->position_spacing(t);
       s = robust_mean(std::move(spacings));
     }
   }
-  if (!neighborhoods && !(given_spacing && given_radius))
+  if (!(given_spacing && given_radius) && !(neighborhoods && !given_radius))
     s = average_spacing<ConcurrencyTag>(all_points, scaled_map, n);
   if (!(given_spacing && given_radius)) {
     if (!(s > 0))
@@ -271,13 +273,19 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
             "), the radius 2.5 times"
       : std::string("grid_spacing ") + number(to_user(prm.spacing)) + ", offset_radius " + number(to_user(prm.radius));
 
+  std::vector<bool> border; // the border_points output
+  if (wants_borders) {
+    border.assign(n, false);
+    if (neighborhoods)
+      for (std::size_t i = 0; i < n; ++i) border[i] = neighborhoods->is_border(i);
+  }
   // Adaptive radii: from the uniform radius up to max_offset_radius (default 2 times it).
-  if (neighborhoods) {
+  if (neighborhoods && !given_radius) {
     const double max_radius = given_max_radius ? to_frame(user_max_radius) : 2 * prm.radius;
     prm.radii = adaptive_offset_radii(*neighborhoods, prm.radius, (std::max)(max_radius, prm.radius));
-    neighborhoods.reset();
     prm.radius = *std::max_element(prm.radii.begin(), prm.radii.end());
   }
+  neighborhoods.reset(); // freed before the band is built
   // Groups of points that each fit in one band grid (one group unless the points lie far apart).
   const double h = prm.spacing, r = prm.radius;
   const double max_extent = 0.99 * (double(Band::max_cells_per_axis) * h) - 2 * (r + h);
@@ -318,8 +326,6 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
         *bands.back(), [&, g](std::size_t j) { return point_at(global(g, j)); },
         seed + 0x9E3779B9u * unsigned(g))); // the seed itself for the first group
   }
-
-  assign_output(np, ip::number_of_band_nodes, nodes);
 
   // Farthest point sampling over the groups: while a component has no sample, a point of the
   // largest such; then the group of the farthest point. Before every insertion: the target not
@@ -368,6 +374,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   samplers.clear(); // the bands and the samplers freed before the check
   bands.clear();
   assign_output(np, ip::insertion_radii, radii);
+  assign_output(np, ip::border_points, border);
+  assign_output(np, ip::number_of_band_nodes, nodes);
   if constexpr (!std::is_same<decltype(get_parameter(np, ip::density_report)), CGAL::internal_np::Param_not_found>::value) {
     std::vector<Point_3> sample_points;
     for (std::size_t i : indices) sample_points.push_back(point_at(i));
@@ -417,7 +425,7 @@ the band (`Neighbor_graph_density_checker`).
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_offset_radius, max_band_nodes} the offset band (defaults: the grid spacing half the expected output spacing within [0.9 s, 1.5 s], `s` the average spacing of the points; adaptive balls (`adaptive_offset_radii()`) from the uniform radius `r0 = max(2.5 s, 2.5 h / 1.5)` up to `max_offset_radius`, default `2 r0`, reaching each point's enhanced neighbourhood (`Enhanced_neighborhoods`); a given `offset_radius` gives every ball that radius instead; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report, number_of_band_nodes} outputs (pass `std::ref(x)`) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report, number_of_band_nodes, border_points} outputs (pass `std::ref(x)`; `border_points` is all false for a set of fewer than 9 distinct positions, where no neighbourhood is computed) \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters.

@@ -24,6 +24,7 @@ enum insertion_radii_t { insertion_radii };
 enum voronoi_cells_t { voronoi_cells };
 enum density_report_t { density_report };
 enum number_of_band_nodes_t { number_of_band_nodes };
+enum border_points_t { border_points };
 } // namespace internal_np
 
 /// In `voronoi_cells`: the cell of an input point whose component of the band has no sample.
@@ -66,6 +67,8 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(voronoi_cells)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
 /// Output: `std::size_t&` receiving the number of nodes of the offset band (of all its groups).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(number_of_band_nodes)
+/// Output: `std::vector<bool>&` receiving, per input point (input order), whether it is a border point (`Enhanced_neighborhoods::is_border()`: the rim of a boundary or of a hole too large to bridge; its ball does not grow across it).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(border_points)
 
 #undef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER
 
