@@ -30,6 +30,19 @@ IS::Enhanced_neighborhoods<K> neighborhoods(const std::vector<Point>& pts,
   return IS::Enhanced_neighborhoods<K>(pts, prm, CGAL::Parallel_tag());
 }
 
+// Uniformly random points on the unit disc of the plane z = 0 (fixed seed).
+std::vector<Point> random_disc(std::size_t n)
+{
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Point> pts;
+  while (pts.size() < n) {
+    const double x = u(gen), y = u(gen);
+    if (x * x + y * y <= 1) pts.emplace_back(x, y, 0);
+  }
+  return pts;
+}
+
 // The largest angle between successive directions from p to qs, projected on the plane z = 0.
 double planar_gap(const Point& p, const std::vector<Point>& qs)
 {
@@ -89,13 +102,7 @@ BOOST_AUTO_TEST_CASE(anisotropic_rows_are_surrounded)
 // the outward direction, which closes its gap: 1 of 94 here.)
 BOOST_AUTO_TEST_CASE(the_rim_of_a_disc_is_a_border)
 {
-  std::mt19937 gen(3);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<Point> pts;
-  while (pts.size() < 20000) {
-    const double x = u(gen), y = u(gen);
-    if (x * x + y * y <= 1) pts.emplace_back(x, y, 0);
-  }
+  const std::vector<Point> pts = random_disc(20000);
   const double s = std::sqrt(analytic::pi / 20000.0); // spacing
   const auto nb = neighborhoods(pts);
   std::size_t rim = 0, rim_border = 0, inner = 0, inner_border = 0;
@@ -195,13 +202,7 @@ BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
 // neighbourhoods', with the adaptive band or a given radius; the rim of a disc is sampled.
 BOOST_AUTO_TEST_CASE(the_function_returns_border_points)
 {
-  std::mt19937 gen(3);
-  std::uniform_real_distribution<double> u(-1, 1);
-  std::vector<Point> pts;
-  while (pts.size() < 20000) {
-    const double x = u(gen), y = u(gen);
-    if (x * x + y * y <= 1) pts.emplace_back(x, y, 0);
-  }
+  const std::vector<Point> pts = random_disc(20000);
   namespace ISP = IS::parameters;
   const auto nb = neighborhoods(pts);
   std::size_t expected = 0;
