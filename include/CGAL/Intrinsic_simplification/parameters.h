@@ -55,7 +55,7 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_bound)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(grid_spacing)
 /// Radius r of the offset balls.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(offset_radius)
-/// Largest radius of the adaptive balls (default: twice the uniform radius); ignored with `offset_radius`.
+/// Largest radius of the adaptive balls (default: twice the uniform radius; never below it); ignored with `offset_radius`.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_offset_radius)
 /// Refuse bands of more nodes (default 10^8).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_band_nodes)
