@@ -45,10 +45,8 @@ struct is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base> > : std
 template <class NP, class Tag, class T>
 void assign_output(const NP& np, Tag tag, const T& value)
 {
-  using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-  if constexpr (!std::is_same<decltype(get_parameter(np, tag)), CGAL::internal_np::Param_not_found>::value)
-    get_parameter(np, tag).get() = value;
+  if constexpr (!CGAL::parameters::is_default_parameter<NP, Tag>::value)
+    CGAL::parameters::get_parameter(np, tag).get() = value;
 }
 
 /// The default band of points of average spacing `s` simplified to an expected output spacing
@@ -90,7 +88,7 @@ struct Scaled_frame
 };
 
 template <class PointAt>
-Scaled_frame scaled_frame(std::size_t n, const PointAt& user_point_at)
+Scaled_frame scaled_frame(std::size_t n, const PointAt& user_point_at, const std::string& who)
 {
   const double inf = std::numeric_limits<double>::infinity();
   std::array<double, 3> lo{{inf, inf, inf}}, hi{{-inf, -inf, -inf}};
@@ -99,7 +97,7 @@ Scaled_frame scaled_frame(std::size_t n, const PointAt& user_point_at)
     const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
     for (int a = 0; a < 3; ++a) {
       if (!std::isfinite(c[a]))
-        throw Invalid_input("intrinsic_simplify_point_set(): point " + std::to_string(i) +
+        throw Invalid_input(who + "point " + std::to_string(i) +
                             " has a non-finite coordinate; remove or repair it first.");
       lo[a] = (std::min)(lo[a], c[a]);
       hi[a] = (std::max)(hi[a], c[a]);
@@ -120,6 +118,50 @@ Scaled_frame scaled_frame(std::size_t n, const PointAt& user_point_at)
   return f;
 }
 
+
+// Random access to the points of a forward range, in the caller's units and in the scaled frame:
+// through the range's own iterators when they allow it, else a copy of the points.
+template <class PointRange, class PointMap, class Point_3>
+class Scaled_points
+{
+  static constexpr bool random_access = std::is_base_of<std::random_access_iterator_tag,
+      typename std::iterator_traits<typename PointRange::const_iterator>::iterator_category>::value;
+
+public:
+  Scaled_points(const PointRange& points, PointMap point_map, std::size_t n, const std::string& who)
+      : points_(points), point_map_(point_map)
+  {
+    if constexpr (!random_access) {
+      copy_.reserve(n);
+      for (const auto& item : points) copy_.push_back(get(point_map, item));
+    }
+    frame_ = scaled_frame(n, [&](std::size_t i) { return user_point(i); }, who);
+  }
+
+  Point_3 user_point(std::size_t i) const
+  {
+    if constexpr (random_access)
+      return get(point_map_, *(points_.begin() + std::ptrdiff_t(i)));
+    else
+      return copy_[i];
+  }
+
+  Point_3 operator()(std::size_t i) const // in the scaled frame
+  {
+    const Point_3 p = user_point(i);
+    return Point_3(frame_.to_frame(CGAL::to_double(p.x())), frame_.to_frame(CGAL::to_double(p.y())),
+                   frame_.to_frame(CGAL::to_double(p.z())));
+  }
+
+  const Scaled_frame& frame() const { return frame_; }
+
+private:
+  const PointRange& points_;
+  PointMap point_map_;
+  std::vector<Point_3> copy_;
+  Scaled_frame frame_;
+};
+
 // Lengths of a density report, computed in the scaled frame, back in user units.
 inline void to_user_units(Density_report& r, const Scaled_frame& frame)
 {
@@ -139,7 +181,8 @@ inline std::string number(double v)
 
 /// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
 template <class ConcurrencyTag, class PointRange, class NamedParameters>
-std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np)
+std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np,
+                                          const std::string& function = "intrinsic_simplify_point_set")
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -151,7 +194,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   typedef Offset_band_grid_3<Kernel> Band;
   typedef Farthest_point_sampler_3<Band> Sampler;
   namespace ip = Intrinsic_simplification::internal_np;
-  const std::string who = "intrinsic_simplify_point_set(): ";
+  const std::string who = function + "(): ";
 
   const PointMap point_map = NP_helper::get_const_point_map(points, np);
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
@@ -198,27 +241,11 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     throw Invalid_input(who + "offset_radius is " + number(user_radius) + " with grid_spacing " + number(user_spacing) +
                         "; the radius must be 1 to 64 grid spacings, so that every point has band nodes around it.");
 
-  // Random access to the points: through the range's own iterators when they allow it, else a copy.
-  std::vector<Point_3> coordinates;
-  constexpr bool random_access = std::is_base_of<std::random_access_iterator_tag,
-      typename std::iterator_traits<typename PointRange::const_iterator>::iterator_category>::value;
-  if constexpr (!random_access) {
-    coordinates.reserve(n);
-    for (const auto& item : points) coordinates.push_back(get(point_map, item));
-  }
-  const auto user_point_at = [&](std::size_t i) -> Point_3 {
-    if constexpr (random_access)
-      return get(point_map, *(points.begin() + std::ptrdiff_t(i)));
-    else
-      return coordinates[i];
-  };
-  const Scaled_frame frame = scaled_frame(n, user_point_at);
+  const Scaled_points<PointRange, PointMap, Point_3> scaled_points(points, point_map, n, who);
+  const Scaled_frame& frame = scaled_points.frame();
   const auto to_frame = [&](double x) { return frame.to_frame(x); }; // user units to the frame's
   const auto to_user = [&](double x) { return frame.to_user(x); };   // and back
-  const auto point_at = [&](std::size_t i) -> Point_3 {
-    const Point_3 p = user_point_at(i);
-    return Point_3(to_frame(CGAL::to_double(p.x())), to_frame(CGAL::to_double(p.y())), to_frame(CGAL::to_double(p.z())));
-  };
+  const auto point_at = [&](std::size_t i) -> Point_3 { return scaled_points(i); };
   const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(point_at);
   const auto all_points = boost::irange<std::size_t>(0, n);
 
@@ -228,8 +255,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   Offset_band_parameters prm;
   double s = 0;
   std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
-  constexpr bool wants_borders =
-      !std::is_same<decltype(get_parameter(np, ip::border_points)), CGAL::internal_np::Param_not_found>::value;
+  constexpr bool wants_borders = !is_default_parameter<NamedParameters, ip::border_points_t>::value;
   if (!given_radius || wants_borders) {
     const Enhanced_neighborhood_parameters enhanced;
     if (n > enhanced.min_neighbors) // else too few positions: uniform balls
@@ -362,7 +388,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   }
   if (callback) callback(1.0);
   const double farthest_distance = next().second; // scaled frame
-  if constexpr (!std::is_same<decltype(get_parameter(np, ip::voronoi_cells)), CGAL::internal_np::Param_not_found>::value) {
+  if constexpr (!is_default_parameter<NamedParameters, ip::voronoi_cells_t>::value) {
     std::vector<std::size_t>& cells = get_parameter(np, ip::voronoi_cells).get();
     cells.assign(n, no_cell);
     for (std::size_t g = 0; g < number_of_groups; ++g)
@@ -376,7 +402,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   assign_output(np, ip::insertion_radii, radii);
   assign_output(np, ip::border_points, border);
   assign_output(np, ip::number_of_band_nodes, nodes);
-  if constexpr (!std::is_same<decltype(get_parameter(np, ip::density_report)), CGAL::internal_np::Param_not_found>::value) {
+  if constexpr (!is_default_parameter<NamedParameters, ip::density_report_t>::value) {
     std::vector<Point_3> sample_points;
     for (std::size_t i : indices) sample_points.push_back(point_at(i));
     typedef Neighbor_graph_density_checker<Kernel> Checker;
