@@ -25,6 +25,9 @@ enum voronoi_cells_t { voronoi_cells };
 enum density_report_t { density_report };
 enum number_of_band_nodes_t { number_of_band_nodes };
 enum border_points_t { border_points };
+enum jet_weighting_t { jet_weighting };
+enum fitting_neighbors_t { fitting_neighbors };
+enum source_indices_t { source_indices };
 } // namespace internal_np
 
 /// In `voronoi_cells`: the cell of an input point whose component of the band has no sample.
@@ -69,6 +72,13 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(number_of_band_nodes)
 /// Output: `std::vector<bool>&` receiving, per input point (input order), whether it is a border point (`Enhanced_neighborhoods::is_border()`: the rim of a boundary or of a hole too large to bridge; its ball does not grow across it).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(border_points)
+
+/// Resampling: the weights of the local fit, a `Jet_weighting` (`intrinsic_resample_point_set()`).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(jet_weighting)
+/// Resampling: how many nearest neighbours each local fit starts from (`intrinsic_resample_point_set()`).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fitting_neighbors)
+/// Output of resampling: `std::vector<std::size_t>&` receiving, per output point, the input point it was projected from.
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(source_indices)
 
 #undef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER
 

@@ -1,0 +1,206 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_JET_PROJECTION_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_JET_PROJECTION_H
+
+#include <CGAL/Intrinsic_simplification/errors.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+How a local polynomial (a jet) weighs the neighbours it is fitted to.
+*/
+enum class Jet_weighting
+{
+  /// No weights: CGAL's `Monge_via_jet_fitting`, as `jet_smooth_point_set()` uses it.
+  unweighted,
+  /// `exp(-d^2 / h^2)` with one global scale `h` (paper section 3.2, for uniform scans).
+  gaussian,
+  /// The quadratic B-spline `B(3 d / (2 r))`, `r` the radius of the point's own neighbourhood
+  /// (paper equation 6, for scans of varying density).
+  b_spline
+};
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+How `project_onto_jet()` fits its polynomial.
+*/
+struct Jet_projection_parameters
+{
+  /// The weights of the fit.
+  Jet_weighting weighting = Jet_weighting::unweighted;
+  /// Degree of the fitted polynomial, 1 to 4.
+  int degree_fitting = 2;
+  /// Degree of CGAL's Monge form (`unweighted` only), 1 to `degree_fitting`.
+  int degree_monge = 2;
+  /// The scale `h` of `gaussian` weights (> 0, in the points' unit).
+  double gaussian_scale = 0;
+};
+
+namespace internal {
+
+/// The quadratic B-spline of support [-1.5, 1.5] (paper equation 6), 0.75 at 0.
+inline double quadratic_b_spline(double t)
+{
+  t = std::abs(t);
+  return t <= 0.5 ? 0.75 - t * t : t < 1.5 ? 0.5 * (1.5 - t) * (1.5 - t) : 0.0;
+}
+
+inline void check(const Jet_projection_parameters& prm)
+{
+  const std::string who = "project_onto_jet(): ";
+  if (prm.degree_fitting < 1 || prm.degree_fitting > 4)
+    throw Invalid_input(who + "degree_fitting is " + std::to_string(prm.degree_fitting) + "; it must be 1 to 4.");
+  if (prm.weighting == Jet_weighting::unweighted && (prm.degree_monge < 1 || prm.degree_monge > prm.degree_fitting))
+    throw Invalid_input(who + "degree_monge is " + std::to_string(prm.degree_monge) +
+                        "; it must be 1 to degree_fitting (" + std::to_string(prm.degree_fitting) + ").");
+  if (prm.weighting == Jet_weighting::gaussian && !(prm.gaussian_scale > 0 && std::isfinite(prm.gaussian_scale)))
+    throw Invalid_input(who + "gaussian weights need a finite gaussian_scale > 0.");
+}
+
+inline int number_of_monomials(int degree) { return (degree + 1) * (degree + 2) / 2; }
+
+} // namespace internal
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Projects `query` onto a bivariate polynomial fitted to it and its `neighbors` (paper
+sections 3.2 and 3.3.2), and returns the projected point with the polynomial's unit normal there.
+
+With `Jet_weighting::unweighted`, CGAL's `Monge_via_jet_fitting` is fitted to `query` (first) and
+its neighbours and the result is its Monge origin and normal, as in `jet_smooth_point_set()`. With
+weights, the paper's moving least squares: a support plane through the weighted centroid of the
+points, normal to the smallest axis of their weighted covariance; `query` projected onto it
+gives `q`; a polynomial of degree `degree_fitting` in the plane's coordinates around `q`, fitted by
+weighted least squares with weights of the distances to `q`; the result is `q` moved onto it. Where
+the neighbours do not determine the polynomial (too few, or all on a curve), the degree is lowered,
+down to the plane.
+
+The normal's orientation is arbitrary: orient it with a known normal if one is needed.
+
+\tparam Kernel a CGAL kernel
+\tparam PointRange a range of `Kernel::Point_3`
+\param query the point projected, a data point of the fit (not repeated among `neighbors`)
+\param neighbors the other points fitted, at least 3, not all on a line
+\param prm the fit
+\throws Invalid_input on parameters out of range, or fewer than 3 neighbours.
+*/
+template <class Kernel, class PointRange>
+std::pair<typename Kernel::Point_3, typename Kernel::Vector_3>
+project_onto_jet(const typename Kernel::Point_3& query, const PointRange& neighbors, const Jet_projection_parameters& prm)
+{
+  typedef typename Kernel::Point_3 Point_3;
+  typedef typename Kernel::Vector_3 Vector_3;
+  internal::check(prm);
+  const Eigen::Vector3d s(CGAL::to_double(query.x()), CGAL::to_double(query.y()), CGAL::to_double(query.z()));
+  std::vector<Eigen::Vector3d> p{s}; // the query is fitted too
+  for (const Point_3& x : neighbors) p.emplace_back(CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z()));
+  if (p.size() < 4)
+    throw Invalid_input("project_onto_jet(): " + std::to_string(p.size() - 1) + " neighbours; at least 3 are needed.");
+
+  if (prm.weighting == Jet_weighting::unweighted) {
+    // CGAL's jet needs as many points as monomials: lower the degrees until it has them.
+    const int available = int(p.size());
+    int d = prm.degree_fitting;
+    while (d > 1 && internal::number_of_monomials(d) > available) --d;
+    std::vector<Point_3> fitted;
+    fitted.reserve(p.size() + 1);
+    fitted.push_back(query); // first: the Monge origin is its projection
+    for (const Point_3& x : neighbors) fitted.push_back(x);
+    typedef CGAL::Monge_via_jet_fitting<Kernel> Fitting;
+    Fitting fitting;
+    const typename Fitting::Monge_form monge =
+        fitting(fitted.begin(), fitted.end(), std::size_t(d), std::size_t((std::min)(prm.degree_monge, d)));
+    return {monge.origin(), monge.normal_direction()};
+  }
+
+  // Weights of the distances to a centre: the global Gaussian, or the B-spline whose support
+  // reaches the farthest neighbour (which gets weight 0).
+  double support = 0;
+  for (const auto& x : p) support = (std::max)(support, (x - s).norm());
+  support *= 1 + 1e-9;
+  const auto weight = [&](double d) {
+    return prm.weighting == Jet_weighting::gaussian
+        ? std::exp(-(d * d) / (prm.gaussian_scale * prm.gaussian_scale))
+        : internal::quadratic_b_spline(1.5 * d / support);
+  };
+  // The support plane.
+  std::vector<double> w(p.size());
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double total = 0;
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    w[j] = weight((p[j] - s).norm());
+    centroid += w[j] * (p[j] - s);
+    total += w[j];
+  }
+  if (!(total > 0)) { // every neighbour outside the weights' support: equal weights
+    std::fill(w.begin(), w.end(), 1.0);
+    centroid = Eigen::Vector3d::Zero();
+    for (const auto& x : p) centroid += x - s;
+    total = double(p.size());
+  }
+  centroid = s + centroid / total;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < p.size(); ++j) cov += w[j] * (p[j] - centroid) * (p[j] - centroid).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(cov);
+  const Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
+  const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), v = n.cross(u);
+  const Eigen::Vector3d q = s - (s - centroid).dot(n) * n;
+
+  // The polynomial z(x, y) around q, in coordinates scaled by the support (conditioning), by
+  // weighted least squares; rows of zero weight dropped.
+  const double scale = support > 0 ? support : 1;
+  std::vector<std::array<double, 4> > rows; // x, y, z, sqrt(weight)
+  for (const auto& x : p) {
+    const Eigen::Vector3d e = x - q;
+    const double wq = weight(e.norm());
+    if (wq > 0) rows.push_back({{e.dot(u) / scale, e.dot(v) / scale, e.dot(n) / scale, std::sqrt(wq)}});
+  }
+  for (int d = prm.degree_fitting; d >= 1; --d) {
+    const int monomials = internal::number_of_monomials(d);
+    if (int(rows.size()) < monomials) continue;
+    Eigen::MatrixXd A(rows.size(), monomials);
+    Eigen::VectorXd b(rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const auto& row = rows[r];
+      int c = 0;
+      for (int total_degree = 0; total_degree <= d; ++total_degree)
+        for (int k = total_degree; k >= 0; --k) // x^k y^(total_degree - k)
+          A(Eigen::Index(r), c++) = row[3] * std::pow(row[0], k) * std::pow(row[1], total_degree - k);
+      b(Eigen::Index(r)) = row[3] * row[2];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    if (qr.rank() < monomials) continue; // the neighbours do not determine this degree
+    const Eigen::VectorXd a = qr.solve(b);
+    // a(0) the height at q, a(1) = dz/dx, a(2) = dz/dy (the coordinates share one scale).
+    if (!(std::isfinite(a(0)) && std::isfinite(a(1)) && std::isfinite(a(2))) || std::abs(a(0)) > 1) continue;
+    const Eigen::Vector3d point = q + scale * a(0) * n;
+    const Eigen::Vector3d normal = (n - a(1) * u - a(2) * v).normalized();
+    return {Point_3(point[0], point[1], point[2]), Vector_3(normal[0], normal[1], normal[2])};
+  }
+  return {Point_3(q[0], q[1], q[2]), Vector_3(n[0], n[1], n[2])}; // the support plane
+}
+
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_JET_PROJECTION_H

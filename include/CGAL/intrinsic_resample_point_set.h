@@ -1,0 +1,162 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_RESAMPLE_POINT_SET_H
+#define CGAL_INTRINSIC_RESAMPLE_POINT_SET_H
+
+#include <CGAL/intrinsic_simplify_point_set.h>
+
+#include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
+#include <CGAL/Intrinsic_simplification/Jet_projection.h>
+#include <CGAL/Intrinsic_simplification/internal/parallel.h>
+#include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
+
+#include <boost/property_map/function_property_map.hpp>
+#include <boost/range/irange.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+namespace internal {
+
+/// The fit of the resampling, from the named parameters (the Gaussian scale set later).
+template <class NamedParameters>
+Jet_projection_parameters resampling_fit(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Jet_projection_parameters fit;
+  fit.weighting = choose_parameter(get_parameter(np, internal_np::jet_weighting), fit.weighting);
+  fit.degree_fitting = int(choose_parameter(get_parameter(np, CGAL::internal_np::degree_fitting), fit.degree_fitting));
+  fit.degree_monge = int(choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), fit.degree_monge));
+  return fit;
+}
+
+} // namespace internal
+} // namespace Intrinsic_simplification
+
+/*!
+\ingroup PkgIntrinsicSimplificationRef
+
+\brief Resamples a point set intrinsically (paper sections 3.2 and 3.3.2): the samples of
+`intrinsic_simplify_point_set()`, each projected onto a polynomial fitted to its neighbourhood.
+
+Writes one `std::pair<Point_3, Vector_3>` per sample to `out`, in progressive order: the projected
+point and the unit normal of the polynomial there. The samples are those the same named parameters
+give `intrinsic_simplify_point_set()`, so the density guarantee holds for the samples before the
+projection, which moves each by about the noise of the scan.
+
+Each fit takes the enhanced neighbourhood (`Enhanced_neighborhoods`) grown from
+`fitting_neighbors` nearest neighbours: the nearest, and more where they do not surround the
+sample. By default the fit is CGAL's `Monge_via_jet_fitting` of degree 2, unweighted, as in
+`jet_smooth_point_set()`; `Jet_weighting::b_spline` is the paper's quadratic B-spline of the
+neighbourhood's radius, `Jet_weighting::gaussian` its Gaussian of one global scale (half the mean
+neighbourhood radius). Unweighted is the default: the weights lower the fit's effective number of
+points, and on noisy scans it removes the most noise at equal neighbourhood size; the B-spline
+beats the Gaussian where the density varies (benchmarks.md, "Resampling").
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
+\tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`
+\tparam OutputIterator an output iterator accepting `std::pair<Point_3, Vector_3>`
+
+\param points the input points (unchanged)
+\param out where the resampled points go
+\param np the named parameters of `intrinsic_simplify_point_set()`, and:
+\cgalNamedParamsBegin
+  \cgalParamNBegin{normal_map} a readable property map to `Vector_3`: when given, every output normal is oriented as the input normal of its sample; else the orientation is arbitrary \cgalParamNEnd
+  \cgalParamNBegin{degree_fitting} the degree of the fitted polynomial, 1 to 4; default 2 \cgalParamNEnd
+  \cgalParamNBegin{degree_monge} the degree of CGAL's Monge form, with `Jet_weighting::unweighted`; default 2 \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::jet_weighting} a `Jet_weighting`; default `unweighted` \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors} how many nearest neighbours a fit starts from, 6 to 1024; default 24 (`jet_smooth_point_set()`'s advice for real scans; more removes more noise and more detail) \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::source_indices} output (`std::ref(v)`, a `std::vector<std::size_t>`): per output point, the index of the input point it was projected from \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\throws Intrinsic_simplification::Invalid_input as `intrinsic_simplify_point_set()` does, and on
+        fit parameters out of range or fewer distinct points than a fit needs.
+*/
+template <class ConcurrencyTag, class PointRange, class OutputIterator,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIterator out,
+                                            const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace is = Intrinsic_simplification;
+  typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Const_point_map PointMap;
+  typedef typename NP_helper::Geom_traits Kernel;
+  typedef typename Kernel::Point_3 Point_3;
+  typedef typename Kernel::Vector_3 Vector_3;
+  const std::string function = "intrinsic_resample_point_set", who = function + "(): ";
+
+  // The fit's parameters checked before the sampling's work.
+  is::Jet_projection_parameters fit = is::internal::resampling_fit(np);
+  if (fit.weighting == is::Jet_weighting::gaussian) fit.gaussian_scale = 1; // checked once known
+  try {
+    is::internal::check(fit);
+  } catch (const is::Invalid_input& e) {
+    throw is::Invalid_input(who + std::string(e.what()).substr(std::string("project_onto_jet(): ").size()));
+  }
+  const double k = double(choose_parameter(get_parameter(np, is::internal_np::fitting_neighbors), 24));
+  if (!(k >= 6 && k <= 1024))
+    throw is::Invalid_input(who + "fitting_neighbors is " + is::internal::number(k) + "; it must be 6 to 1024.");
+
+  const std::vector<std::size_t> samples = is::internal::intrinsic_sample<ConcurrencyTag>(points, np, function);
+
+  // The fits, in the frame the sampling computed in.
+  const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
+  const PointMap point_map = NP_helper::get_const_point_map(points, np);
+  const is::internal::Scaled_points<PointRange, PointMap, Point_3> scaled(points, point_map, n, who);
+  const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(
+      [&](std::size_t i) { return scaled(i); });
+  is::Enhanced_neighborhood_parameters grown;
+  grown.min_neighbors = std::size_t(k);
+  grown.max_neighbors = (std::max)(grown.max_neighbors, 4 * grown.min_neighbors);
+  std::optional<is::Enhanced_neighborhoods<Kernel> > neighborhoods;
+  try {
+    neighborhoods.emplace(boost::irange<std::size_t>(0, n), scaled_map, grown, ConcurrencyTag());
+  } catch (const is::Invalid_input&) {
+    throw is::Invalid_input(who + "each fit needs fitting_neighbors + 1 = " + std::to_string(grown.min_neighbors + 1) +
+                            " distinct points, and the input has fewer: give a smaller fitting_neighbors.");
+  }
+  if (fit.weighting == is::Jet_weighting::gaussian) {
+    std::vector<double> radii(samples.size());
+    for (std::size_t j = 0; j < samples.size(); ++j) radii[j] = CGAL::to_double(neighborhoods->radius(samples[j]));
+    fit.gaussian_scale = is::internal::robust_mean(std::move(radii)) / 2;
+  }
+
+  std::vector<std::pair<Point_3, Vector_3> > result(samples.size());
+  is::internal::for_each_index<ConcurrencyTag>(samples.size(), [&](std::size_t j) {
+    const std::size_t i = samples[j];
+    std::vector<Point_3> around;
+    for (std::size_t t : neighborhoods->neighbors(i)) around.push_back(scaled(t));
+    result[j] = is::project_onto_jet<Kernel>(scaled(i), around, fit);
+  });
+  neighborhoods.reset();
+
+  // Normals oriented as the input's, read in one pass over the range (any forward range).
+  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::normal_t>::value) {
+    const auto normal_map = get_parameter(np, CGAL::internal_np::normal_map);
+    std::vector<std::size_t> rank(n, samples.size());
+    for (std::size_t j = 0; j < samples.size(); ++j) rank[samples[j]] = j;
+    std::size_t i = 0;
+    for (auto it = points.begin(); it != points.end(); ++it, ++i)
+      if (rank[i] < samples.size() && CGAL::to_double(result[rank[i]].second * get(normal_map, *it)) < 0)
+        result[rank[i]].second = -result[rank[i]].second;
+  }
+  const is::internal::Scaled_frame& frame = scaled.frame();
+  for (const auto& [p, normal] : result)
+    *out++ = std::make_pair(Point_3(frame.to_user(CGAL::to_double(p.x())), frame.to_user(CGAL::to_double(p.y())),
+                                    frame.to_user(CGAL::to_double(p.z()))),
+                            normal);
+  is::internal::assign_output(np, is::internal_np::source_indices, samples);
+  return out;
+}
+
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_RESAMPLE_POINT_SET_H

@@ -1,0 +1,247 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Resampling (paper 3.2, 3.3.2): samples projected onto local jets, judged by the exact distance
+// to the surface they were drawn from, side by side with CGAL's jet_smooth_point_set followed by
+// grid_simplify_point_set, and with WLOP, at the same output size.
+
+#define BOOST_TEST_MODULE resample
+#include <boost/test/included/unit_test.hpp>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/grid_simplify_point_set.h>
+#include <CGAL/intrinsic_resample_point_set.h>
+#include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/wlop_simplify_and_regularize_point_set.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numeric>
+#include <random>
+#include <set>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Vector_3 Vector;
+namespace IS = CGAL::Intrinsic_simplification;
+namespace ISP = CGAL::Intrinsic_simplification::parameters;
+
+namespace {
+
+struct Sphere_sample
+{
+  std::vector<Point> clean, noisy;
+  double spacing = 0; // of the clean points
+};
+
+// Uniformly random points on the unit sphere, and the same with isotropic Gaussian noise of
+// sigma = noise * spacing (fixed seeds).
+Sphere_sample noisy_sphere(std::size_t n, double noise)
+{
+  Sphere_sample s;
+  std::mt19937 gen(7);
+  std::normal_distribution<double> g(0, 1);
+  while (s.clean.size() < n) {
+    const Vector v(g(gen), g(gen), g(gen));
+    const double l = std::sqrt(v.squared_length());
+    if (l > 1e-9) s.clean.push_back(CGAL::ORIGIN + v / l);
+  }
+  s.spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(s.clean, 6);
+  for (const Point& p : s.clean)
+    s.noisy.push_back(p + noise * s.spacing * Vector(g(gen), g(gen), g(gen)));
+  return s;
+}
+
+struct Distance
+{
+  double mean = 0, max = 0;
+};
+
+// Distances to the unit sphere.
+Distance to_sphere(const std::vector<Point>& pts)
+{
+  Distance d;
+  for (const Point& p : pts) {
+    const double e = std::abs(std::sqrt((p - CGAL::ORIGIN).squared_length()) - 1);
+    d.mean += e;
+    d.max = (std::max)(d.max, e);
+  }
+  d.mean /= double(pts.size());
+  return d;
+}
+
+std::vector<Point> positions(const std::vector<std::pair<Point, Vector> >& v)
+{
+  std::vector<Point> p;
+  for (const auto& x : v) p.push_back(x.first);
+  return p;
+}
+
+// CGAL's pipeline: jet smoothing with k neighbours, then the grid cell that leaves about m points.
+std::vector<Point> jet_smooth_then_grid(std::vector<Point> pts, unsigned int k, std::size_t m, double spacing)
+{
+  CGAL::jet_smooth_point_set<CGAL::Parallel_tag>(pts, k);
+  double lo = spacing, hi = 20 * spacing;
+  std::vector<Point> best;
+  for (int step = 0; step < 40; ++step) {
+    const double cell = (lo + hi) / 2;
+    std::vector<Point> q = pts;
+    q.erase(CGAL::grid_simplify_point_set(q, cell), q.end());
+    if (best.empty() || std::abs(double(q.size()) - double(m)) < std::abs(double(best.size()) - double(m))) best = q;
+    (q.size() > m ? lo : hi) = cell;
+  }
+  return best;
+}
+
+} // namespace
+
+// The test: Gaussian noise of half the spacing, 20000 points resampled to 2000.
+BOOST_AUTO_TEST_CASE(a_noisy_sphere_comes_closer_to_the_sphere)
+{
+  const Sphere_sample s = noisy_sphere(20000, 0.5);
+  const std::size_t m = 2000;
+  const Distance input = to_sphere(s.noisy);
+
+  std::vector<std::pair<Point, Vector> > ours;
+  std::vector<std::size_t> sources;
+  CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
+      s.noisy, std::back_inserter(ours),
+      ISP::combine(ISP::source_indices(std::ref(sources)), CGAL::parameters::number_of_output_points(m)));
+  BOOST_REQUIRE_EQUAL(ours.size(), m);
+  const Distance resampled = to_sphere(positions(ours));
+  // The subset itself, before the projection, is as far as the input.
+  std::vector<Point> subset;
+  for (std::size_t i : sources) subset.push_back(s.noisy[i]);
+  const Distance subsampled = to_sphere(subset);
+
+  const std::vector<Point> cgal = jet_smooth_then_grid(s.noisy, 24, m, s.spacing);
+  std::vector<Point> wlop, wlop_input = s.noisy; // WLOP takes a mutable range
+  CGAL::wlop_simplify_and_regularize_point_set<CGAL::Parallel_tag>(wlop_input, std::back_inserter(wlop),
+                                                                   CGAL::parameters::select_percentage(10.0));
+  const Distance jet_grid = to_sphere(cgal), wlop_distance = to_sphere(wlop);
+  const double sp = s.spacing;
+  std::cout << "noisy sphere 20000 -> " << m << ", distances to the sphere in input spacings (mean / max):\n"
+            << "  input                   " << input.mean / sp << " / " << input.max / sp << "\n"
+            << "  our subset              " << subsampled.mean / sp << " / " << subsampled.max / sp << "\n"
+            << "  ours resampled (k 24)   " << resampled.mean / sp << " / " << resampled.max / sp << "\n"
+            << "  jet_smooth 24 + grid    " << jet_grid.mean / sp << " / " << jet_grid.max / sp << " (" << cgal.size()
+            << " points)\n"
+            << "  WLOP                    " << wlop_distance.mean / sp << " / " << wlop_distance.max / sp << " ("
+            << wlop.size() << " points)\n";
+  BOOST_TEST(resampled.mean < 0.5 * input.mean);
+  BOOST_TEST(resampled.max < 0.5 * input.max);
+  BOOST_TEST(resampled.mean < 0.5 * subsampled.mean);
+  // CGAL's own smoothing with the same neighbourhood size is the peer: no worse than it.
+  BOOST_TEST(resampled.mean <= 1.05 * jet_grid.mean);
+
+  // Every output point comes from a distinct input point and moved by about the noise.
+  BOOST_TEST(std::set<std::size_t>(sources.begin(), sources.end()).size() == m);
+  double moved = 0;
+  for (std::size_t j = 0; j < m; ++j)
+    moved = (std::max)(moved, std::sqrt(CGAL::squared_distance(ours[j].first, s.noisy[sources[j]])));
+  BOOST_TEST(moved < 3 * sp);
+}
+
+// Every weighting and degree puts points of a clean sphere back on it; the normals are the
+// sphere's; with a normal map they are oriented as the input's.
+BOOST_AUTO_TEST_CASE(a_clean_sphere_stays_on_the_sphere)
+{
+  const Sphere_sample s = noisy_sphere(5000, 0);
+  std::vector<Vector> normals;
+  for (const Point& p : s.clean) normals.push_back(p - CGAL::ORIGIN);
+  std::vector<std::size_t> index(s.clean.size());
+  std::iota(index.begin(), index.end(), std::size_t(0));
+  const auto point_map = boost::make_function_property_map<std::size_t, Point>([&](std::size_t i) { return s.clean[i]; });
+  const auto normal_map = boost::make_function_property_map<std::size_t, Vector>([&](std::size_t i) { return normals[i]; });
+  for (IS::Jet_weighting w : {IS::Jet_weighting::unweighted, IS::Jet_weighting::gaussian, IS::Jet_weighting::b_spline})
+    for (int degree : {2, 3}) {
+      std::vector<std::pair<Point, Vector> > out;
+      CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
+          index, std::back_inserter(out),
+          ISP::combine(ISP::jet_weighting(w),
+                       CGAL::parameters::point_map(point_map).normal_map(normal_map).degree_fitting(degree).degree_monge(degree)));
+      BOOST_REQUIRE_EQUAL(out.size(), 500u);
+      const Distance d = to_sphere(positions(out));
+      double worst_cosine = 1;
+      for (const auto& [p, n] : out)
+        worst_cosine = (std::min)(worst_cosine, (n * (p - CGAL::ORIGIN)) / std::sqrt(n.squared_length() *
+                                                                                     (p - CGAL::ORIGIN).squared_length()));
+      BOOST_TEST_INFO("weighting " << int(w) << ", degree " << degree << ": mean " << d.mean / s.spacing << " max "
+                                   << d.max / s.spacing << " spacings, worst normal cosine " << worst_cosine);
+      BOOST_TEST(d.max < 0.01 * s.spacing);
+      BOOST_TEST(worst_cosine > 0.999); // oriented outwards, as the normal map, within 2.6 degrees
+    }
+}
+
+// The samples are the simplification's, in its progressive order.
+BOOST_AUTO_TEST_CASE(the_samples_are_the_simplifications)
+{
+  const Sphere_sample s = noisy_sphere(6000, 0.3);
+  std::vector<std::size_t> sources;
+  std::vector<std::pair<Point, Vector> > out;
+  CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
+      s.noisy, std::back_inserter(out),
+      ISP::combine(ISP::source_indices(std::ref(sources)), CGAL::parameters::select_percentage(5.0)));
+  std::vector<std::size_t> index(s.noisy.size());
+  std::iota(index.begin(), index.end(), std::size_t(0));
+  const auto point_map = boost::make_function_property_map<std::size_t, Point>([&](std::size_t i) { return s.noisy[i]; });
+  std::vector<std::size_t> kept;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      index, std::back_inserter(kept), CGAL::parameters::point_map(point_map).select_percentage(5.0));
+  BOOST_TEST(sources == kept, boost::test_tools::per_element());
+  BOOST_TEST(out.size() == kept.size());
+}
+
+// A Point_set_3 with normals: the oriented normals agree with the input's.
+BOOST_AUTO_TEST_CASE(a_point_set_with_normals)
+{
+  const Sphere_sample s = noisy_sphere(4000, 0.2);
+  CGAL::Point_set_3<Point> set(true);
+  for (const Point& p : s.noisy) set.insert(p, (p - CGAL::ORIGIN) / std::sqrt((p - CGAL::ORIGIN).squared_length()));
+  std::vector<std::pair<Point, Vector> > out;
+  CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
+      set, std::back_inserter(out), CGAL::parameters::point_map(set.point_map()).normal_map(set.normal_map()));
+  BOOST_REQUIRE_EQUAL(out.size(), 400u);
+  std::size_t inward = 0;
+  for (const auto& [p, n] : out)
+    if (n * (p - CGAL::ORIGIN) < 0) ++inward;
+  BOOST_TEST(inward == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
+{
+  const Sphere_sample s = noisy_sphere(2000, 0);
+  std::vector<std::pair<Point, Vector> > out;
+  const auto refused = [&](auto np, const std::string& says) {
+    try {
+      CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(s.clean, std::back_inserter(out), np);
+    } catch (const IS::Invalid_input& e) {
+      const std::string what = e.what();
+      BOOST_TEST_INFO(what);
+      BOOST_TEST(what.find("intrinsic_resample_point_set(): ") == 0u);
+      BOOST_TEST(what.find(says) != std::string::npos);
+      return;
+    }
+    BOOST_ERROR("not refused: " << says);
+  };
+  refused(CGAL::parameters::degree_fitting(5), "degree_fitting is 5");
+  refused(CGAL::parameters::degree_fitting(2).degree_monge(3), "degree_monge is 3");
+  refused(ISP::fitting_neighbors(3), "fitting_neighbors is 3");
+  refused(CGAL::parameters::number_of_output_points(0), "number_of_output_points");
+  BOOST_TEST(out.empty());
+  // Fewer distinct points than a fit needs.
+  const std::vector<Point> few(s.clean.begin(), s.clean.begin() + 20);
+  try {
+    CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(few, std::back_inserter(out));
+    BOOST_ERROR("20 points for fits of 24 neighbours were not refused");
+  } catch (const IS::Invalid_input& e) {
+    BOOST_TEST(std::string(e.what()).find("fitting_neighbors") != std::string::npos);
+  }
+  BOOST_TEST(out.empty());
+}
