@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_DENSITY_GUARANTEE_CHECKER_H
 
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Distinct_positions.h>
 #include <CGAL/Intrinsic_simplification/internal/Implicit_kd_tree_3.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 #include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
@@ -481,7 +482,7 @@ private:
   typedef Tree::Point Point;
   static constexpr std::uint32_t none = Tree::none;
 
-  struct Entry // a position and an index, what the sorts and the tree build move
+  struct Entry // a position and an index, what a tree build moves
   {
     Point p;
     std::uint32_t i;
@@ -530,56 +531,27 @@ private:
     parallel_ = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
     k_ = k;
 
-    // The finite points, sorted by position then index: duplicates become runs.
+    // The distinct positions of the finite points (the others are in no node), in tree order:
+    // node t is slot t of the tree (spatially coherent).
     std::size_t n = 0;
     for (auto it = points.begin(); it != points.end(); ++it) ++n;
     if (n >= std::size_t(none)) throw std::length_error("Neighbor_graph_density_checker: too many points");
-    node_of_point_.assign(n, none);
-    Uninit_vector<Entry> sorted;
-    sorted.reserve(n);
     {
-      std::uint32_t i = 0;
-      for (auto it = points.begin(); it != points.end(); ++it, ++i) {
-        const auto& q = get(point_map, *it);
-        const Point p{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-        if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) continue;
-        if ((std::max)({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])}) > max_coordinate)
-          throw Invalid_input("Neighbor_graph_density_checker: point " + std::to_string(i) +
-                              " has a coordinate of magnitude above 1e30, where edge lengths (float) overflow;"
-                              " scale the points and rho first (intrinsic_simplify_point_set() does).");
-        sorted.push_back(Entry{p, i});
-      }
+      internal::Distinct_positions distinct = internal::distinct_positions<ConcurrencyTag>(
+          points, point_map,
+          [](const Point& p, std::size_t i) {
+            if (!internal::Skip_non_finite()(p, i)) return false;
+            if ((std::max)({std::abs(p[0]), std::abs(p[1]), std::abs(p[2])}) > max_coordinate)
+              throw Invalid_input("Neighbor_graph_density_checker: point " + std::to_string(i) +
+                                  " has a coordinate of magnitude above 1e30, where edge lengths (float) overflow;"
+                                  " scale the points and rho first (intrinsic_simplify_point_set() does).");
+            return true;
+          },
+          &tree_);
+      node_of_point_ = std::move(distinct.position_of);
+      nodes_ = std::move(distinct.position);
     }
-    internal::sort<ConcurrencyTag>(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
-      return a.p < b.p || (a.p == b.p && a.i < b.i);
-    });
-    // One entry per distinct position, its `i` the run's number (compacted in place);
-    // node_of_point_ holds runs first.
-    std::size_t m = 0;
-    for (std::size_t j = 0; j < sorted.size(); ++j) {
-      const std::uint32_t i = sorted[j].i; // before the compaction overwrites it
-      if (j == 0 || sorted[j].p != sorted[m - 1].p) {
-        sorted[m] = Entry{sorted[j].p, std::uint32_t(m)};
-        ++m;
-      }
-      node_of_point_[i] = std::uint32_t(m - 1);
-    }
-    sorted.resize(m);
-
-    // The tree orders the nodes: node t is slot t of the tree (spatially coherent).
-    tree_.template build<ConcurrencyTag>(sorted);
-    nodes_.resize(m);
-    {
-      Uninit_vector<std::uint32_t> node_of_run(m);
-      for_each(m, [&](std::size_t t) {
-        nodes_[t] = sorted[t].p;
-        node_of_run[sorted[t].i] = std::uint32_t(t);
-      });
-      Uninit_vector<Entry>().swap(sorted);
-      for_each(node_of_point_.size(), [&](std::size_t i) {
-        if (node_of_point_[i] != none) node_of_point_[i] = node_of_run[node_of_point_[i]];
-      });
-    }
+    const std::size_t m = nodes_.size();
 
     // The k nearest other nodes of every node (fewer when there are fewer nodes).
     kk_ = m == 0 ? 0 : std::size_t((std::min)(std::size_t(k), m - 1));

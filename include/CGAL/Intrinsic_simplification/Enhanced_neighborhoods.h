@@ -7,6 +7,7 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
+#include <CGAL/Intrinsic_simplification/internal/Distinct_positions.h>
 #include <CGAL/Intrinsic_simplification/internal/Implicit_kd_tree_3.h>
 
 #include <CGAL/property_map.h>
@@ -192,59 +193,25 @@ private:
     if (!(prm.max_radius > 0))
       throw Invalid_input(who + "max_radius must be > 0.");
 
-    // Distinct positions, sorted by position then input index: duplicates become runs.
-    struct Entry
-    {
-      Point p;
-      std::uint32_t i;
-    };
-    std::vector<Entry> sorted;
-    for (const auto& item : points) {
-      const Point_3& q = get(point_map, item);
-      const Point p{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
-      if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
-        throw Invalid_input(who + "point " + std::to_string(sorted.size()) +
-                            " has a non-finite coordinate; remove or repair it first.");
-      if (sorted.size() >= std::size_t(internal::Implicit_kd_tree_3::none))
-        throw Invalid_input(who + "too many points (at most 2^32 - 2).");
-      sorted.push_back(Entry{p, std::uint32_t(sorted.size())});
-    }
-    const std::size_t n = sorted.size();
-    internal::sort<ConcurrencyTag>(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) {
-      return a.p < b.p || (a.p == b.p && a.i < b.i);
-    });
-    // One entry per run (its `i` the run's number), position_of_ holding run numbers for now.
-    position_of_.assign(n, 0);
-    std::vector<std::uint32_t> first_of_run;
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::uint32_t i = sorted[j].i;
-      if (j == 0 || sorted[j].p != sorted[first_of_run.size() - 1].p) {
-        sorted[first_of_run.size()] = Entry{sorted[j].p, std::uint32_t(first_of_run.size())};
-        first_of_run.push_back(i);
-      }
-      position_of_[i] = std::uint32_t(first_of_run.size() - 1);
-    }
-    const std::size_t m = first_of_run.size();
-    sorted.resize(m);
+    // Distinct positions in tree order (spatially coherent): position t is slot t of the tree.
+    internal::Implicit_kd_tree_3 tree;
+    const internal::Reject_non_finite finite{who};
+    internal::Distinct_positions distinct = internal::distinct_positions<ConcurrencyTag>(
+        points, point_map,
+        [&](const Point& p, std::size_t i) {
+          finite(p, i);
+          if (i >= std::size_t(internal::Implicit_kd_tree_3::none))
+            throw Invalid_input(who + "too many points (at most 2^32 - 2).");
+          return true;
+        },
+        &tree, true);
+    const std::size_t m = distinct.position.size();
     if (m < prm.min_neighbors + 1)
       throw Invalid_input(who + std::to_string(m) + " distinct positions; at least min_neighbors + 1 = " +
                           std::to_string(prm.min_neighbors + 1) + " are needed.");
-    // Positions in tree order (spatially coherent): position t is slot t of the tree.
-    internal::Implicit_kd_tree_3 tree;
-    tree.template build<ConcurrencyTag>(sorted);
-    std::vector<Point> position(m);
-    std::vector<std::uint32_t> representative(m); // position -> its first input point
-    {
-      std::vector<std::uint32_t> slot_of_run(m);
-      for (std::size_t t = 0; t < m; ++t) {
-        position[t] = sorted[t].p;
-        slot_of_run[sorted[t].i] = std::uint32_t(t);
-        representative[t] = first_of_run[sorted[t].i];
-      }
-      std::vector<Entry>().swap(sorted);
-      std::vector<std::uint32_t>().swap(first_of_run);
-      for (auto& d : position_of_) d = slot_of_run[d];
-    }
+    position_of_ = std::move(distinct.position_of);
+    const std::vector<Point>& position = distinct.position;
+    const std::vector<std::uint32_t>& representative = distinct.first_point; // position -> its first input point
 
     // The growth steps: min, then 1.5 times per step, up to max; the queries grow from 1.5 times
     // the minimum (most points close within it), doubling until they reach the maximum.

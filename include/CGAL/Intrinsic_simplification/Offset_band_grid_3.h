@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_OFFSET_BAND_GRID_3_H
 
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Distinct_positions.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 #include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
 
@@ -810,18 +811,18 @@ std::vector<double> neighbor_spacings(const std::vector<Point>& distinct, std::s
   return spacing;
 }
 
-// The distinct positions of the `n` points, in Less_xyz_3 order: what the spacing estimates read.
+// The distinct positions of the points, in lexicographic (Less_xyz_3) order, as points of the
+// map's type: what the spacing estimates read. The callers have checked the coordinates.
 template <class ConcurrencyTag, class PointRange, class PointMap>
 std::vector<typename boost::property_traits<PointMap>::value_type>
-sorted_distinct_points(const PointRange& points, PointMap point_map, std::size_t n)
+sorted_distinct_points(const PointRange& points, PointMap point_map)
 {
   typedef typename boost::property_traits<PointMap>::value_type Point;
-  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  const std::vector<Distinct_positions::Point> position =
+      distinct_positions<ConcurrencyTag>(points, point_map, Accept_every_point()).position;
   std::vector<Point> distinct;
-  distinct.reserve(n);
-  for (const auto& item : points) distinct.push_back(get(point_map, item));
-  internal::sort<ConcurrencyTag>(distinct.begin(), distinct.end(), typename Kernel::Less_xyz_3());
-  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  distinct.reserve(position.size());
+  for (const auto& p : position) distinct.push_back(Point(p[0], p[1], p[2]));
   return distinct;
 }
 
@@ -831,11 +832,11 @@ sorted_distinct_points(const PointRange& points, PointMap point_map, std::size_t
 // 200,000 distinct points it is taken over 100,000 query points evenly spread in sorted order
 // (among every point): the same estimator on a sample, where querying every point costs seconds
 // per million.
-// Returns 0 when fewer than 7 positions are distinct.
+// Returns 0 when fewer than 7 positions are distinct. (`n`, the number of points, is counted anew.)
 template <class ConcurrencyTag, class PointRange, class PointMap>
-double average_spacing(const PointRange& points, PointMap point_map, std::size_t n)
+double average_spacing(const PointRange& points, PointMap point_map, std::size_t /* n */)
 {
-  const auto distinct = sorted_distinct_points<ConcurrencyTag>(points, point_map, n);
+  const auto distinct = sorted_distinct_points<ConcurrencyTag>(points, point_map);
   const std::size_t m = distinct.size();
   if (m < 7) return 0;
   const std::size_t sample_threshold = 200000, queries = 100000;
