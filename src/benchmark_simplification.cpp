@@ -17,7 +17,10 @@
 //                 unless --bruteforce-4m)
 // Tuning runs are not timed. Time: the call only (the in-place methods run on a copy made before).
 // Memory: peak VmRSS increase of the call (VmHWM reset through /proc/self/clear_refs after
-// malloc_trim, minus VmRSS at the start), per input point. Quality of every output: one
+// malloc_trim, minus VmRSS at the start), per input point. The first call of ours in a process
+// measures more than the next ones (here about 5 MB more on the building, 12 MB on the armadillo
+// 1M: pages that a worker thread's malloc arena takes once and keeps). Ours' nodes/pt: the
+// number_of_band_nodes output of its timed calls. Quality of every output: one
 // Neighbor_graph_density_checker of the input (k = 12, outside the timed calls): graph coverage
 // radius, Euclidean minimum separation, their ratio, the clauses at rho = the output's own coverage
 // radius, and the coefficient of variation of the Euclidean nearest-neighbour spacing of the output.
@@ -279,39 +282,46 @@ std::vector<Point> sample_armadillo(std::size_t N)
 // Methods: each returns its output points; `m` receives the measure of the call alone
 // ---------------------------------------------------------------------------------------------
 
-std::vector<Point> run_ours(const std::vector<Point>& points, std::size_t M, Measure& m)
+// `nodes` receives the number of nodes of the band the call builds (its number_of_band_nodes
+// output: the timed call itself reports it, at no measurable cost).
+std::vector<Point> run_ours(const std::vector<Point>& points, std::size_t M, Measure& m, std::size_t& nodes)
 {
   std::vector<Point> out;
   out.reserve(M);
   m = measure([&] {
-    CGAL::intrinsic_simplify_point_set<Fast_tag>(points, std::back_inserter(out),
-                                                 CGAL::parameters::number_of_output_points(M));
+    CGAL::intrinsic_simplify_point_set<Fast_tag>(
+        points, std::back_inserter(out),
+        ISP::combine(ISP::number_of_band_nodes(std::ref(nodes)), CGAL::parameters::number_of_output_points(M)));
   });
   return out;
 }
 
-// The default band of ours for N -> M: its grid spacing h and smallest ball radius r (the uniform
-// one, from the spacing s; the adaptive balls grow from it), and its node count, from an untimed
-// call of intrinsic_simplify_point_set().
-struct Band_info
+// The shape of ours' default band for N -> M, relative to the call's own spacing estimate s (the
+// robust mean of the spacings of its enhanced neighbourhoods, which the call does not report): the
+// grid spacing h and the uniform ball radius r0 (the adaptive balls grow from r0 to at most 2 r0).
+// Both ratios depend on N / M only, so they hold for the call whatever its s is.
+struct Band_shape
 {
-  double s = 0, h = 0, r = 0;
-  std::size_t nodes = 0;
+  double h = 0, r0 = 0; // in units of s
 };
 
-Band_info ours_band(const std::vector<Point>& points, std::size_t M)
+Band_shape ours_band_shape(std::size_t N, std::size_t M)
 {
-  Band_info b;
-  b.s = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 2.5, 0).spacing;
   const IS::Offset_band_parameters prm =
-      IS::internal::simplification_band_parameters(b.s, b.s * std::sqrt(double(points.size()) / double(M)));
+      IS::internal::simplification_band_parameters(1.0, std::sqrt(double(N) / double(M)));
+  Band_shape b;
   b.h = prm.spacing;
-  b.r = prm.radius;
-  std::vector<Point> out;
-  CGAL::intrinsic_simplify_point_set<Fast_tag>(
-      points, std::back_inserter(out),
-      ISP::combine(ISP::number_of_band_nodes(std::ref(b.nodes)), CGAL::parameters::number_of_output_points(M)));
+  b.r0 = prm.radius;
   return b;
+}
+
+// The average spacing of the input (default_offset_band_parameters(): the robust mean of each
+// distinct position's mean distance to its 6 nearest neighbours and itself, as
+// compute_average_spacing(), on a sample above 200k positions): the scale of grid's tuning. It is
+// not the spacing estimate of ours' call, which reads its enhanced neighbourhoods instead.
+double average_input_spacing(const std::vector<Point>& points)
+{
+  return IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 2.5, 0).spacing;
 }
 
 bool within(std::size_t c, std::size_t M) { return std::abs(double(c) - double(M)) <= 0.05 * double(M); }
@@ -543,14 +553,13 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
   const Cpu case_cpu = cpu_now();
   const auto t_case = Clock::now();
 
-  // Untimed: ours' band (for its node count), the tunings.
-  const Band_info band = ours_band(points, M);
-  std::printf("ours' default band: average spacing s = %.5g, h = %.5g (%.2f s), balls from r = %.5g (%.2f s), %s nodes"
-              " (%.2f per input point)\n",
-              band.s, band.h, band.h / band.s, band.r, band.r / band.s, count(band.nodes).c_str(),
-              double(band.nodes) / double(N));
+  // Untimed: the average input spacing (the scale of grid's tuning), the tunings.
+  const double spacing = average_input_spacing(points);
+  std::printf("average input spacing %.5g (default_offset_band_parameters(): robust mean of the 6-NN spacings;"
+              " the unit of grid's cell size below)\n",
+              spacing);
   Tuning tg, th;
-  const double eps = tune_grid(points, M, band.s, tg);
+  const double eps = tune_grid(points, M, spacing, tg);
   const std::pair<unsigned, double> hprm = tune_hierarchy(points, M, th);
   std::printf("tuning, untimed: grid %s, %d runs, %.1f s; hierarchy %s, %d runs, %.1f s\n", tg.what.c_str(), tg.runs,
               tg.seconds, th.what.c_str(), th.runs, th.seconds);
@@ -561,8 +570,11 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
     methods.back().name = name;
     methods.back().run = std::move(run);
   };
-  add("ours", [&](Measure& m) { return run_ours(points, M, m); });
-  methods.back().nodes = num("%.2f", double(band.nodes) / double(N));
+  std::vector<std::size_t> ours_nodes; // number_of_band_nodes of every timed call of ours
+  add("ours", [&](Measure& m) {
+    ours_nodes.push_back(0);
+    return run_ours(points, M, m, ours_nodes.back());
+  });
   add("grid_simplify", [&](Measure& m) { return run_grid(points, eps, m); });
   add("hierarchy_simplify", [&](Measure& m) { return run_hierarchy(points, hprm, m); });
   const bool bruteforce = !opt.skip_bruteforce && (N < 2000000 || opt.bruteforce_4m);
@@ -578,6 +590,16 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
       if (rep == 0) me.out = std::move(out);
       else if (out != me.out) std::printf("WARNING: %s gave another output in run %d\n", me.name.c_str(), rep + 1);
     }
+  for (std::size_t run = 1; run < ours_nodes.size(); ++run)
+    if (ours_nodes[run] != ours_nodes[0])
+      std::printf("WARNING: ours built another band in run %zu (%s nodes, not %s)\n", run + 1,
+                  count(ours_nodes[run]).c_str(), count(ours_nodes[0]).c_str());
+  const Band_shape shape = ours_band_shape(N, M);
+  std::printf("ours' default band, from the timed call: %s nodes (%.2f per input point, its number_of_band_nodes);"
+              " h = %.2f s, ball radii from %.2f s to at most %.2f s, s the call's own spacing estimate"
+              " (from its enhanced neighbourhoods; not reported)\n",
+              count(ours_nodes[0]).c_str(), double(ours_nodes[0]) / double(N), shape.h, shape.r0, 2 * shape.r0);
+  methods[0].nodes = num("%.2f", double(ours_nodes[0]) / double(N));
 
   {
     const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
@@ -641,20 +663,26 @@ void scaling(const Options& opt)
     std::vector<double> times, others;
     double peak = 0;
     std::vector<Point> out;
+    std::size_t nodes = 0;
     for (int rep = 0; rep < opt.repeats; ++rep) {
       Measure m;
-      out = run_ours(points, M, m);
+      std::size_t run_nodes = 0;
+      out = run_ours(points, M, m, run_nodes);
+      if (rep > 0 && run_nodes != nodes)
+        std::printf("WARNING: ours built another band in run %d (%s nodes, not %s)\n", rep + 1,
+                    count(run_nodes).c_str(), count(nodes).c_str());
+      if (rep == 0) nodes = run_nodes;
       times.push_back(m.seconds);
       others.push_back(m.other_cores);
       peak = (std::max)(peak, m.peak_bytes);
     }
-    const Band_info band = ours_band(points, M);
+    const Band_shape shape = ours_band_shape(N, M);
     const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
     const Quality q = evaluate(checker, out);
     const double t = median(times);
     rows.push_back({count(N), count(M), times_cell(times), num("%.2f", 1e6 * t / double(N)),
                     num("%.1f", 1e6 * t / double(out.size())), num("%.1f", peak / double(N)),
-                    num("%.2f", double(band.nodes) / double(N)), num("%.2f", band.h / band.s), num("%.3f", q.ratio),
+                    num("%.2f", double(nodes) / double(N)), num("%.2f", shape.h), num("%.3f", q.ratio),
                     q.clauses, num("%.2f", median(others))});
     std::printf("  done: %s -> %s in %.2f s\n", count(N).c_str(), count(M).c_str(), t);
   };
@@ -667,7 +695,8 @@ void scaling(const Options& opt)
   print_table({"N", "M", "time s", "us / input pt", "us / output pt", "peak B/pt", "nodes/pt", "h / s", "sep/cov",
                "clauses @ own cov", "load"},
               rows);
-  std::printf("(rows 1, 2, 4: M = 1 %% of N; rows 3-5: N = 1M)\n");
+  std::printf("(rows 1, 2, 4: M = 1 %% of N; rows 3-5: N = 1M; nodes/pt: number_of_band_nodes of the timed call;"
+              " h / s: the grid spacing over the call's own spacing estimate, set by N / M alone)\n");
 }
 
 Options parse(int argc, char** argv)
