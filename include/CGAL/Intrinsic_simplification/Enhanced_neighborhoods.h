@@ -169,6 +169,14 @@ private:
     double distance;
   };
 
+  // What grow() reuses from one call to the next (one per thread: the buffers keep their capacity).
+  struct Growth_scratch
+  {
+    std::vector<Eigen::Vector3d> offset;            // per candidate, its position minus the point's
+    std::vector<double> weight;                     // per candidate, its weight at the current step
+    std::vector<std::array<double, 3> > directions; // pseudo-angle, then the direction on the plane
+  };
+
   struct Verdict
   {
     std::size_t count = 0; // neighbours kept
@@ -228,6 +236,7 @@ private:
       std::vector<std::uint32_t> index;
       std::vector<double> d2;
       std::vector<Candidate> candidates;
+      Growth_scratch growth;
     };
     internal::Per_thread<Scratch> scratch;
     internal::for_each_index<ConcurrencyTag>(blocks_.size(), [&](std::size_t block) {
@@ -257,7 +266,7 @@ private:
             for (std::size_t j = 0; j < (std::min)(std::size_t(6), c.size()); ++j) spacing += c[j].distance;
             spacing /= 7; // with the point itself, as compute_average_spacing()
           }
-          const Verdict more = grow(position, i, c, steps, done, query, prm);
+          const Verdict more = grow(position, i, c, steps, done, query, prm, sc.growth);
           if (more.count > 0) v = more;
           done = query;
           // Closed, or no more candidates (all points, or the radius reached).
@@ -290,11 +299,15 @@ private:
   // gap above the limit; else the verdict of the last step tried (count 0 if none).
   static Verdict grow(const std::vector<Point>& position, std::size_t i, const std::vector<Candidate>& c,
                       const std::vector<std::size_t>& steps, std::size_t after, std::size_t upto,
-                      const Enhanced_neighborhood_parameters& prm)
+                      const Enhanced_neighborhood_parameters& prm, Growth_scratch& scratch)
   {
     Verdict last;
-    std::vector<std::array<double, 3> > directions; // pseudo-angle, then the direction on the plane
+    std::vector<Eigen::Vector3d>& offset = scratch.offset; // of the first offset.size() candidates
+    std::vector<double>& weight = scratch.weight;
+    std::vector<std::array<double, 3> >& directions = scratch.directions;
+    offset.clear();
     const Point& p = position[i];
+    const Eigen::Vector3d origin(p[0], p[1], p[2]);
     for (std::size_t k : steps) {
       if (k <= after) continue;
       if (k > upto) break;
@@ -308,29 +321,31 @@ private:
       Verdict v;
       v.count = count;
       v.radius = c[count - 1].distance;
+      // The offsets of the candidates from the point, once per call (the steps share them).
+      for (std::size_t j = offset.size(); j < count; ++j) {
+        const Point& q = position[c[j].position];
+        offset.push_back(Eigen::Vector3d(q[0], q[1], q[2]) - origin);
+      }
       // Weighted covariance around the weighted centroid, the point itself included.
       const double support = c[count - 1].distance * (1 + 1e-9);
-      auto weight = [&](double d) {
+      auto spline = [&](double d) {
         const double t = std::abs(1.5 * d / support); // B-spline of support [-1.5, 1.5]
         return t <= 0.5 ? 0.75 - t * t : t < 1.5 ? 0.5 * (1.5 - t) * (1.5 - t) : 0.0;
       };
+      const double own = spline(0);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-      double total = weight(0);
-      const Eigen::Vector3d origin(p[0], p[1], p[2]);
-      auto offset = [&](std::size_t j) -> Eigen::Vector3d { // a value: Eigen expressions of temporaries dangle
-        const Point& q = position[c[j].position];
-        return Eigen::Vector3d(q[0], q[1], q[2]) - origin;
-      };
+      double total = own;
+      weight.resize(count);
       for (std::size_t j = 0; j < count; ++j) {
-        const double w = weight(c[j].distance);
-        centroid += w * offset(j);
+        const double w = weight[j] = spline(c[j].distance);
+        centroid += w * offset[j];
         total += w;
       }
       centroid /= total;
-      Eigen::Matrix3d cov = weight(0) * centroid * centroid.transpose();
+      Eigen::Matrix3d cov = own * centroid * centroid.transpose();
       for (std::size_t j = 0; j < count; ++j) {
-        const Eigen::Vector3d e = offset(j) - centroid;
-        cov += weight(c[j].distance) * e * e.transpose();
+        const Eigen::Vector3d e = offset[j] - centroid;
+        cov += weight[j] * e * e.transpose();
       }
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
       eigen.computeDirect(cov);
@@ -343,7 +358,7 @@ private:
       const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), w = n.cross(u);
       directions.clear();
       for (std::size_t j = 0; j < count; ++j) {
-        const Eigen::Vector3d e = offset(j);
+        const Eigen::Vector3d& e = offset[j];
         const double a = e.dot(u), b = e.dot(w), along = std::abs(e.dot(n));
         if (along > 0.8660254037844386 * c[j].distance) {
           v.off_sheet = (std::min)(v.off_sheet, c[j].distance);
