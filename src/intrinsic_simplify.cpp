@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P] [--rho R] [--seed S] [--report FILE]
+//                    [--resample [--fit-neighbors K]]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
 // property survives in PLY): the kept points in progressive order, each with its insertion radius,
 // and a density report (JSON). Without INPUT it runs on CGAL's building scan; without --size,
-// --percent or --rho it keeps 10 % of the input.
+// --percent or --rho it keeps 10 % of the input. With --resample each kept point is projected onto
+// a local jet (intrinsic_resample_point_set) and gets the jet's normal and its source index.
 //
 // The input is checked before the computation (see point_set_file.h: declared counts against the
 // file size, every point read that the file declares, finite coordinates, x, y and z present) and
@@ -22,6 +24,7 @@
 #include "atomic_output_file.h"
 #include "point_set_file.h"
 
+#include <CGAL/intrinsic_resample_point_set.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
 
 #include <CLI/CLI.hpp>
@@ -117,8 +120,11 @@ const char* const exit_codes =
     "  1  error (input, output or computation); no output file is left behind\n"
     "  2  usage error (an option or its value)\n"
     "  3  the output is written but the density report fails (it says which clause)\n"
-    "PLY output keeps every property of the input and adds insertion_radius; XYZ and OFF keep the\n"
-    "points and their normals only.";
+    "PLY output keeps every property of the input and adds insertion_radius and border (1 for a\n"
+    "border point); with --resample the positions are the projected ones, the normals (nx, ny, nz)\n"
+    "the jets' (oriented as the input's normals when it has some, else arbitrarily), and\n"
+    "source_index is the input point each came from; the density report checks the samples before\n"
+    "the projection. XYZ and OFF keep the points and their normals only.";
 
 struct Options
 {
@@ -127,6 +133,8 @@ struct Options
   double percent = 0, rho = 0;
   unsigned int seed = 42;
   bool has_size = false, has_percent = false, has_rho = false;
+  bool resample = false;
+  unsigned int fit_neighbors = 24;
 };
 
 // Everything that can be refused without reading the points: formats, the input file, the input
@@ -159,9 +167,18 @@ Files open_files(const Options& o)
   return f;
 }
 
-// Simplifies `points` in place (the kept points first, in progressive order); fills their radii.
-Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<double>& radii, std::vector<bool>& border,
-                             IS::Density_report& report)
+// What the computation gives besides the reordered points.
+struct Result
+{
+  std::vector<double> radii;                           // per kept point
+  std::vector<bool> border;                            // per input point
+  std::vector<std::pair<Point_set::Point_3, Point_set::Vector_3> > resampled; // per kept point, with --resample
+  std::vector<std::size_t> sources;                    // per kept point, with --resample
+  IS::Density_report report;
+};
+
+// Simplifies (or resamples) `points`, reordered in place: the kept points first, in progressive order.
+Point_set::iterator simplify(Point_set& points, const Options& o, Result& result)
 {
   int last_percent = -1;
   auto progress = [&](double p) {
@@ -173,19 +190,45 @@ Point_set::iterator simplify(Point_set& points, const Options& o, std::vector<do
     }
     return true;
   };
-  auto common = CGAL::parameters::point_map(points.point_map()).random_seed(o.seed).callback(std::function<bool(double)>(progress));
-  auto outputs = ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::border_points(std::ref(border)),
-                              ISP::density_report(std::ref(report)));
-  if (o.has_rho && !o.has_size && !o.has_percent)
-    return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(ISP::density_bound(o.rho), outputs, common));
-  if (o.has_rho)
-    return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(
-        points, ISP::combine(ISP::density_bound(o.rho), outputs,
-                             o.has_size ? common.number_of_output_points(o.size).select_percentage(100.0)
-                                        : common.number_of_output_points(points.size()).select_percentage(o.percent)));
-  if (o.has_size)
-    return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(outputs, common.number_of_output_points(o.size)));
-  return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, ISP::combine(outputs, common.select_percentage(o.percent)));
+  // The size as the function computes it from a percentage; the whole input when only rho stops.
+  const std::size_t target = o.has_size ? o.size
+      : o.has_percent || !o.has_rho
+          ? (std::max)(std::size_t(1), std::size_t(std::llround(double(points.size()) * o.percent / 100.0)))
+          : points.size();
+  const auto common = ISP::combine(
+      ISP::insertion_radii(std::ref(result.radii)), ISP::border_points(std::ref(result.border)),
+      ISP::density_report(std::ref(result.report)),
+      CGAL::parameters::point_map(points.point_map()).random_seed(o.seed).callback(std::function<bool(double)>(progress))
+          .number_of_output_points(target));
+  const auto call = [&](const auto& np) {
+    if (!o.resample) return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, np);
+    const auto fit = ISP::combine(ISP::fitting_neighbors(o.fit_neighbors), ISP::source_indices(std::ref(result.sources)), np);
+    if (points.has_normal_map())
+      CGAL::intrinsic_resample_point_set<Concurrency_tag>(points, std::back_inserter(result.resampled),
+                                                          ISP::combine(fit, CGAL::parameters::normal_map(points.normal_map())));
+    else
+      CGAL::intrinsic_resample_point_set<Concurrency_tag>(points, std::back_inserter(result.resampled), fit);
+    return IS::internal::move_kept_first(points, result.sources);
+  };
+  return o.has_rho ? call(ISP::combine(ISP::density_bound(o.rho), common)) : call(common);
+}
+
+// With --resample: the kept points moved to their projections, with the jets' normals and the
+// index of the input point each came from.
+void move_to_projections(Point_set& points, const Result& result)
+{
+  if (result.resampled.size() != points.size())
+    throw std::logic_error("the resampling returned " + std::to_string(result.resampled.size()) + " points for " +
+                           std::to_string(points.size()) + " samples");
+  if (!points.has_normal_map()) points.add_normal_map();
+  point_set_file::remove_property(points, "source_index");
+  auto source_map = points.add_property_map<unsigned int>("source_index", 0).first;
+  std::size_t k = 0;
+  for (auto it = points.begin(); it != points.end(); ++it, ++k) {
+    points.point(*it) = result.resampled[k].first;
+    points.normal(*it) = result.resampled[k].second;
+    source_map[*it] = static_cast<unsigned int>(result.sources[k]);
+  }
 }
 
 // Keeps the points before first_removed, each with its insertion radius and border label (an
@@ -223,14 +266,15 @@ int run(const Options& o)
   PSF::read(o.input, points, comments);
   std::cerr << program << o.input << ", " << points.size() << " points\n";
 
-  std::vector<double> radii;
-  std::vector<bool> border;
-  IS::Density_report report;
+  Result result;
   const auto t0 = std::chrono::steady_clock::now();
-  const Point_set::iterator first_removed = simplify(points, o, radii, border, report);
+  const Point_set::iterator first_removed = simplify(points, o, result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::cerr << '\n';
-  keep_with_radii(points, first_removed, radii, border);
+  keep_with_radii(points, first_removed, result.radii, result.border);
+  if (o.resample) move_to_projections(points, result);
+  const std::vector<bool>& border = result.border;
+  const IS::Density_report& report = result.report;
 
   const std::vector<std::string> lost = PSF::properties_lost(points, files.output_format);
   if (!lost.empty()) {
@@ -242,7 +286,8 @@ int run(const Options& o)
   if (!PSF::write(files.output->stream(), files.output_format, points, comments))
     throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
   const std::string json = "{\"input\": " + json_string(o.input) + ", \"output\": " + json_string(o.output) +
-                           ", \"kept\": " + std::to_string(points.size()) + ", \"border_points\": " +
+                           ", \"kept\": " + std::to_string(points.size()) +
+                           ", \"resampled\": " + (o.resample ? "true" : "false") + ", \"border_points\": " +
                            std::to_string(std::count(border.begin(), border.end(), true)) + ", \"seconds\": " + std::to_string(seconds) +
                            ", \"density\": " + report.to_json() + "}";
   if (files.report) files.report->stream() << json << '\n';
@@ -321,6 +366,18 @@ int main(int argc, char** argv)
           },
           "", "seed"));
   app.add_option("--report", o.report_file, "also write the JSON report to this file")->type_name("REPORT.json");
+  app.add_flag("--resample", o.resample, "project every kept point onto a local jet (denoises; writes normals and source_index)");
+  std::string fit_text;
+  auto* fit_opt = app.add_option("--fit-neighbors", fit_text, "with --resample: neighbours of each jet fit (integer, 6 to 1024); default 24")
+      ->type_name("K")
+      ->check(CLI::Validator(
+          [&](std::string& s) -> std::string {
+            std::uint64_t v = 0;
+            if (!parse_integer(s, 6, 1024, false, v)) return "must be an integer from 6 to 1024" + got(s);
+            o.fit_neighbors = static_cast<unsigned int>(v);
+            return {};
+          },
+          "", "fit-neighbors"));
   try {
     app.parse(argc, argv);
     if (inputs.size() > 1) {
@@ -335,7 +392,12 @@ int main(int argc, char** argv)
     std::cerr << program << e.what() << '\n'
               << "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
                  "         [--size N | --percent P] [--rho R] [--seed S] [--report REPORT.json]\n"
+                 "         [--resample [--fit-neighbors K]]\n"
                  "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
+    return 2;
+  }
+  if (fit_opt->count() > 0 && !o.resample) {
+    std::cerr << program << "--fit-neighbors: needs --resample (it sets the neighbours of the jet fits)\n";
     return 2;
   }
   if (!inputs.empty()) o.input = inputs.front();

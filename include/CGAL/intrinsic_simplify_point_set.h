@@ -414,6 +414,23 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   return indices;
 }
 
+/// Reorders `points` so that the items of input indices `kept` come first, in that order, the
+/// others after them in their original order; returns an iterator to the first of the others.
+template <class PointRange>
+typename PointRange::iterator move_kept_first(PointRange& points, const std::vector<std::size_t>& kept)
+{
+  typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Item;
+  std::vector<Item> items(points.begin(), points.end());
+  std::vector<char> is_kept(items.size(), 0);
+  for (std::size_t i : kept) is_kept[i] = 1;
+  auto out = points.begin();
+  for (std::size_t i : kept) *out++ = items[i];
+  auto first_removed = out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (!is_kept[i]) *out++ = items[i];
+  return first_removed;
+}
+
 } // namespace internal
 } // namespace Intrinsic_simplification
 
@@ -462,18 +479,8 @@ template <class ConcurrencyTag, class PointRange, class NamedParameters = CGAL::
 typename PointRange::iterator intrinsic_simplify_point_set(PointRange& points,
                                                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const std::vector<std::size_t> kept =
-      Intrinsic_simplification::internal::intrinsic_sample<ConcurrencyTag>(points, np);
-  typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Item;
-  std::vector<Item> items(points.begin(), points.end());
-  std::vector<char> is_kept(items.size(), 0);
-  for (std::size_t i : kept) is_kept[i] = 1;
-  auto out = points.begin();
-  for (std::size_t i : kept) *out++ = items[i];
-  auto first_removed = out;
-  for (std::size_t i = 0; i < items.size(); ++i)
-    if (!is_kept[i]) *out++ = items[i];
-  return first_removed;
+  return Intrinsic_simplification::internal::move_kept_first(
+      points, Intrinsic_simplification::internal::intrinsic_sample<ConcurrencyTag>(points, np));
 }
 
 /*!

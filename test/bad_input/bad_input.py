@@ -149,6 +149,35 @@ def output_properties(*names):
     return check
 
 
+def resampled_onto_the_sphere(oriented):
+    """--resample on the unit sphere: every point on it (within 1e-3), its normal radial (outwards
+    when the input had outward normals), and source_index naming distinct input points near it."""
+    def check(case_dir, out):
+        props, rows = read_ply(out)
+        names = [n for _, n in props]
+        missing = [n for n in ("x", "y", "z", "nx", "ny", "nz", "source_index", "insertion_radius", "border")
+                   if n not in names]
+        if missing:
+            return "output properties %r: missing %r" % (names, missing)
+        at = {n: names.index(n) for n in names}
+        sources = set()
+        for r in rows:
+            p = [r[at[c]] for c in "xyz"]
+            n = [r[at[c]] for c in ("nx", "ny", "nz")]
+            norm = math.sqrt(sum(c * c for c in p))
+            cosine = sum(a * b for a, b in zip(p, n)) / (norm * math.sqrt(sum(c * c for c in n)))
+            if abs(norm - 1) > 1e-3:
+                return "a resampled point is %g from the sphere" % abs(norm - 1)
+            if (cosine if oriented else abs(cosine)) < 0.999:
+                return "a normal is %g degrees from the radial direction" % math.degrees(math.acos(max(-1, min(1, cosine))))
+            i = int(r[at["source_index"]])
+            if not 0 <= i < len(S2000) or math.dist(p, S2000[i]) > 0.1:
+                return "source_index %d is not an input point near the output point" % i
+            sources.add(i)
+        return None if len(sources) == len(rows) else "%d distinct sources for %d points" % (len(sources), len(rows))
+    return check
+
+
 # ------------------------------------------------------------------------------------------------
 # The cases. Each: files (name -> bytes, or a function of the data directory giving bytes), args
 # ({d}: the case directory, {data}: CGAL's data set), rc, regex, points (in the output {d}/out/...,
@@ -318,6 +347,20 @@ CASES = [
     Case("rho_finer_than_the_points", ["{d}/in.xyz", "-o", "{d}/out/out.ply", "--rho", "1e-9"], 0,
          r'"kept": 2000,', {"in.xyz": xyz_text(S2000).encode()}, points=2000),
     Case("default_percent_10", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.ply"], 0, r'"kept": 521,', points=521),
+    # --- resampling -----------------------------------------------------------------------------------
+    Case("resample_ply", ["{d}/in.xyz", "--resample"] + OUT_PLY, 0, r'"kept": 100, "resampled": true',
+         {"in.xyz": xyz_text(S2000).encode()}, points=100, check=resampled_onto_the_sphere(False)),
+    Case("resample_oriented_normals", ["{d}/in.ply", "--resample", "--fit-neighbors", "12"] + OUT_PLY, 0,
+         r'"resampled": true', {"in.ply": ply_bytes([("double", c) for c in ("x", "y", "z", "nx", "ny", "nz")],
+                                                    [p + p for p in S2000], "binary_little_endian")},
+         points=100, check=resampled_onto_the_sphere(True)),
+    Case("fit_neighbors_without_resample", ["{d}/in.xyz", "--fit-neighbors", "12"] + OUT_PLY, 2,
+         r"--fit-neighbors: needs --resample", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("fit_neighbors_out_of_range", ["{d}/in.xyz", "--resample", "--fit-neighbors", "3"] + OUT_PLY, 2,
+         r"--fit-neighbors: must be an integer from 6 to 1024.*got '3'", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("resample_too_few_points", ["{d}/in.xyz", "--resample", "-o", "{d}/out/out.ply", "--size", "5"], 1,
+         r"intrinsic_resample_point_set\(\): .*fitting_neighbors \+ 1 = 25 distinct points",
+         {"in.xyz": xyz_text(S2000[:20]).encode()}),
 ]
 
 # Coordinates far from the unit scale, and an outlier: the library computes in a frame scaled by a
