@@ -8,7 +8,9 @@
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 
 #include <CGAL/Intrinsic_simplification/internal/Distinct_positions.h>
+#include <CGAL/Intrinsic_simplification/internal/Angle_gap.h>
 #include <CGAL/Intrinsic_simplification/internal/Implicit_kd_tree_3.h>
+#include <CGAL/Intrinsic_simplification/internal/Quadratic_b_spline.h>
 
 #include <CGAL/property_map.h>
 
@@ -174,7 +176,7 @@ private:
   {
     std::vector<Eigen::Vector3d> offset;            // per candidate, its position minus the point's
     std::vector<double> weight;                     // per candidate, its weight at the current step
-    std::vector<std::array<double, 3> > directions; // pseudo-angle, then the direction on the plane
+    std::vector<internal::Plane_direction> directions;
   };
 
   struct Verdict
@@ -288,13 +290,6 @@ private:
     });
   }
 
-  // A monotone function of the polar angle of (a, b) != 0, in [0, 4): no trigonometry.
-  static double diamond_angle(double a, double b)
-  {
-    const double t = b / (std::abs(a) + std::abs(b));
-    return a >= 0 ? (b >= 0 ? t : 4 + t) : 2 - t;
-  }
-
   // The first step in (`after`, `upto`] whose neighbours `c` give a reliable normal and no angular
   // gap above the limit; else the verdict of the last step tried (count 0 if none).
   static Verdict grow(const std::vector<Point>& position, std::size_t i, const std::vector<Candidate>& c,
@@ -304,7 +299,7 @@ private:
     Verdict last;
     std::vector<Eigen::Vector3d>& offset = scratch.offset; // of the first offset.size() candidates
     std::vector<double>& weight = scratch.weight;
-    std::vector<std::array<double, 3> >& directions = scratch.directions;
+    std::vector<internal::Plane_direction>& directions = scratch.directions;
     offset.clear();
     const Point& p = position[i];
     const Eigen::Vector3d origin(p[0], p[1], p[2]);
@@ -328,10 +323,7 @@ private:
       }
       // Weighted covariance around the weighted centroid, the point itself included.
       const double support = c[count - 1].distance * (1 + 1e-9);
-      auto spline = [&](double d) {
-        const double t = std::abs(1.5 * d / support); // B-spline of support [-1.5, 1.5]
-        return t <= 0.5 ? 0.75 - t * t : t < 1.5 ? 0.5 * (1.5 - t) * (1.5 - t) : 0.0;
-      };
+      auto spline = [&](double d) { return internal::quadratic_b_spline(1.5 * d / support); };
       const double own = spline(0);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
       double total = own;
@@ -365,28 +357,9 @@ private:
           continue; // no direction on the plane
         }
         if (a == 0 && b == 0) continue;
-        directions.push_back({diamond_angle(a, b), a, b});
+        directions.push_back(internal::plane_direction(a, b));
       }
-      std::sort(directions.begin(), directions.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
-      // The largest gap by the pseudo-angle of (dot, cross) of successive directions, which is
-      // monotone in the angle from one to the next: one atan2 per step. Two directions sorted in
-      // one order whose cross product rounds to the other sign (nearly parallel) are 0 apart: the
-      // difference of their sorted pseudo-angles tells (below 1, a quarter turn at most).
-      v.gap = 2 * CGAL_PI;
-      if (directions.size() >= 2) {
-        double widest = -1, dot = 0, cross = 0;
-        for (std::size_t j = 0; j < directions.size(); ++j) {
-          const bool wraps = j + 1 == directions.size();
-          const auto& x = directions[j];
-          const auto& y = directions[wraps ? 0 : j + 1];
-          const double d = x[1] * y[1] + x[2] * y[2], cr = x[1] * y[2] - x[2] * y[1];
-          double g = diamond_angle(d, cr);
-          if (g > 2 && y[0] - x[0] + (wraps ? 4 : 0) < 1) g = 0;
-          if (g > widest) widest = g, dot = d, cross = cr;
-        }
-        v.gap = widest == 0 ? 0 : std::atan2(cross, dot);
-        if (v.gap < 0) v.gap += 2 * CGAL_PI;
-      }
+      v.gap = internal::largest_angle_gap(directions);
       v.closed = v.gap <= prm.max_angle_gap;
       if (v.closed && v.reliable) return v;
       last = v;

@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_JET_PROJECTION_H
 
 #include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Quadratic_b_spline.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 
@@ -56,13 +57,6 @@ struct Jet_projection_parameters
 
 namespace internal {
 
-/// The quadratic B-spline of support [-1.5, 1.5] (paper equation 6), 0.75 at 0.
-inline double quadratic_b_spline(double t)
-{
-  t = std::abs(t);
-  return t <= 0.5 ? 0.75 - t * t : t < 1.5 ? 0.5 * (1.5 - t) * (1.5 - t) : 0.0;
-}
-
 inline void check(const Jet_projection_parameters& prm)
 {
   const std::string who = "project_onto_jet(): ";
@@ -76,6 +70,102 @@ inline void check(const Jet_projection_parameters& prm)
 }
 
 inline int number_of_monomials(int degree) { return (degree + 1) * (degree + 2) / 2; }
+
+// The weights of the paper's fits, of the distance to a centre: the global Gaussian, or the
+// B-spline whose support reaches the farthest of the points from `s` (which gets weight 0).
+struct Jet_weights
+{
+  Jet_weights(const Jet_projection_parameters& prm, const Eigen::Vector3d& s, const std::vector<Eigen::Vector3d>& p)
+      : gaussian(prm.weighting == Jet_weighting::gaussian), h(prm.gaussian_scale)
+  {
+    for (const auto& x : p) support = (std::max)(support, (x - s).norm());
+    support *= 1 + 1e-9;
+  }
+
+  double operator()(double d) const
+  {
+    return gaussian ? std::exp(-(d * d) / (h * h)) : quadratic_b_spline(1.5 * d / support);
+  }
+
+  bool gaussian;
+  double h, support = 0;
+};
+
+// The support plane of paper section 3.2: through the weighted centroid of the points `p`,
+// normal to the smallest axis of their weighted covariance (weights of the distance to `s`), and
+// `q`, the projection of `s` onto it; `u`, `v` and `n` a direct orthonormal frame.
+struct Support_plane
+{
+  Eigen::Vector3d q, u, v, n;
+};
+
+inline Support_plane support_plane(const Eigen::Vector3d& s, const std::vector<Eigen::Vector3d>& p,
+                                   const Jet_weights& weight)
+{
+  std::vector<double> w(p.size());
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double total = 0;
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    w[j] = weight((p[j] - s).norm());
+    centroid += w[j] * (p[j] - s);
+    total += w[j];
+  }
+  if (!(total > 0)) { // every point outside the weights' support: equal weights
+    std::fill(w.begin(), w.end(), 1.0);
+    centroid = Eigen::Vector3d::Zero();
+    for (const auto& x : p) centroid += x - s;
+    total = double(p.size());
+  }
+  centroid = s + centroid / total;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < p.size(); ++j) cov += w[j] * (p[j] - centroid) * (p[j] - centroid).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(cov);
+  Support_plane plane;
+  plane.n = eigen.eigenvectors().col(0).normalized();
+  plane.u = eigen.eigenvectors().col(2).normalized();
+  plane.v = plane.n.cross(plane.u);
+  plane.q = s - (s - centroid).dot(plane.n) * plane.n;
+  return plane;
+}
+
+// The polynomial z(x, y) over the plane around q, fitted to the points `p` by weighted least
+// squares (weights of the distance to q), in coordinates scaled by the weights' support
+// (conditioning): q moved onto it, and its unit normal there. Where the points do not determine
+// the degree (too few, or on a curve) it is lowered, down to the plane itself.
+inline std::pair<Eigen::Vector3d, Eigen::Vector3d> jet_on_plane(const Support_plane& plane,
+                                                                const std::vector<Eigen::Vector3d>& p,
+                                                                const Jet_weights& weight, int degree)
+{
+  const double scale = weight.support > 0 ? weight.support : 1;
+  std::vector<std::array<double, 4> > rows; // x, y, z, sqrt(weight); rows of zero weight dropped
+  for (const auto& x : p) {
+    const Eigen::Vector3d e = x - plane.q;
+    const double wq = weight(e.norm());
+    if (wq > 0) rows.push_back({{e.dot(plane.u) / scale, e.dot(plane.v) / scale, e.dot(plane.n) / scale, std::sqrt(wq)}});
+  }
+  for (int d = degree; d >= 1; --d) {
+    const int monomials = number_of_monomials(d);
+    if (int(rows.size()) < monomials) continue;
+    Eigen::MatrixXd A(rows.size(), monomials);
+    Eigen::VectorXd b(rows.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const auto& row = rows[r];
+      int c = 0;
+      for (int total_degree = 0; total_degree <= d; ++total_degree)
+        for (int k = total_degree; k >= 0; --k) // x^k y^(total_degree - k)
+          A(Eigen::Index(r), c++) = row[3] * std::pow(row[0], k) * std::pow(row[1], total_degree - k);
+      b(Eigen::Index(r)) = row[3] * row[2];
+    }
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+    if (qr.rank() < monomials) continue;
+    const Eigen::VectorXd a = qr.solve(b);
+    // a(0) the height at q, a(1) = dz/dx, a(2) = dz/dy (the coordinates share one scale).
+    if (!(std::isfinite(a(0)) && std::isfinite(a(1)) && std::isfinite(a(2))) || std::abs(a(0)) > 1) continue;
+    return {plane.q + scale * a(0) * plane.n, (plane.n - a(1) * plane.u - a(2) * plane.v).normalized()};
+  }
+  return {plane.q, plane.n};
+}
 
 } // namespace internal
 
@@ -132,72 +222,10 @@ project_onto_jet(const typename Kernel::Point_3& query, const PointRange& neighb
     return {monge.origin(), monge.normal_direction()};
   }
 
-  // Weights of the distances to a centre: the global Gaussian, or the B-spline whose support
-  // reaches the farthest neighbour (which gets weight 0).
-  double support = 0;
-  for (const auto& x : p) support = (std::max)(support, (x - s).norm());
-  support *= 1 + 1e-9;
-  const auto weight = [&](double d) {
-    return prm.weighting == Jet_weighting::gaussian
-        ? std::exp(-(d * d) / (prm.gaussian_scale * prm.gaussian_scale))
-        : internal::quadratic_b_spline(1.5 * d / support);
-  };
-  // The support plane.
-  std::vector<double> w(p.size());
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  double total = 0;
-  for (std::size_t j = 0; j < p.size(); ++j) {
-    w[j] = weight((p[j] - s).norm());
-    centroid += w[j] * (p[j] - s);
-    total += w[j];
-  }
-  if (!(total > 0)) { // every neighbour outside the weights' support: equal weights
-    std::fill(w.begin(), w.end(), 1.0);
-    centroid = Eigen::Vector3d::Zero();
-    for (const auto& x : p) centroid += x - s;
-    total = double(p.size());
-  }
-  centroid = s + centroid / total;
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t j = 0; j < p.size(); ++j) cov += w[j] * (p[j] - centroid) * (p[j] - centroid).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(cov);
-  const Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
-  const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), v = n.cross(u);
-  const Eigen::Vector3d q = s - (s - centroid).dot(n) * n;
-
-  // The polynomial z(x, y) around q, in coordinates scaled by the support (conditioning), by
-  // weighted least squares; rows of zero weight dropped.
-  const double scale = support > 0 ? support : 1;
-  std::vector<std::array<double, 4> > rows; // x, y, z, sqrt(weight)
-  for (const auto& x : p) {
-    const Eigen::Vector3d e = x - q;
-    const double wq = weight(e.norm());
-    if (wq > 0) rows.push_back({{e.dot(u) / scale, e.dot(v) / scale, e.dot(n) / scale, std::sqrt(wq)}});
-  }
-  for (int d = prm.degree_fitting; d >= 1; --d) {
-    const int monomials = internal::number_of_monomials(d);
-    if (int(rows.size()) < monomials) continue;
-    Eigen::MatrixXd A(rows.size(), monomials);
-    Eigen::VectorXd b(rows.size());
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const auto& row = rows[r];
-      int c = 0;
-      for (int total_degree = 0; total_degree <= d; ++total_degree)
-        for (int k = total_degree; k >= 0; --k) // x^k y^(total_degree - k)
-          A(Eigen::Index(r), c++) = row[3] * std::pow(row[0], k) * std::pow(row[1], total_degree - k);
-      b(Eigen::Index(r)) = row[3] * row[2];
-    }
-    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-    if (qr.rank() < monomials) continue; // the neighbours do not determine this degree
-    const Eigen::VectorXd a = qr.solve(b);
-    // a(0) the height at q, a(1) = dz/dx, a(2) = dz/dy (the coordinates share one scale).
-    if (!(std::isfinite(a(0)) && std::isfinite(a(1)) && std::isfinite(a(2))) || std::abs(a(0)) > 1) continue;
-    const Eigen::Vector3d point = q + scale * a(0) * n;
-    const Eigen::Vector3d normal = (n - a(1) * u - a(2) * v).normalized();
-    return {Point_3(point[0], point[1], point[2]), Vector_3(normal[0], normal[1], normal[2])};
-  }
-  return {Point_3(q[0], q[1], q[2]), Vector_3(n[0], n[1], n[2])}; // the support plane
+  const internal::Jet_weights weights(prm, s, p);
+  const internal::Support_plane plane = internal::support_plane(s, p, weights);
+  const auto [point, normal] = internal::jet_on_plane(plane, p, weights, prm.degree_fitting);
+  return {Point_3(point[0], point[1], point[2]), Vector_3(normal[0], normal[1], normal[2])};
 }
 
 } // namespace Intrinsic_simplification
