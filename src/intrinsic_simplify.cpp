@@ -2,13 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P] [--rho R] [--seed S] [--report FILE]
-//                    [--resample [--fit-neighbors K]]
+//                    [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
 // property survives in PLY): the kept points in progressive order, each with its insertion radius,
 // and a density report (JSON). Without INPUT it runs on CGAL's building scan; without --size,
 // --percent or --rho it keeps 10 % of the input. With --resample each kept point is projected onto
-// a local jet (intrinsic_resample_point_set) and gets the jet's normal and its source index.
+// a local jet (intrinsic_resample_point_set) and gets the jet's normal and its source index, and
+// the holes the band bridges are filled.
 //
 // The input is checked before the computation (see point_set_file.h: declared counts against the
 // file size, every point read that the file declares, finite coordinates, x, y and z present) and
@@ -123,8 +124,9 @@ const char* const exit_codes =
     "PLY output keeps every property of the input and adds insertion_radius and border (1 for a\n"
     "border point); with --resample the positions are the projected ones, the normals (nx, ny, nz)\n"
     "the jets' (oriented as the input's normals when it has some, else arbitrarily), and\n"
-    "source_index is the input point each came from; the density report checks the samples before\n"
-    "the projection. XYZ and OFF keep the points and their normals only.";
+    "source_index is the input point each came from (4294967295 for a point filling a hole); the\n"
+    "density report checks the samples before the projection. XYZ and OFF keep the points and their\n"
+    "normals only.";
 
 struct Options
 {
@@ -133,8 +135,9 @@ struct Options
   double percent = 0, rho = 0;
   unsigned int seed = 42;
   bool has_size = false, has_percent = false, has_rho = false;
-  bool resample = false;
+  bool resample = false, keep_holes = false;
   unsigned int fit_neighbors = 24;
+  double max_hole_radius = 0; // 0: the function's default
 };
 
 // Everything that can be refused without reading the points: formats, the input file, the input
@@ -202,15 +205,28 @@ Point_set::iterator simplify(Point_set& points, const Options& o, Result& result
           .number_of_output_points(target));
   const auto call = [&](const auto& np) {
     if (!o.resample) return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, np);
-    const auto fit = ISP::combine(ISP::fitting_neighbors(o.fit_neighbors), ISP::source_indices(std::ref(result.sources)), np);
+    const auto fit = ISP::combine(ISP::fitting_neighbors(o.fit_neighbors), ISP::fill_holes(!o.keep_holes),
+                                  ISP::source_indices(std::ref(result.sources)), np);
     if (points.has_normal_map())
       CGAL::intrinsic_resample_point_set<Concurrency_tag>(points, std::back_inserter(result.resampled),
                                                           ISP::combine(fit, CGAL::parameters::normal_map(points.normal_map())));
     else
       CGAL::intrinsic_resample_point_set<Concurrency_tag>(points, std::back_inserter(result.resampled), fit);
-    return IS::internal::move_kept_first(points, result.sources);
+    // A point filling a hole comes from no input point: a new item, its properties at their defaults.
+    std::vector<std::size_t> order = result.sources;
+    for (std::size_t& i : order)
+      if (i == IS::no_source) {
+        i = points.size();
+        points.insert();
+      }
+    result.border.resize(points.size(), false);
+    return IS::internal::move_kept_first(points, order);
   };
-  return o.has_rho ? call(ISP::combine(ISP::density_bound(o.rho), common)) : call(common);
+  const auto with_rho = [&](const auto& np) {
+    return o.has_rho ? call(ISP::combine(ISP::density_bound(o.rho), np)) : call(np);
+  };
+  return o.max_hole_radius > 0 ? with_rho(ISP::combine(ISP::max_offset_radius(o.max_hole_radius), common))
+                               : with_rho(common);
 }
 
 // With --resample: the kept points moved to their projections, with the jets' normals and the
@@ -227,7 +243,7 @@ void move_to_projections(Point_set& points, const Result& result)
   for (auto it = points.begin(); it != points.end(); ++it, ++k) {
     points.point(*it) = result.resampled[k].first;
     points.normal(*it) = result.resampled[k].second;
-    source_map[*it] = static_cast<unsigned int>(result.sources[k]);
+    source_map[*it] = result.sources[k] == IS::no_source ? 4294967295u : static_cast<unsigned int>(result.sources[k]);
   }
 }
 
@@ -287,7 +303,8 @@ int run(const Options& o)
     throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
   const std::string json = "{\"input\": " + json_string(o.input) + ", \"output\": " + json_string(o.output) +
                            ", \"kept\": " + std::to_string(points.size()) +
-                           ", \"resampled\": " + (o.resample ? "true" : "false") + ", \"border_points\": " +
+                           ", \"resampled\": " + (o.resample ? "true" : "false") + ", \"hole_points\": " +
+                           std::to_string(std::count(result.sources.begin(), result.sources.end(), IS::no_source)) + ", \"border_points\": " +
                            std::to_string(std::count(border.begin(), border.end(), true)) + ", \"seconds\": " + std::to_string(seconds) +
                            ", \"density\": " + report.to_json() + "}";
   if (files.report) files.report->stream() << json << '\n';
@@ -366,7 +383,22 @@ int main(int argc, char** argv)
           },
           "", "seed"));
   app.add_option("--report", o.report_file, "also write the JSON report to this file")->type_name("REPORT.json");
-  app.add_flag("--resample", o.resample, "project every kept point onto a local jet (denoises; writes normals and source_index)");
+  app.add_flag("--resample", o.resample,
+               "project every kept point onto a local jet (denoises; writes normals and source_index) and fill the "
+               "holes the band bridges");
+  app.add_flag("--keep-holes", o.keep_holes, "with --resample: do not fill holes");
+  std::string hole_text;
+  app.add_option("--max-hole-radius", hole_text,
+                 "largest ball of the adaptive band (max_offset_radius, finite, > 0): holes up to about R in radius are "
+                 "bridged, and filled with --resample; default 5 times the average spacing")
+      ->type_name("R")
+      ->check(CLI::Validator(
+          [&](std::string& s) -> std::string {
+            if (!parse_double(s, o.max_hole_radius) || !(o.max_hole_radius > 0))
+              return "must be a finite number greater than 0" + got(s);
+            return {};
+          },
+          "", "max-hole-radius"));
   std::string fit_text;
   auto* fit_opt = app.add_option("--fit-neighbors", fit_text, "with --resample: neighbours of each jet fit (integer, 6 to 1024); default 24")
       ->type_name("K")
@@ -392,12 +424,16 @@ int main(int argc, char** argv)
     std::cerr << program << e.what() << '\n'
               << "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
                  "         [--size N | --percent P] [--rho R] [--seed S] [--report REPORT.json]\n"
-                 "         [--resample [--fit-neighbors K]]\n"
+                 "         [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
                  "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
     return 2;
   }
   if (fit_opt->count() > 0 && !o.resample) {
     std::cerr << program << "--fit-neighbors: needs --resample (it sets the neighbours of the jet fits)\n";
+    return 2;
+  }
+  if (o.keep_holes && !o.resample) {
+    std::cerr << program << "--keep-holes: needs --resample (only resampling fills holes)\n";
     return 2;
   }
   if (!inputs.empty()) o.input = inputs.front();

@@ -214,6 +214,92 @@ BOOST_AUTO_TEST_CASE(a_point_set_with_normals)
   BOOST_TEST(inward == 0u);
 }
 
+namespace {
+
+// The angle between p and the unit vector c, seen from the centre: the geodesic distance on the unit sphere.
+double arc(const Point& p, const Vector& c)
+{
+  const Vector v = p - CGAL::ORIGIN;
+  return std::acos((std::max)(-1.0, (std::min)(1.0, (v * c) / std::sqrt(v.squared_length()))));
+}
+
+// The largest geodesic distance from a point of the unit sphere (a dense Fibonacci sampling) that
+// `counts`, to the nearest of `pts`.
+template <class Counts>
+double coverage_on_sphere(const std::vector<Point>& pts, const Counts& counts)
+{
+  const std::size_t m = 100000;
+  const double golden = CGAL_PI * (3 - std::sqrt(5.0));
+  double worst = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double z = 1 - 2 * (double(i) + 0.5) / double(m), r = std::sqrt(1 - z * z);
+    const Point q(r * std::cos(golden * double(i)), r * std::sin(golden * double(i)), z);
+    if (!counts(q)) continue;
+    double nearest = CGAL_PI;
+    for (const Point& p : pts) nearest = (std::min)(nearest, arc(p, q - CGAL::ORIGIN));
+    worst = (std::max)(worst, nearest);
+  }
+  return worst;
+}
+
+} // namespace
+
+// Paper 3.3.3: a hole the band bridges is filled, one too large keeps its border.
+BOOST_AUTO_TEST_CASE(small_holes_are_filled_and_large_ones_kept)
+{
+  const Sphere_sample sphere = noisy_sphere(20000, 0);
+  const double s = sphere.spacing, small = 4 * s, large = 10 * s;
+  const Vector small_centre(1, 0, 0), large_centre(-1, 0, 0);
+  std::vector<Point> holed, large_only;
+  for (const Point& p : sphere.clean) {
+    if (arc(p, large_centre) < large) continue;
+    large_only.push_back(p);
+    if (arc(p, small_centre) >= small) holed.push_back(p);
+  }
+  const auto resample = [&](const std::vector<Point>& pts, bool fill, std::vector<std::size_t>& sources) {
+    std::vector<std::pair<Point, Vector> > out;
+    CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
+        pts, std::back_inserter(out),
+        ISP::combine(ISP::fill_holes(fill), ISP::source_indices(std::ref(sources)),
+                     CGAL::parameters::number_of_output_points(2000)));
+    return positions(out);
+  };
+  std::vector<std::size_t> sources, unused;
+  const std::vector<Point> filled = resample(holed, true, sources), kept = resample(holed, false, unused),
+                           reference = resample(large_only, true, unused);
+  // Coverage of the sphere but the large hole, and of the small hole and its surroundings.
+  const auto outside_large = [&](const Point& q) { return arc(q, large_centre) >= large; };
+  const auto near_small = [&](const Point& q) { return arc(q, small_centre) < small + 3 * s; };
+  const double coverage_filled = coverage_on_sphere(filled, outside_large),
+               coverage_kept = coverage_on_sphere(kept, outside_large),
+               coverage_reference = coverage_on_sphere(reference, outside_large),
+               hole_filled = coverage_on_sphere(filled, near_small), hole_kept = coverage_on_sphere(kept, near_small);
+  std::size_t hole_points = 0, in_small = 0, in_large = 0;
+  double off_sphere = 0;
+  for (std::size_t j = 0; j < filled.size(); ++j) {
+    if (sources[j] == IS::no_source) {
+      ++hole_points;
+      off_sphere = (std::max)(off_sphere, std::abs(std::sqrt((filled[j] - CGAL::ORIGIN).squared_length()) - 1));
+    }
+    in_small += arc(filled[j], small_centre) < small;
+    in_large += arc(filled[j], large_centre) < large;
+  }
+  std::cout << "sphere, holes of radius 4 s and 10 s, 2000 points: exact coverage radius (outside the large hole) "
+            << coverage_filled / s << " s filled, " << coverage_kept / s << " s without filling, "
+            << coverage_reference / s << " s without the small hole; around the small hole " << hole_filled / s
+            << " s filled, " << hole_kept / s << " s without filling; " << hole_points
+            << " points fill holes (within " << off_sphere / s << " s of the sphere), " << in_small
+            << " in the small hole, " << in_large << " in the large one\n";
+  BOOST_TEST(in_small >= 1u);
+  BOOST_TEST(in_large == 0u);
+  BOOST_TEST(off_sphere < 0.05 * s);
+  // The filled hole is covered as the rest of the sphere is; the coverage of the whole differs by
+  // the trajectory of the sampling (up to 10 % between these three calls).
+  BOOST_TEST(hole_filled <= 1.05 * coverage_reference);
+  BOOST_TEST(coverage_filled <= 1.15 * coverage_reference);
+  BOOST_TEST(hole_kept > 1.2 * coverage_reference); // the hole matters at this size: the test can fail
+}
+
 BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
 {
   const Sphere_sample s = noisy_sphere(2000, 0);

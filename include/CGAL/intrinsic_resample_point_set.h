@@ -58,6 +58,13 @@ neighbourhood radius). Unweighted is the default: the weights lower the fit's ef
 points, and on noisy scans it removes the most noise at equal neighbourhood size; the B-spline
 beats the Gaussian where the density varies (benchmarks.md, "Resampling").
 
+Holes (paper section 3.3.3): the adaptive band bridges a hole whose rim points' enhanced
+neighbourhoods close across it, with balls up to `max_offset_radius`. Its nodes there, which no
+input point's neighbourhood reaches, are moved onto jets fitted across the hole (the paper's
+B-spline weights, 24 neighbours that surround the node) and sampled as input points are, so that
+the output covers the hole evenly; border points (a legitimate boundary, or a hole too large to
+bridge) keep their border, and no node beyond a rim is used (its neighbours do not surround it).
+
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 \tparam PointRange a model of `Range` whose iterator is a `ForwardIterator`
 \tparam OutputIterator an output iterator accepting `std::pair<Point_3, Vector_3>`
@@ -71,7 +78,8 @@ beats the Gaussian where the density varies (benchmarks.md, "Resampling").
   \cgalParamNBegin{degree_monge} the degree of CGAL's Monge form, with `Jet_weighting::unweighted`; default 2 \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::jet_weighting} a `Jet_weighting`; default `unweighted` \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors} how many nearest neighbours a fit starts from, 6 to 1024; default 24 (`jet_smooth_point_set()`'s advice for real scans; more removes more noise and more detail) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::source_indices} output (`std::ref(v)`, a `std::vector<std::size_t>`): per output point, the index of the input point it was projected from \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::fill_holes} whether the holes the band bridges are filled (`bool`; default true): see below \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::source_indices} output (`std::ref(v)`, a `std::vector<std::size_t>`): per output point, the index of the input point it was projected from, or `no_source` for a point filling a hole \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Intrinsic_simplification::Invalid_input as `intrinsic_simplify_point_set()` does, and on
@@ -105,7 +113,10 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   if (!(k >= 6 && k <= 1024))
     throw is::Invalid_input(who + "fitting_neighbors is " + is::internal::number(k) + "; it must be 6 to 1024.");
 
-  const std::vector<std::size_t> samples = is::internal::intrinsic_sample<ConcurrencyTag>(points, np, function);
+  const bool fill = choose_parameter(get_parameter(np, is::internal_np::fill_holes), true);
+  is::internal::Hole_points<Kernel> holes;
+  const std::vector<std::size_t> samples =
+      is::internal::intrinsic_sample<ConcurrencyTag>(points, np, function, fill ? &holes : nullptr);
 
   // The fits, in the frame the sampling computed in.
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
@@ -124,36 +135,46 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
                             " distinct points, and the input has fewer: give a smaller fitting_neighbors.");
   }
   if (fit.weighting == is::Jet_weighting::gaussian) {
-    std::vector<double> radii(samples.size());
-    for (std::size_t j = 0; j < samples.size(); ++j) radii[j] = CGAL::to_double(neighborhoods->radius(samples[j]));
-    fit.gaussian_scale = is::internal::robust_mean(std::move(radii)) / 2;
+    std::vector<double> radii;
+    for (std::size_t i : samples)
+      if (i < n) radii.push_back(CGAL::to_double(neighborhoods->radius(i)));
+    fit.gaussian_scale = radii.empty() ? 1 : is::internal::robust_mean(std::move(radii)) / 2;
   }
 
+  // Input points projected; hole points are on their jets already (hole_points()).
   std::vector<std::pair<Point_3, Vector_3> > result(samples.size());
+  std::vector<std::size_t> sources(samples.size()), oriented_by(samples.size());
   is::internal::for_each_index<ConcurrencyTag>(samples.size(), [&](std::size_t j) {
     const std::size_t i = samples[j];
+    if (i >= n) {
+      result[j] = {holes.position[i - n], holes.normal[i - n]};
+      sources[j] = is::no_source;
+      oriented_by[j] = holes.nearest[i - n];
+      return;
+    }
     std::vector<Point_3> around;
     for (std::size_t t : neighborhoods->neighbors(i)) around.push_back(scaled(t));
     result[j] = is::project_onto_jet<Kernel>(scaled(i), around, fit);
+    sources[j] = oriented_by[j] = i;
   });
   neighborhoods.reset();
 
   // Normals oriented as the input's, read in one pass over the range (any forward range).
   if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::normal_t>::value) {
     const auto normal_map = get_parameter(np, CGAL::internal_np::normal_map);
-    std::vector<std::size_t> rank(n, samples.size());
-    for (std::size_t j = 0; j < samples.size(); ++j) rank[samples[j]] = j;
+    std::vector<std::vector<std::uint32_t> > orienting(n); // per input point, the outputs it orients
+    for (std::size_t j = 0; j < samples.size(); ++j) orienting[oriented_by[j]].push_back(std::uint32_t(j));
     std::size_t i = 0;
     for (auto it = points.begin(); it != points.end(); ++it, ++i)
-      if (rank[i] < samples.size() && CGAL::to_double(result[rank[i]].second * get(normal_map, *it)) < 0)
-        result[rank[i]].second = -result[rank[i]].second;
+      for (std::uint32_t j : orienting[i])
+        if (CGAL::to_double(result[j].second * get(normal_map, *it)) < 0) result[j].second = -result[j].second;
   }
   const is::internal::Scaled_frame& frame = scaled.frame();
   for (const auto& [p, normal] : result)
     *out++ = std::make_pair(Point_3(frame.to_user(CGAL::to_double(p.x())), frame.to_user(CGAL::to_double(p.y())),
                                     frame.to_user(CGAL::to_double(p.z()))),
                             normal);
-  is::internal::assign_output(np, is::internal_np::source_indices, samples);
+  is::internal::assign_output(np, is::internal_np::source_indices, sources);
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Band_groups.h>
+#include <CGAL/Intrinsic_simplification/internal/Hole_filling.h>
 #include <CGAL/Intrinsic_simplification/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -180,16 +181,19 @@ inline std::string number(double v)
 }
 
 /// The samples (input indices, in progressive order) of a point range, with the named parameters' outputs.
-template <class ConcurrencyTag, class PointRange, class NamedParameters>
+/// With `holes`, the band's bridged holes are filled (`hole_points()`): the samples may then be
+/// hole points, of indices `n + k` for `holes->position[k]` (scaled frame, as it returns them).
+template <class ConcurrencyTag, class PointRange, class NamedParameters,
+          class Kernel = typename CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>::Geom_traits>
 std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np,
-                                          const std::string& function = "intrinsic_simplify_point_set")
+                                          const std::string& function = "intrinsic_simplify_point_set",
+                                          Hole_points<Kernel>* holes = nullptr)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
   typedef typename NP_helper::Const_point_map PointMap;
-  typedef typename NP_helper::Geom_traits Kernel;
   typedef typename Kernel::Point_3 Point_3;
   typedef Offset_band_grid_3<Kernel> Band;
   typedef Farthest_point_sampler_3<Band> Sampler;
@@ -245,7 +249,9 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const Scaled_frame& frame = scaled_points.frame();
   const auto to_frame = [&](double x) { return frame.to_frame(x); }; // user units to the frame's
   const auto to_user = [&](double x) { return frame.to_user(x); };   // and back
-  const auto point_at = [&](std::size_t i) -> Point_3 { return scaled_points(i); };
+  const auto point_at = [&](std::size_t i) -> Point_3 { // input points, then the holes' points
+    return i < n ? scaled_points(i) : holes->position[i - n];
+  };
   const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(point_at);
   const auto all_points = boost::irange<std::size_t>(0, n);
 
@@ -256,7 +262,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   double s = 0;
   std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
   constexpr bool wants_borders = !is_default_parameter<NamedParameters, ip::border_points_t>::value;
-  if (!given_radius || wants_borders) {
+  if (!given_radius || wants_borders || holes != nullptr) {
     const Enhanced_neighborhood_parameters enhanced;
     if (n > enhanced.min_neighbors) // else too few positions: uniform balls
       try {
@@ -311,47 +317,64 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     prm.radii = adaptive_offset_radii(*neighborhoods, prm.radius, (std::max)(max_radius, prm.radius));
     prm.radius = *std::max_element(prm.radii.begin(), prm.radii.end());
   }
-  neighborhoods.reset(); // freed before the band is built
-  // Groups of points that each fit in one band grid (one group unless the points lie far apart).
-  const double h = prm.spacing, r = prm.radius;
-  const double max_extent = 0.99 * (double(Band::max_cells_per_axis) * h) - 2 * (r + h);
-  Band_groups groups = band_groups(n, point_at, frame.lo, frame.hi, 2 * (r + h), max_extent);
-  if (groups.oversized_extent > 0)
-    throw Invalid_input(who + "a connected part of the points spans " + number(to_user(groups.oversized_extent)) +
-                        " along an axis, more than the band's " + std::to_string(Band::max_cells_per_axis) +
-                        " grid cells (" + band_origin + "): give a larger grid_spacing, or split the input.");
-  const std::size_t number_of_groups = groups.members.empty() ? 1 : groups.members.size();
-
-  // One band and one sampler per group; a group's local point j is the input point global(g, j).
+  // Groups of points that each fit in one band grid (one group unless the points lie far apart);
+  // one band per group, a group's local point j being the point global(g, j).
+  const double h = prm.spacing;
+  Band_groups groups;
   const auto global = [&](std::size_t g, std::size_t j) { return groups.members.empty() ? j : groups.members[g][j]; };
   std::vector<std::unique_ptr<Band> > bands;
-  std::vector<std::unique_ptr<Sampler> > samplers;
   std::size_t nodes = 0;
-  for (std::size_t g = 0; g < number_of_groups; ++g) {
-    prm.max_nodes = node_limit - (std::min)(nodes, node_limit);
-    try {
-      if (groups.members.empty())
-        bands.push_back(std::make_unique<Band>(all_points, prm, scaled_map, ConcurrencyTag()));
-      else {
-        Offset_band_parameters group_prm = prm;
-        if (!prm.radii.empty()) {
-          group_prm.radii.clear();
-          for (std::size_t i : groups.members[g]) group_prm.radii.push_back(prm.radii[i]);
+  const auto build_bands = [&](std::size_t total) {
+    bands.clear();
+    nodes = 0;
+    const double r = prm.radius, max_extent = 0.99 * (double(Band::max_cells_per_axis) * h) - 2 * (r + h);
+    groups = band_groups(total, point_at, frame.lo, frame.hi, 2 * (r + h), max_extent);
+    if (groups.oversized_extent > 0)
+      throw Invalid_input(who + "a connected part of the points spans " + number(to_user(groups.oversized_extent)) +
+                          " along an axis, more than the band's " + std::to_string(Band::max_cells_per_axis) +
+                          " grid cells (" + band_origin + "): give a larger grid_spacing, or split the input.");
+    const auto points_of_band = boost::make_function_property_map<std::size_t, Point_3>(point_at);
+    const std::size_t number_of_groups = groups.members.empty() ? 1 : groups.members.size();
+    for (std::size_t g = 0; g < number_of_groups; ++g) {
+      prm.max_nodes = node_limit - (std::min)(nodes, node_limit);
+      try {
+        if (groups.members.empty())
+          bands.push_back(std::make_unique<Band>(boost::irange<std::size_t>(0, total), prm, points_of_band, ConcurrencyTag()));
+        else {
+          Offset_band_parameters group_prm = prm;
+          if (!prm.radii.empty()) {
+            group_prm.radii.clear();
+            for (std::size_t i : groups.members[g]) group_prm.radii.push_back(prm.radii[i]);
+          }
+          bands.push_back(std::make_unique<Band>(groups.members[g], group_prm, points_of_band, ConcurrencyTag()));
         }
-        bands.push_back(std::make_unique<Band>(groups.members[g], group_prm, scaled_map, ConcurrencyTag()));
+      } catch (const Band_size_exceeded& e) {
+        throw Band_size_exceeded(who + "the offset band would hold about " + std::to_string(nodes + e.estimated_nodes) +
+                                     " nodes, more than max_band_nodes = " + std::to_string(node_limit) + " (" +
+                                     band_origin + "): give a larger grid_spacing" + (given_radius ? " or a smaller offset_radius" : "") +
+                                     ", a larger max_band_nodes, or split the input.",
+                                 nodes + e.estimated_nodes, node_limit);
       }
-    } catch (const Band_size_exceeded& e) {
-      throw Band_size_exceeded(who + "the offset band would hold about " + std::to_string(nodes + e.estimated_nodes) +
-                                   " nodes, more than max_band_nodes = " + std::to_string(node_limit) + " (" +
-                                   band_origin + "): give a larger grid_spacing" + (given_radius ? " or a smaller offset_radius" : "") +
-                                   ", a larger max_band_nodes, or split the input.",
-                               nodes + e.estimated_nodes, node_limit);
+      nodes += bands.back()->number_of_nodes();
     }
-    nodes += bands.back()->number_of_nodes();
-    samplers.push_back(std::make_unique<Sampler>(
-        *bands.back(), [&, g](std::size_t j) { return point_at(global(g, j)); },
-        seed + 0x9E3779B9u * unsigned(g))); // the seed itself for the first group
+  };
+  if (holes == nullptr) neighborhoods.reset(); // freed before the band is built
+  build_bands(n);
+  // Hole filling: the band built again with the holes' points, each with the smallest ball.
+  if (holes != nullptr && neighborhoods) {
+    *holes = hole_points<ConcurrencyTag>(bands, global, *neighborhoods, scaled_map, n, Enhanced_neighborhood_parameters().max_angle_gap);
+    neighborhoods.reset();
+    if (!holes->position.empty()) {
+      if (!prm.radii.empty()) prm.radii.resize(n + holes->position.size(), h);
+      build_bands(n + holes->position.size());
+    }
   }
+  const std::size_t number_of_groups = bands.size();
+  std::vector<std::unique_ptr<Sampler> > samplers;
+  for (std::size_t g = 0; g < number_of_groups; ++g)
+    samplers.push_back(std::make_unique<Sampler>(
+        *bands[g], [&, g](std::size_t j) { return point_at(global(g, j)); },
+        seed + 0x9E3779B9u * unsigned(g))); // the seed itself for the first group
 
   // Farthest point sampling over the groups: while a component has no sample, a point of the
   // largest such; then the group of the farthest point. Before every insertion: the target not
@@ -393,8 +416,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
     cells.assign(n, no_cell);
     for (std::size_t g = 0; g < number_of_groups; ++g)
       for (std::size_t j = 0, m = bands[g]->number_of_input_points(); j < m; ++j) {
-        const std::size_t c = samplers[g]->cell(j);
-        if (c < rank_in_output[g].size()) cells[global(g, j)] = rank_in_output[g][c];
+        const std::size_t c = samplers[g]->cell(j), i = global(g, j);
+        if (i < n && c < rank_in_output[g].size()) cells[i] = rank_in_output[g][c]; // input points only
       }
   }
   samplers.clear(); // the bands and the samplers freed before the check
@@ -422,7 +445,10 @@ typename PointRange::iterator move_kept_first(PointRange& points, const std::vec
   typedef typename std::iterator_traits<typename PointRange::iterator>::value_type Item;
   std::vector<Item> items(points.begin(), points.end());
   std::vector<char> is_kept(items.size(), 0);
-  for (std::size_t i : kept) is_kept[i] = 1;
+  for (std::size_t i : kept) {
+    CGAL_precondition(i < items.size());
+    is_kept[i] = 1;
+  }
   auto out = points.begin();
   for (std::size_t i : kept) *out++ = items[i];
   auto first_removed = out;

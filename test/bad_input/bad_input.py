@@ -178,6 +178,30 @@ def resampled_onto_the_sphere(oriented):
     return check
 
 
+S8000 = sphere(8000)
+HOLE = 0.14  # angular radius of the hole cut out of S8000 around (1, 0, 0): about 3.5 spacings
+
+
+def with_hole(points, radius):
+    return [p for p in points if math.acos(max(-1.0, min(1.0, p[0]))) >= radius]
+
+
+def hole_filled(case_dir, out):
+    """Some output points lie in the hole, each a hole point (source_index 4294967295) on the sphere."""
+    props, rows = read_ply(out)
+    at = {n: i for i, (_, n) in enumerate(props)}
+    inside = [r for r in rows if math.acos(max(-1.0, min(1.0, r[at["x"]] / math.sqrt(
+        sum(r[at[c]] ** 2 for c in "xyz"))))) < HOLE]
+    if not inside:
+        return "no output point in the hole"
+    for r in inside:
+        if int(r[at["source_index"]]) != 4294967295:
+            return "a point in the hole has source_index %d" % int(r[at["source_index"]])
+        if abs(math.sqrt(sum(r[at[c]] ** 2 for c in "xyz")) - 1) > 1e-3:
+            return "a hole point is off the sphere"
+    return None
+
+
 # ------------------------------------------------------------------------------------------------
 # The cases. Each: files (name -> bytes, or a function of the data directory giving bytes), args
 # ({d}: the case directory, {data}: CGAL's data set), rc, regex, points (in the output {d}/out/...,
@@ -358,6 +382,15 @@ CASES = [
          r"--fit-neighbors: needs --resample", {"in.xyz": xyz_text(S2000).encode()}),
     Case("fit_neighbors_out_of_range", ["{d}/in.xyz", "--resample", "--fit-neighbors", "3"] + OUT_PLY, 2,
          r"--fit-neighbors: must be an integer from 6 to 1024.*got '3'", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("resample_fills_hole", ["{d}/in.xyz", "--resample", "-o", "{d}/out/out.ply", "--size", "800"], 0,
+         r'"hole_points": [1-9][0-9]*,', {"in.xyz": xyz_text(with_hole(S8000, HOLE)).encode()}, points=800,
+         check=hole_filled),
+    Case("resample_keep_holes", ["{d}/in.xyz", "--resample", "--keep-holes", "-o", "{d}/out/out.ply", "--size", "400"], 0,
+         r'"hole_points": 0,', {"in.xyz": xyz_text(with_hole(S8000, HOLE)).encode()}, points=400),
+    Case("keep_holes_without_resample", ["{d}/in.xyz", "--keep-holes"] + OUT_PLY, 2,
+         r"--keep-holes: needs --resample", {"in.xyz": xyz_text(S2000).encode()}),
+    Case("max_hole_radius_zero", ["{d}/in.xyz", "--max-hole-radius", "0"] + OUT_PLY, 2,
+         r"--max-hole-radius: must be a finite number greater than 0.*got '0'", {"in.xyz": xyz_text(S2000).encode()}),
     Case("resample_too_few_points", ["{d}/in.xyz", "--resample", "-o", "{d}/out/out.ply", "--size", "5"], 1,
          r"intrinsic_resample_point_set\(\): .*fitting_neighbors \+ 1 = 25 distinct points",
          {"in.xyz": xyz_text(S2000[:20]).encode()}),

@@ -28,10 +28,13 @@ enum border_points_t { border_points };
 enum jet_weighting_t { jet_weighting };
 enum fitting_neighbors_t { fitting_neighbors };
 enum source_indices_t { source_indices };
+enum fill_holes_t { fill_holes };
 } // namespace internal_np
 
 /// In `voronoi_cells`: the cell of an input point whose component of the band has no sample.
 constexpr std::size_t no_cell = (std::numeric_limits<std::size_t>::max)();
+/// In `source_indices`: a point that fills a hole (it comes from no input point).
+constexpr std::size_t no_source = (std::numeric_limits<std::size_t>::max)();
 
 /*!
 \ingroup PkgIntrinsicSimplificationRef
@@ -77,8 +80,10 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(border_points)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(jet_weighting)
 /// Resampling: how many nearest neighbours each local fit starts from (`intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fitting_neighbors)
-/// Output of resampling: `std::vector<std::size_t>&` receiving, per output point, the input point it was projected from.
+/// Output of resampling: `std::vector<std::size_t>&` receiving, per output point, the input point it was projected from, or `no_source` for a point filling a hole.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(source_indices)
+/// Resampling: whether the holes the band bridges are filled (`bool`, default true; `intrinsic_resample_point_set()`).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fill_holes)
 
 #undef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER
 
