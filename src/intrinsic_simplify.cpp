@@ -389,8 +389,9 @@ int main(int argc, char** argv)
   app.add_flag("--keep-holes", o.keep_holes, "with --resample: do not fill holes");
   std::string hole_text;
   app.add_option("--max-hole-radius", hole_text,
-                 "largest ball of the adaptive band (max_offset_radius, finite, > 0): holes up to about R in radius are "
-                 "bridged, and filled with --resample; default 5 times the average spacing")
+                 "largest ball of the adaptive band (max_offset_radius, finite, > 0): a hole is bridged, and filled "
+                 "with --resample, where its rim's neighbourhoods close across it (within 64 neighbours) and their "
+                 "balls, at most R, meet; default 5 times the average spacing")
       ->type_name("R")
       ->check(CLI::Validator(
           [&](std::string& s) -> std::string {

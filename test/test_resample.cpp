@@ -9,7 +9,10 @@
 #include <boost/test/included/unit_test.hpp>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/read_points.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/intrinsic_resample_point_set.h>
@@ -21,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <set>
@@ -290,6 +294,7 @@ BOOST_AUTO_TEST_CASE(small_holes_are_filled_and_large_ones_kept)
             << " s filled, " << hole_kept / s << " s without filling; " << hole_points
             << " points fill holes (within " << off_sphere / s << " s of the sphere), " << in_small
             << " in the small hole, " << in_large << " in the large one\n";
+  BOOST_TEST(hole_points >= 1u);
   BOOST_TEST(in_small >= 1u);
   BOOST_TEST(in_large == 0u);
   BOOST_TEST(off_sphere < 0.05 * s);
@@ -298,6 +303,52 @@ BOOST_AUTO_TEST_CASE(small_holes_are_filled_and_large_ones_kept)
   BOOST_TEST(hole_filled <= 1.05 * coverage_reference);
   BOOST_TEST(coverage_filled <= 1.15 * coverage_reference);
   BOOST_TEST(hole_kept > 1.2 * coverage_reference); // the hole matters at this size: the test can fail
+}
+
+// CGAL's scans, with holes and uneven density (radar, building): the independent check of the
+// samples holds, and every output point, filling a hole or not, lies near the scan.
+BOOST_AUTO_TEST_CASE(real_scans_are_resampled)
+{
+  for (const std::string name : {"points_3/radar.xyz", "points_3/building.ply"}) {
+    std::vector<Point> pts;
+    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/" + name, std::back_inserter(pts)));
+    std::vector<std::pair<Point, Vector> > out;
+    std::vector<std::size_t> sources;
+    IS::Density_report report;
+    CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
+        pts, std::back_inserter(out),
+        ISP::combine(ISP::source_indices(std::ref(sources)), ISP::density_report(std::ref(report)),
+                     CGAL::parameters::select_percentage(10.0)));
+    const double s = CGAL::compute_average_spacing<CGAL::Parallel_tag>(pts, 6);
+    // The distance from every output point to the nearest input point (CGAL's kd-tree).
+    typedef CGAL::Orthogonal_k_neighbor_search<CGAL::Search_traits_3<K> > Search;
+    const Search::Tree tree(pts.begin(), pts.end());
+    // A projected point stays within the data around its source: nearer to an input point than the
+    // source's 24th neighbour is to it (scans have isolated points whose neighbours lie tens of
+    // spacings away, and are moved by as much; the fit's own bound, half the radius of its
+    // enhanced neighbourhood, may be larger: the neighbourhood grows where 24 do not surround).
+    double farthest_hole = 0, farthest_projected = 0;
+    std::size_t holes = 0;
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      const double nearest = std::sqrt(Search(tree, out[j].first, 1).begin()->second);
+      if (sources[j] == IS::no_source) {
+        ++holes, farthest_hole = (std::max)(farthest_hole, nearest);
+        continue;
+      }
+      double reach = 0;
+      for (const auto& neighbor : Search(tree, pts[sources[j]], 25)) reach = (std::max)(reach, std::sqrt(neighbor.second));
+      farthest_projected = (std::max)(farthest_projected, nearest / reach);
+    }
+    std::cout << name << ": " << pts.size() << " -> " << out.size() << ", " << holes
+              << " filling holes; farthest from the scan: " << farthest_projected
+              << " of the source's 24-neighbour radius projected, " << farthest_hole / s << " s filling; report " << (report.ok() ? "ok" : report.failed_clauses()) << "\n";
+    BOOST_TEST_INFO(name);
+    BOOST_TEST(out.size() == (pts.size() + 5) / 10);
+    BOOST_TEST(report.ok());
+    BOOST_TEST(holes >= 1u); // both scans have holes the band bridges
+    BOOST_TEST(farthest_projected <= 1.0);
+    BOOST_TEST(farthest_hole < 8 * s); // inside a bridged hole, at most about max_offset_radius (5 s) from its rim
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)

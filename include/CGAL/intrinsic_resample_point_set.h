@@ -11,9 +11,13 @@
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 #include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
 
+#include <CGAL/Point_set_3.h>
+
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/range/irange.hpp>
 
+#include <algorithm>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +25,14 @@
 namespace CGAL {
 namespace Intrinsic_simplification {
 namespace internal {
+
+/// Whether a range carries normals: a `Point_set_3` when it has a normal map; any other range
+/// when a `normal_map` is given (checked by the caller).
+template <class PointRange>
+bool has_normals(const PointRange&) { return true; }
+
+template <class Point, class Vector>
+bool has_normals(const CGAL::Point_set_3<Point, Vector>& points) { return points.has_normal_map(); }
 
 /// The fit of the resampling, from the named parameters (the Gaussian scale set later).
 template <class NamedParameters>
@@ -45,16 +57,17 @@ Jet_projection_parameters resampling_fit(const NamedParameters& np)
 `intrinsic_simplify_point_set()`, each projected onto a polynomial fitted to its neighbourhood.
 
 Writes one `std::pair<Point_3, Vector_3>` per sample to `out`, in progressive order: the projected
-point and the unit normal of the polynomial there. The samples are those the same named parameters
-give `intrinsic_simplify_point_set()`, so the density guarantee holds for the samples before the
-projection, which moves each by about the noise of the scan.
+point and the unit normal of the polynomial there. Where no hole is filled (see below, and
+`fill_holes`), the samples are those the same named parameters give
+`intrinsic_simplify_point_set()`; either way the density guarantee holds for the samples before
+the projection, which moves each by about the noise of the scan.
 
 Each fit takes the enhanced neighbourhood (`Enhanced_neighborhoods`) grown from
 `fitting_neighbors` nearest neighbours: the nearest, and more where they do not surround the
 sample. By default the fit is CGAL's `Monge_via_jet_fitting` of degree 2, unweighted, as in
 `jet_smooth_point_set()`; `Jet_weighting::b_spline` is the paper's quadratic B-spline of the
-neighbourhood's radius, `Jet_weighting::gaussian` its Gaussian of one global scale (half the mean
-neighbourhood radius). Unweighted is the default: the weights lower the fit's effective number of
+neighbourhood's radius, `Jet_weighting::gaussian` its Gaussian of one global scale (half the robust
+mean of the samples' neighbourhood radii). Unweighted is the default: the weights lower the fit's effective number of
 points, and on noisy scans it removes the most noise at equal neighbourhood size; the B-spline
 beats the Gaussian where the density varies (benchmarks.md, "Resampling").
 
@@ -73,7 +86,7 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
 \param out where the resampled points go
 \param np the named parameters of `intrinsic_simplify_point_set()`, and:
 \cgalNamedParamsBegin
-  \cgalParamNBegin{normal_map} a readable property map to `Vector_3`: when given, every output normal is oriented as the input normal of its sample; else the orientation is arbitrary \cgalParamNEnd
+  \cgalParamNBegin{normal_map} a readable property map to `Vector_3` (default: a `Point_set_3`'s own normal map, if it has one): every output normal is oriented as the input normal of its sample (of the input point nearest to a point filling a hole); without normals the orientation is arbitrary \cgalParamNEnd
   \cgalParamNBegin{degree_fitting} the degree of the fitted polynomial, 1 to 4; default 2 \cgalParamNEnd
   \cgalParamNBegin{degree_monge} the degree of CGAL's Monge form, with `Jet_weighting::unweighted`; default 2 \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::jet_weighting} a `Jet_weighting`; default `unweighted` \cgalParamNEnd
@@ -113,12 +126,8 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   if (!(k >= 6 && k <= 1024))
     throw is::Invalid_input(who + "fitting_neighbors is " + is::internal::number(k) + "; it must be 6 to 1024.");
 
-  const bool fill = choose_parameter(get_parameter(np, is::internal_np::fill_holes), true);
-  is::internal::Hole_points<Kernel> holes;
-  const std::vector<std::size_t> samples =
-      is::internal::intrinsic_sample<ConcurrencyTag>(points, np, function, fill ? &holes : nullptr);
-
-  // The fits, in the frame the sampling computed in.
+  // The fits compute in the frame the sampling computes in. Enough distinct points for a fit,
+  // checked before the sampling writes its outputs.
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
   const PointMap point_map = NP_helper::get_const_point_map(points, np);
   const is::internal::Scaled_points<PointRange, PointMap, Point_3> scaled(points, point_map, n, who);
@@ -127,13 +136,18 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   is::Enhanced_neighborhood_parameters grown;
   grown.min_neighbors = std::size_t(k);
   grown.max_neighbors = (std::max)(grown.max_neighbors, 4 * grown.min_neighbors);
-  std::optional<is::Enhanced_neighborhoods<Kernel> > neighborhoods;
-  try {
-    neighborhoods.emplace(boost::irange<std::size_t>(0, n), scaled_map, grown, ConcurrencyTag());
-  } catch (const is::Invalid_input&) {
+  if (n > 0 && is::internal::distinct_positions<ConcurrencyTag>(boost::irange<std::size_t>(0, n), scaled_map,
+                                                                 is::internal::Accept_every_point())
+                       .position.size() < grown.min_neighbors + 1)
     throw is::Invalid_input(who + "each fit needs fitting_neighbors + 1 = " + std::to_string(grown.min_neighbors + 1) +
                             " distinct points, and the input has fewer: give a smaller fitting_neighbors.");
-  }
+
+  const bool fill = choose_parameter(get_parameter(np, is::internal_np::fill_holes), true);
+  is::internal::Hole_points<Kernel> holes;
+  const std::vector<std::size_t> samples =
+      is::internal::intrinsic_sample<ConcurrencyTag>(points, np, function, fill ? &holes : nullptr);
+  std::optional<is::Enhanced_neighborhoods<Kernel> > neighborhoods;
+  neighborhoods.emplace(boost::irange<std::size_t>(0, n), scaled_map, grown, ConcurrencyTag());
   if (fit.weighting == is::Jet_weighting::gaussian) {
     std::vector<double> radii;
     for (std::size_t i : samples)
@@ -159,15 +173,21 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   });
   neighborhoods.reset();
 
-  // Normals oriented as the input's, read in one pass over the range (any forward range).
-  if constexpr (!is_default_parameter<NamedParameters, CGAL::internal_np::normal_t>::value) {
-    const auto normal_map = get_parameter(np, CGAL::internal_np::normal_map);
-    std::vector<std::vector<std::uint32_t> > orienting(n); // per input point, the outputs it orients
-    for (std::size_t j = 0; j < samples.size(); ++j) orienting[oriented_by[j]].push_back(std::uint32_t(j));
-    std::size_t i = 0;
-    for (auto it = points.begin(); it != points.end(); ++it, ++i)
-      for (std::uint32_t j : orienting[i])
-        if (CGAL::to_double(result[j].second * get(normal_map, *it)) < 0) result[j].second = -result[j].second;
+  // Normals oriented as the input's (a given normal_map, or a Point_set_3's own), read in one
+  // pass over the range (any forward range): the outputs sorted by the input point orienting each.
+  if constexpr (NP_helper::has_normal_map()) {
+    if (is::internal::has_normals(points)) {
+      const auto normal_map = NP_helper::get_normal_map(points, np);
+      std::vector<std::pair<std::size_t, std::size_t> > by_input(samples.size());
+      for (std::size_t j = 0; j < samples.size(); ++j) by_input[j] = {oriented_by[j], j};
+      std::sort(by_input.begin(), by_input.end());
+      auto next = by_input.begin();
+      std::size_t i = 0;
+      for (auto it = points.begin(); it != points.end() && next != by_input.end(); ++it, ++i)
+        for (; next != by_input.end() && next->first == i; ++next)
+          if (CGAL::to_double(result[next->second].second * get(normal_map, *it)) < 0)
+            result[next->second].second = -result[next->second].second;
+    }
   }
   const is::internal::Scaled_frame& frame = scaled.frame();
   for (const auto& [p, normal] : result)

@@ -360,12 +360,17 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   };
   if (holes == nullptr) neighborhoods.reset(); // freed before the band is built
   build_bands(n);
-  // Hole filling: the band built again with the holes' points, each with the smallest ball.
+  // Hole filling: the band built again with the holes' points, each with the smallest ball of
+  // the input points (the band's source radius unchanged); the node limit is the input's.
   if (holes != nullptr && neighborhoods) {
     *holes = hole_points<ConcurrencyTag>(bands, global, *neighborhoods, scaled_map, n, Enhanced_neighborhood_parameters().max_angle_gap);
     neighborhoods.reset();
+    if (n + holes->position.size() >= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+      throw Invalid_input(who + std::to_string(n) + " points and " + std::to_string(holes->position.size()) +
+                          " filling holes; at most 4294967294 in all are supported: split the input, or keep the holes.");
     if (!holes->position.empty()) {
-      if (!prm.radii.empty()) prm.radii.resize(n + holes->position.size(), h);
+      if (!prm.radii.empty())
+        prm.radii.resize(n + holes->position.size(), *std::min_element(prm.radii.begin(), prm.radii.end()));
       build_bands(n + holes->position.size());
     }
   }

@@ -187,18 +187,25 @@ def with_hole(points, radius):
 
 
 def hole_filled(case_dir, out):
-    """Some output points lie in the hole, each a hole point (source_index 4294967295) on the sphere."""
+    """Some output points lie in the hole, each a hole point (source_index 4294967295) on the sphere,
+    and every hole point lies in the hole or at its rim (a Fibonacci sphere has no other gaps)."""
     props, rows = read_ply(out)
     at = {n: i for i, (_, n) in enumerate(props)}
-    inside = [r for r in rows if math.acos(max(-1.0, min(1.0, r[at["x"]] / math.sqrt(
-        sum(r[at[c]] ** 2 for c in "xyz"))))) < HOLE]
+
+    def angle(r):
+        return math.acos(max(-1.0, min(1.0, r[at["x"]] / math.sqrt(sum(r[at[c]] ** 2 for c in "xyz")))))
+    inside = [r for r in rows if angle(r) < HOLE]
     if not inside:
         return "no output point in the hole"
     for r in inside:
         if int(r[at["source_index"]]) != 4294967295:
             return "a point in the hole has source_index %d" % int(r[at["source_index"]])
-        if abs(math.sqrt(sum(r[at[c]] ** 2 for c in "xyz")) - 1) > 1e-3:
-            return "a hole point is off the sphere"
+    for r in rows:
+        if int(r[at["source_index"]]) == 4294967295:
+            if angle(r) > 1.25 * HOLE:
+                return "a hole point lies %g from the hole's centre, outside it" % angle(r)
+            if abs(math.sqrt(sum(r[at[c]] ** 2 for c in "xyz")) - 1) > 1e-3:
+                return "a hole point is off the sphere"
     return None
 
 

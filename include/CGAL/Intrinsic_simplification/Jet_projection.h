@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,7 +73,8 @@ inline void check(const Jet_projection_parameters& prm)
 inline int number_of_monomials(int degree) { return (degree + 1) * (degree + 2) / 2; }
 
 // The weights of the paper's fits, of the distance to a centre: the global Gaussian, or the
-// B-spline whose support reaches the farthest of the points from `s` (which gets weight 0).
+// B-spline whose support reaches just past the farthest of the points from `s` (its weight is
+// about 1e-18, dropped by jet_on_plane()).
 struct Jet_weights
 {
   Jet_weights(const Jet_projection_parameters& prm, const Eigen::Vector3d& s, const std::vector<Eigen::Vector3d>& p)
@@ -110,7 +112,9 @@ inline Support_plane support_plane(const Eigen::Vector3d& s, const std::vector<E
     centroid += w[j] * (p[j] - s);
     total += w[j];
   }
-  if (!(total > 0)) { // every point outside the weights' support: equal weights
+  double squares = 0;
+  for (double x : w) squares += x * x;
+  if (!(total * total >= 3 * squares)) { // fewer than 3 points effectively weighted (an outlier): equal weights
     std::fill(w.begin(), w.end(), 1.0);
     centroid = Eigen::Vector3d::Zero();
     for (const auto& x : p) centroid += x - s;
@@ -132,17 +136,23 @@ inline Support_plane support_plane(const Eigen::Vector3d& s, const std::vector<E
 // The polynomial z(x, y) over the plane around q, fitted to the points `p` by weighted least
 // squares (weights of the distance to q), in coordinates scaled by the weights' support
 // (conditioning): q moved onto it, and its unit normal there. Where the points do not determine
-// the degree (too few, or on a curve) it is lowered, down to the plane itself.
+// the degree (fewer weighted points than monomials, or all on a curve) it is lowered, down to the
+// plane itself.
 inline std::pair<Eigen::Vector3d, Eigen::Vector3d> jet_on_plane(const Support_plane& plane,
                                                                 const std::vector<Eigen::Vector3d>& p,
                                                                 const Jet_weights& weight, int degree)
 {
   const double scale = weight.support > 0 ? weight.support : 1;
-  std::vector<std::array<double, 4> > rows; // x, y, z, sqrt(weight); rows of zero weight dropped
-  for (const auto& x : p) {
-    const Eigen::Vector3d e = x - plane.q;
-    const double wq = weight(e.norm());
-    if (wq > 0) rows.push_back({{e.dot(plane.u) / scale, e.dot(plane.v) / scale, e.dot(plane.n) / scale, std::sqrt(wq)}});
+  std::vector<double> w(p.size());
+  double heaviest = 0;
+  for (std::size_t j = 0; j < p.size(); ++j) heaviest = (std::max)(heaviest, w[j] = weight((p[j] - plane.q).norm()));
+  // Rows of negligible weight dropped (the B-spline's farthest point, the Gaussian's tail): they
+  // would count towards the monomials without determining them.
+  std::vector<std::array<double, 4> > rows; // x, y, z, sqrt(weight)
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    if (!(w[j] > 1e-8 * heaviest)) continue;
+    const Eigen::Vector3d e = p[j] - plane.q;
+    rows.push_back({{e.dot(plane.u) / scale, e.dot(plane.v) / scale, e.dot(plane.n) / scale, std::sqrt(w[j])}});
   }
   for (int d = degree; d >= 1; --d) {
     const int monomials = number_of_monomials(d);
@@ -182,7 +192,9 @@ points, normal to the smallest axis of their weighted covariance; `query` projec
 gives `q`; a polynomial of degree `degree_fitting` in the plane's coordinates around `q`, fitted by
 weighted least squares with weights of the distances to `q`; the result is `q` moved onto it. Where
 the neighbours do not determine the polynomial (too few, or all on a curve), the degree is lowered,
-down to the plane.
+down to the plane. A projection that lands farther from every neighbour than half the farthest
+neighbour's distance to `query` extrapolates the data (an isolated outlier beyond the scan's
+edge): `query` is then returned unmoved, with the fit's normal.
 
 The normal's orientation is arbitrary: orient it with a known normal if one is needed.
 
@@ -206,6 +218,25 @@ project_onto_jet(const typename Kernel::Point_3& query, const PointRange& neighb
   if (p.size() < 4)
     throw Invalid_input("project_onto_jet(): " + std::to_string(p.size() - 1) + " neighbours; at least 3 are needed.");
 
+  // A projection that lands farther from every fitted point than half the farthest of them from
+  // the query is an extrapolation (an isolated outlier beyond the data): the query stays where it
+  // is, with the fit's normal. So does a fit that is not finite, with the points' plane's normal.
+  double farthest = 0;
+  for (const auto& x : p) farthest = (std::max)(farthest, (x - s).norm());
+  const auto checked = [&](const Eigen::Vector3d& point, Eigen::Vector3d normal) -> std::pair<Point_3, Vector_3> {
+    if (!(point.allFinite() && normal.allFinite())) {
+      Jet_projection_parameters equal; // Gaussian weights of infinite scale: all 1
+      equal.weighting = Jet_weighting::gaussian;
+      equal.gaussian_scale = std::numeric_limits<double>::infinity();
+      normal = internal::support_plane(s, p, internal::Jet_weights(equal, s, p)).n;
+      return {query, Vector_3(normal[0], normal[1], normal[2])};
+    }
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 1; j < p.size(); ++j) nearest = (std::min)(nearest, (p[j] - point).norm());
+    const bool moved = nearest <= 0.5 * farthest;
+    return {moved ? Point_3(point[0], point[1], point[2]) : query, Vector_3(normal[0], normal[1], normal[2])};
+  };
+
   if (prm.weighting == Jet_weighting::unweighted) {
     // CGAL's jet needs as many points as monomials: lower the degrees until it has them.
     const int available = int(p.size());
@@ -219,13 +250,16 @@ project_onto_jet(const typename Kernel::Point_3& query, const PointRange& neighb
     Fitting fitting;
     const typename Fitting::Monge_form monge =
         fitting(fitted.begin(), fitted.end(), std::size_t(d), std::size_t((std::min)(prm.degree_monge, d)));
-    return {monge.origin(), monge.normal_direction()};
+    const Point_3 o = monge.origin();
+    const Vector_3 m = monge.normal_direction();
+    return checked(Eigen::Vector3d(CGAL::to_double(o.x()), CGAL::to_double(o.y()), CGAL::to_double(o.z())),
+                   Eigen::Vector3d(CGAL::to_double(m.x()), CGAL::to_double(m.y()), CGAL::to_double(m.z())));
   }
 
   const internal::Jet_weights weights(prm, s, p);
   const internal::Support_plane plane = internal::support_plane(s, p, weights);
   const auto [point, normal] = internal::jet_on_plane(plane, p, weights, prm.degree_fitting);
-  return {Point_3(point[0], point[1], point[2]), Vector_3(normal[0], normal[1], normal[2])};
+  return checked(point, normal);
 }
 
 } // namespace Intrinsic_simplification

@@ -29,7 +29,7 @@ inline Plane_direction plane_direction(double a, double b) { return {{diamond_an
 
 /*
 The largest angle between successive directions around the origin of a plane (radians, in
-[0, 2 pi]; 2 pi for fewer than two directions). Sorts `directions` by pseudo-angle, then takes the
+[0, 2 pi]; 2 pi for fewer than two directions, or all of one pseudo-angle). Sorts `directions` by pseudo-angle, then takes the
 largest gap by the pseudo-angle of (dot, cross) of successive directions, which is monotone in the
 angle from one to the next: one atan2 in all. Two directions sorted in one order whose cross
 product rounds to the other sign (nearly parallel) are 0 apart: the difference of their sorted
@@ -39,6 +39,7 @@ inline double largest_angle_gap(std::vector<Plane_direction>& directions)
 {
   if (directions.size() < 2) return 2 * CGAL_PI;
   std::sort(directions.begin(), directions.end(), [](const auto& x, const auto& y) { return x[0] < y[0]; });
+  if (directions.front()[0] == directions.back()[0]) return 2 * CGAL_PI; // all one way: nothing surrounds
   double widest = -1, dot = 0, cross = 0;
   for (std::size_t j = 0; j < directions.size(); ++j) {
     const bool wraps = j + 1 == directions.size();

@@ -35,8 +35,9 @@ not a border point and is farther from it along that point's tangent plane than 
 nearest input points must surround it on their weighted support plane (no angle between
 successive ones above `max_angle_gap`, as an enhanced neighbourhood; beyond the rim of a border
 or of a scan they all lie on one side) and determine a quadratic jet fitted with the paper's
-B-spline weights; the node is moved onto it when it is the nearest node to the jet there (within
-half a cell diagonal), and kept if no input point is within its standard radius of the result.
+B-spline weights; the node is moved onto it when it is the grid node nearest to the point of the
+jet (within half a spacing along every axis), and kept if no input point is within its standard
+radius of the result.
 */
 template <class Kernel>
 struct Hole_points
@@ -61,14 +62,13 @@ Hole_points<Kernel> hole_points(const std::vector<std::unique_ptr<Band> >& bands
   struct Candidate
   {
     Eigen::Vector3d x;
-    double reach;
+    double reach, half_spacing; // of the node's nearest input point; of its band's grid
     std::size_t nearest;
   };
   std::vector<Candidate> candidates;
-  double half_diagonal = 0;
   for (std::size_t g = 0; g < bands.size(); ++g) {
     const Band& band = *bands[g];
-    half_diagonal = (std::max)(half_diagonal, 0.5 * std::sqrt(3.0) * CGAL::to_double(band.spacing()));
+    const double half_spacing = 0.5 * CGAL::to_double(band.spacing());
     std::vector<char> in_hole(band.number_of_nodes(), 0);
     for_each_index<ConcurrencyTag>(band.number_of_nodes(), [&](std::size_t node) {
       const std::size_t i = global(g, band.nearest_point(typename Band::Node(node)));
@@ -84,7 +84,7 @@ Hole_points<Kernel> hole_points(const std::vector<std::unique_ptr<Band> >& bands
       if (in_hole[node]) {
         const std::size_t i = global(g, band.nearest_point(typename Band::Node(node)));
         candidates.push_back(Candidate{vec(band.position(typename Band::Node(node))),
-                                       CGAL::to_double(neighborhoods.standard_radius(i)), i});
+                                       CGAL::to_double(neighborhoods.standard_radius(i)), half_spacing, i});
       }
   }
   Hole_points<Kernel> out;
@@ -129,7 +129,7 @@ Hole_points<Kernel> hole_points(const std::vector<std::unique_ptr<Band> >& bands
     }
     if (largest_angle_gap(sc.directions) > max_angle_gap) return; // not surrounded: beyond a rim
     const auto [y, n_y] = jet_on_plane(plane, sc.p, weights, 2);
-    if ((y - x).norm() > half_diagonal) return; // another node is nearer to the jet here
+    if ((y - x).cwiseAbs().maxCoeff() > candidates[c].half_spacing) return; // another node is nearer to the jet here
     const double reach = candidates[c].reach;
     for (const auto& q : sc.p)
       if ((q - y).squaredNorm() <= reach * reach) return; // an input point's neighbourhood reaches it
