@@ -88,11 +88,12 @@ endfunction()
 set(INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz"
     CACHE FILEPATH "CGAL's data set tarball (Debian package libcgal-demo)")
 set(INTRINSIC_SIMPLIFICATION_DATA_DIR "${CMAKE_CURRENT_BINARY_DIR}/cgal_data")
-if(EXISTS "${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${INTRINSIC_SIMPLIFICATION_DATA_DIR}/data/points_3/kitten.xyz")
+if(EXISTS "${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}" AND NOT EXISTS "${INTRINSIC_SIMPLIFICATION_DATA_DIR}/data/points_3/b9_training.ply")
   file(ARCHIVE_EXTRACT INPUT "${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}"
        DESTINATION "${INTRINSIC_SIMPLIFICATION_DATA_DIR}"
        PATTERNS data/points_3/kitten.xyz data/points_3/building.ply data/points_3/radar.xyz
-                data/points_3/ball.ply data/meshes/armadillo.off data/meshes/bunny00.off)
+                data/points_3/ball.ply data/points_3/b9_training.ply data/points_3/spheres.ply
+                data/meshes/armadillo.off data/meshes/bunny00.off)
 endif()
 set(INTRINSIC_SIMPLIFICATION_DATA "${INTRINSIC_SIMPLIFICATION_DATA_DIR}/data")
 
