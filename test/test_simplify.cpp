@@ -11,9 +11,14 @@
 #include "analytic_surfaces.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/IO/read_points.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
 
@@ -25,6 +30,8 @@
 #include <limits>
 #include <list>
 #include <map>
+#include <numeric>
+#include <set>
 #include <stdexcept>
 #include <random>
 #include <string>
@@ -437,6 +444,73 @@ BOOST_AUTO_TEST_CASE(every_component_is_sampled)
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) wrong += (pts[i].x() > 3) != (out[cells[i]].x() > 3);
   BOOST_TEST(wrong == 0u);
+}
+
+// CGAL's lidar scan of a city block (b9_training: roofs, walls, trees and the ground in many
+// separate pieces) and its set of separate spheres (spheres.ply), at 10 %: the function's own
+// report holds; every input point lies within rho of a sample in Euclidean distance, a lower
+// bound of the geodesic one (measured in CGAL's kd-tree, not in the band); and every part of the
+// scan farther from the rest than the band's balls can bridge (single-linkage components at
+// 2 max_offset_radius + 2 h, h <= 1.5 s) holds a sample, each such part started by an infinite
+// insertion radius. At 1 % the report's coverage along the 12-neighbour graph fails on the city
+// block (1.57 rho along the graph, 1.00 rho Euclidean: the graph zigzags through the trees).
+BOOST_AUTO_TEST_CASE(every_part_of_a_real_scan_is_sampled)
+{
+  typedef CGAL::Search_traits_3<K> Base_traits;
+  typedef CGAL::Search_traits_adapter<std::size_t, CGAL::Pointer_property_map<Point>::const_type, Base_traits> Traits;
+  typedef CGAL::Kd_tree<Traits> Tree;
+  typedef CGAL::Orthogonal_k_neighbor_search<Base_traits> Nearest;
+  for (const std::string name : {"points_3/b9_training.ply", "points_3/spheres.ply"}) {
+    BOOST_TEST_CONTEXT(name)
+    {
+      const std::vector<Point> pts = read_data_points(name);
+      const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, 6);
+      const double max_radius = 3 * s;
+      std::vector<Point> out;
+      std::vector<double> radii;
+      IS::Density_report report;
+      CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(
+          pts, std::back_inserter(out),
+          ISP::combine(ISP::insertion_radii(std::ref(radii)), ISP::density_report(std::ref(report)),
+                       ISP::max_offset_radius(max_radius), CGAL::parameters::select_percentage(10.0)));
+      BOOST_TEST(report.ok(), report.failed_clauses());
+      // Euclidean coverage: no input point farther than rho from every sample (up to the float
+      // rounding of the sampler's distances: 1.5e-8 relative measured).
+      const Nearest::Tree samples(out.begin(), out.end());
+      double coverage = 0;
+      for (const Point& p : pts) coverage = (std::max)(coverage, std::sqrt(Nearest(samples, p, 1).begin()->second));
+      BOOST_TEST(coverage <= report.rho * (1 + 1e-6));
+      // Parts no band joins: union-find over the pairs closer than the gap.
+      const double gap = 2 * max_radius + 3 * s;
+      std::vector<std::size_t> ids(pts.size()), parent(pts.size());
+      std::iota(ids.begin(), ids.end(), std::size_t(0));
+      std::iota(parent.begin(), parent.end(), std::size_t(0));
+      const auto find = [&](std::size_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+      };
+      const Tree tree(ids.begin(), ids.end(), Tree::Splitter(), Traits(CGAL::make_property_map(pts)));
+      std::vector<std::size_t> near;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        near.clear();
+        tree.search(std::back_inserter(near), CGAL::Fuzzy_sphere<Traits>(pts[i], gap, 0, tree.traits()));
+        for (const std::size_t j : near) parent[find(i)] = find(j);
+      }
+      std::map<Point, std::size_t> index;
+      for (std::size_t i = 0; i < pts.size(); ++i) index.emplace(pts[i], i);
+      std::set<std::size_t> parts, sampled;
+      for (std::size_t i = 0; i < pts.size(); ++i) parts.insert(find(i));
+      for (const Point& q : out) sampled.insert(find(index.at(q)));
+      const auto infinite = std::count_if(radii.begin(), radii.end(), [](double r) { return std::isinf(r); });
+      BOOST_TEST_MESSAGE(name << ": " << pts.size() << " -> " << out.size() << ", " << parts.size()
+                              << " parts farther apart than " << gap / s << " s, " << sampled.size()
+                              << " sampled, " << infinite << " infinite radii; Euclidean coverage "
+                              << coverage / report.rho << " rho; report " << report.to_json());
+      BOOST_TEST(parts.size() > 1u); // the test can fail only if there are several parts
+      BOOST_TEST(sampled.size() == parts.size());
+      BOOST_TEST(std::size_t(infinite) >= parts.size());
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_refused_and_left_intact)
