@@ -1,0 +1,417 @@
+#!/usr/bin/env python3
+"""The figures of the user manual, from real runs of the command-line tool.
+
+Each figure is one function registered with @figure: it makes its inputs (synthetic ones with a
+fixed seed, or CGAL's data set in BUILD/cgal_data/data/points_3/), runs
+BUILD/src/intrinsic_simplify on them, reads the outputs back, renders a PNG into
+doc/Intrinsic_simplification/fig/ and prints the numbers the figure shows (quoted by the manual's
+captions). Run through scripts/make_figures.sh, which installs matplotlib and builds the tool:
+
+    bash scripts/make_figures.sh                      # every figure
+    bash scripts/make_figures.sh build hole_filling   # one figure (BUILD_DIR first)
+
+A new figure is one more function: make its inputs, call run_tool(), read_points(), render with
+draw_points() on the axes of new_figure(), save with save_figure().
+"""
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+NO_SOURCE = 4294967295  # source_index of a point filling a hole
+SEED = 20240  # numpy's generator for every synthetic input and random subset
+TOOL_SEED = 42  # the tool's --seed (its default)
+
+FIGURES = {}
+
+
+def figure(function):
+    """Registers a figure function, named for the PNG it writes."""
+    FIGURES[function.__name__] = function
+    return function
+
+
+class Context:
+    def __init__(self, build, out, work):
+        self.build, self.out, self.work = build, out, work
+        self.tool = os.path.join(build, "src", "intrinsic_simplify")
+        self.data = os.path.join(build, "cgal_data", "data", "points_3")
+
+    def work_file(self, name):
+        return os.path.join(self.work, name)
+
+    def data_file(self, name):
+        path = os.path.join(self.data, name)
+        if not os.path.exists(path):
+            sys.exit(f"missing {path}: configure the build (cmake) to extract CGAL's data set")
+        return path
+
+
+# ---------------------------------------------------------------------------------------------
+# Point set files
+
+PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
+             "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+             "float": "f4", "float32": "f4", "double": "f8", "float64": "f8"}
+
+
+def read_ply(path):
+    """The vertex element of a PLY file (ascii or binary) as a dict of numpy arrays, by property."""
+    with open(path, "rb") as f:
+        if f.readline().strip() != b"ply":
+            raise ValueError(f"{path}: not a PLY file")
+        fmt, elements = None, []  # elements: [name, count, [(property, type)]]
+        while True:
+            line = f.readline()
+            if not line:
+                raise ValueError(f"{path}: no end_header")
+            words = line.decode("ascii", "replace").split()
+            if not words or words[0] in ("comment", "obj_info"):
+                continue
+            if words[0] == "format":
+                fmt = words[1]
+            elif words[0] == "element":
+                elements.append([words[1], int(words[2]), []])
+            elif words[0] == "property":
+                if words[1] == "list":
+                    elements[-1][2].append((words[4], None))
+                else:
+                    elements[-1][2].append((words[2], PLY_TYPES[words[1]]))
+            elif words[0] == "end_header":
+                break
+        name, count, props = elements[0]
+        if name != "vertex" or any(t is None for _, t in props):
+            raise ValueError(f"{path}: the first element is not a vertex element of scalars")
+        if fmt == "ascii":
+            table = np.loadtxt(f, max_rows=count, ndmin=2, usecols=range(len(props)))
+            return {p: table[:, i] for i, (p, _) in enumerate(props)}
+        order = {"binary_little_endian": "<", "binary_big_endian": ">"}[fmt]
+        dtype = np.dtype([(p, order + t) for p, t in props])
+        table = np.frombuffer(f.read(dtype.itemsize * count), dtype=dtype, count=count)
+        return {p: table[p].astype(np.float64) for p, _ in props}
+
+
+def read_points(path):
+    """(positions n x 3, properties dict) of a PLY or XYZ file; properties hold the PLY's others."""
+    if path.endswith(".ply"):
+        props = read_ply(path)
+        xyz = np.column_stack([props.pop("x"), props.pop("y"), props.pop("z")])
+        return xyz, props
+    table = np.loadtxt(path, ndmin=2)
+    props = {}
+    if table.shape[1] >= 6:
+        props = {"nx": table[:, 3], "ny": table[:, 4], "nz": table[:, 5]}
+    return table[:, :3].copy(), props
+
+
+def write_ply(path, xyz, normals=None):
+    """An ascii PLY of the points (and normals)."""
+    with open(path, "w") as f:
+        f.write(f"ply\nformat ascii 1.0\ncomment made by scripts/make_figures.py\nelement vertex {len(xyz)}\n")
+        f.write("property double x\nproperty double y\nproperty double z\n")
+        if normals is not None:
+            f.write("property double nx\nproperty double ny\nproperty double nz\n")
+        table = xyz if normals is None else np.column_stack([xyz, normals])
+        f.write("end_header\n")
+        np.savetxt(f, table, fmt="%.17g")
+
+
+def normals_of(props):
+    if all(k in props for k in ("nx", "ny", "nz")):
+        return np.column_stack([props["nx"], props["ny"], props["nz"]])
+    return None
+
+
+# ---------------------------------------------------------------------------------------------
+# The tool
+
+def run_tool(ctx, inp, out, *options):
+    """Runs intrinsic_simplify INPUT -o OUTPUT OPTIONS --report; returns its JSON report.
+    Exit code 3 (written, density report fails) is accepted and said; anything else stops."""
+    report = out + ".json"
+    command = [ctx.tool, inp, "-o", out, "--seed", str(TOOL_SEED), "--report", report, *options]
+    start = time.time()
+    done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode not in (0, 3):
+        sys.exit(f"{' '.join(command)} failed ({done.returncode}):\n{done.stderr[-2000:]}")
+    with open(report) as f:
+        result = json.load(f)
+    shown = " ".join(os.path.basename(c) if os.path.isabs(c) else c for c in command[1:])
+    verdict = "holds" if result["density"]["ok"] else "FAILS (exit code 3)"
+    print(f"  ran: intrinsic_simplify {shown}  ({time.time() - start:.1f} s; density report {verdict})")
+    return result
+
+
+# ---------------------------------------------------------------------------------------------
+# Geometry helpers (brute force in blocks: the figures' point sets are small)
+
+def nearest_distances(queries, points, exclude_self=False, block=1024):
+    """Distance from every query to its nearest point (to its nearest other point with
+    exclude_self, the queries being the points)."""
+    points = np.asarray(points, dtype=np.float64)
+    p2 = np.einsum("ij,ij->i", points, points)
+    result = np.empty(len(queries))
+    for start in range(0, len(queries), block):
+        q = queries[start:start + block]
+        d2 = np.einsum("ij,ij->i", q, q)[:, None] + p2[None, :] - 2.0 * q @ points.T
+        if exclude_self:
+            d2[np.arange(len(q)), np.arange(start, start + len(q))] = np.inf
+        result[start:start + block] = np.sqrt(np.maximum(d2.min(axis=1), 0.0))
+    return result
+
+
+def average_spacing(points, k=6, block=1024):
+    """Mean distance of every point to its k nearest other points, averaged: CGAL's
+    compute_average_spacing(points, k)."""
+    p2 = np.einsum("ij,ij->i", points, points)
+    total = 0.0
+    for start in range(0, len(points), block):
+        q = points[start:start + block]
+        d2 = np.einsum("ij,ij->i", q, q)[:, None] + p2[None, :] - 2.0 * q @ points.T
+        d2[np.arange(len(q)), np.arange(start, start + len(q))] = np.inf
+        nearest = np.partition(d2, k - 1, axis=1)[:, :k]
+        total += np.sqrt(np.maximum(nearest, 0.0)).sum()
+    return total / (k * len(points))
+
+
+def uniform_sphere(rng, n):
+    v = rng.normal(size=(n, 3))
+    return v / np.linalg.norm(v, axis=1)[:, None]
+
+
+def direction(azimuth, elevation):
+    a, e = np.radians(azimuth), np.radians(elevation)
+    return np.array([np.cos(e) * np.cos(a), np.cos(e) * np.sin(a), np.sin(e)])
+
+
+def evenness(subset, points):
+    """(minimum separation, coverage radius) of a subset of points, in Euclidean distance."""
+    return nearest_distances(subset, subset, exclude_self=True).min(), nearest_distances(points, subset).max()
+
+
+# ---------------------------------------------------------------------------------------------
+# Rendering
+
+def view_frame(azimuth, elevation):
+    """(right, up, towards the viewer) of an orthographic camera."""
+    d = direction(azimuth, elevation)
+    right = np.cross([0.0, 0.0, 1.0], d)
+    if np.linalg.norm(right) < 1e-9:
+        right = np.array([0.0, 1.0, 0.0]) if d[2] > 0 else np.array([0.0, -1.0, 0.0])
+    right /= np.linalg.norm(right)
+    return right, np.cross(d, right), d
+
+
+def draw_points(ax, xyz, frame, color, size=1.0, normals=None, shade=0.6, cull=False, depth_shade=0.0,
+                marker="o", zorder=1, label=None, edgecolor="none", linewidth=0.0):
+    """Points as seen by the orthographic camera frame (see view_frame), painted far to near.
+    normals: shaded by |n . view| (1 - shade to 1); cull: only the points facing the camera;
+    depth_shade: the farthest points darkened by this fraction. Returns the screen coordinates."""
+    right, up, d = frame
+    xyz = np.asarray(xyz)
+    color = np.broadcast_to(np.asarray(matplotlib.colors.to_rgba_array(color), dtype=float), (len(xyz), 4)).copy()
+    keep = np.ones(len(xyz), dtype=bool)
+    factor = np.ones(len(xyz))
+    if normals is not None:
+        facing = normals @ d
+        if cull:
+            keep &= facing > 0
+        factor *= (1.0 - shade) + shade * np.abs(facing)
+    depth = xyz @ d
+    if depth_shade > 0 and len(xyz) > 1 and np.ptp(depth) > 0:
+        factor *= 1.0 - depth_shade * (depth.max() - depth) / np.ptp(depth)
+    color[:, :3] *= factor[:, None]
+    order = np.argsort(depth[keep], kind="stable")
+    idx = np.nonzero(keep)[0][order]
+    u, v = xyz[idx] @ right, xyz[idx] @ up
+    ax.scatter(u, v, s=size, c=color[idx], marker=marker, linewidths=linewidth, edgecolors=edgecolor,
+               zorder=zorder, label=label, rasterized=True)
+    return u, v
+
+
+def new_figure(rows, cols, width_px=1200, height_px=None, dpi=100):
+    height_px = height_px or int(width_px / cols * rows)
+    fig, axes = plt.subplots(rows, cols, figsize=(width_px / dpi, height_px / dpi), dpi=dpi, squeeze=False)
+    for ax in axes.flat:
+        ax.set_aspect("equal")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        for side in ax.spines.values():
+            side.set_visible(False)
+    return fig, axes
+
+
+def save_figure(ctx, fig, name):
+    path = os.path.join(ctx.out, name + ".png")
+    fig.savefig(path, dpi=fig.dpi, facecolor="white")
+    plt.close(fig)
+    try:  # a palette image is several times smaller; Pillow comes with Debian's matplotlib
+        from PIL import Image
+        image = Image.open(path).convert("RGB")
+        image.quantize(colors=256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE).save(path, optimize=True)
+    except ImportError:
+        pass
+    print(f"  wrote {os.path.relpath(path, ROOT)} ({os.path.getsize(path) // 1024} KB)")
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures
+
+INPUT_GREY = "#9a9a9a"
+OURS_BLUE = "#2a62c9"
+HOLE_RED = "#e0301e"
+BORDER_ORANGE = "#f2a100"
+
+
+def draw_resampled(ax, xyz, props, frame, size, normals=None, cull=False, depth_shade=0.0):
+    """An output of --resample: hole points in red, border points in orange, the others in blue."""
+    hole, border = props["source_index"] == NO_SOURCE, props["border"] == 1
+    for mask, colour, scale, z in ((~hole & ~border, OURS_BLUE, 1.0, 2), (border & ~hole, BORDER_ORANGE, 1.3, 3),
+                                   (hole, HOLE_RED, 2.0, 4)):
+        draw_points(ax, xyz[mask], frame, colour, size=size * scale, zorder=z, cull=cull, depth_shade=depth_shade,
+                    normals=None if normals is None else normals[mask], shade=0.4)
+
+
+def coverage_radius(queries, samples):
+    """Largest great-circle distance from a query to its nearest sample (unit vectors)."""
+    return max(np.arccos(np.clip((q @ samples.T).max(axis=1), -1, 1)).max()
+               for q in np.array_split(queries, max(1, len(queries) // 2048)))
+
+
+@figure
+def hole_filling(ctx):
+    """A sphere with a small hole (bridged by the band, filled) and a large one (kept as a
+    border), resampled with and without hole filling; the same on a floor of CGAL's building scan."""
+    rng = np.random.default_rng(SEED)
+    n, m = 20000, 2000
+    sphere = uniform_sphere(rng, n)
+    s = average_spacing(sphere)
+    small_centre, large_centre = direction(-28, 12), direction(30, -8)
+    small, large = 4 * s, 10 * s
+
+    def arc(points, c):
+        return np.arccos(np.clip(points @ c, -1, 1))
+
+    holed = sphere[(arc(sphere, small_centre) >= small) & (arc(sphere, large_centre) >= large)]
+    inp = ctx.work_file("sphere_holes.ply")
+    write_ply(inp, holed, normals=holed)
+    print(f"  sphere: {n} uniformly random points, average spacing s = {s:.5f}; round holes of radius "
+          f"{small / s:.0f} s and {large / s:.0f} s (great-circle): {len(holed)} points left")
+    # Exact coverage on the sphere, from a fine uniform sampling: around the small hole (within 3 s
+    # of its rim) and everywhere but the large hole.
+    fine = uniform_sphere(np.random.default_rng(SEED + 1), 200000)
+    near_small, outside_large = fine[arc(fine, small_centre) < small + 3 * s], fine[arc(fine, large_centre) >= large]
+    runs = {}
+    for label, options in (("kept", ["--keep-holes"]), ("filled", [])):
+        out = ctx.work_file(f"sphere_holes_{label}.ply")
+        report = run_tool(ctx, inp, out, "--size", str(m), "--resample", *options)
+        xyz, props = read_points(out)
+        unit = xyz / np.linalg.norm(xyz, axis=1)[:, None]
+        hole = props["source_index"] == NO_SOURCE
+        off = np.abs(np.linalg.norm(xyz[hole], axis=1) - 1).max() if hole.any() else 0.0
+        runs[label] = (xyz, props, unit)
+        print(f"    holes {label}: {len(xyz)} points, {int(hole.sum())} filling holes (report: {report['hole_points']}; "
+              f"{int((hole & (arc(unit, small_centre) < small)).sum())} in the small hole, at "
+              f"{', '.join(f'{a / s:.2f}' for a in arc(unit[hole], small_centre))} s from its centre, "
+              f"within {off / s:.1g} s of the sphere), {int((arc(unit, small_centre) < small).sum())} output points "
+              f"in the small hole and {int((arc(unit, large_centre) < large).sum())} in the large one, "
+              f"{int((props['border'] == 1).sum())} border points; exact coverage radius "
+              f"{coverage_radius(near_small, unit) / s:.2f} s around the small hole, "
+              f"{coverage_radius(outside_large, unit) / s:.2f} s on the sphere but the large hole")
+
+    # CGAL's building scan: a floor with a gap, chosen by eye among the places with hole points;
+    # seen from above.
+    scan_in = ctx.data_file("building.ply")
+    scan, _ = read_points(scan_in)
+    centre, half = np.array([3.3, 11.6, -1.8]), 2.5
+    in_box = np.all(np.abs(scan - centre) < half, axis=1)
+    scan_runs = {}
+    for label, options in (("kept", ["--keep-holes"]), ("filled", [])):
+        out = ctx.work_file(f"building_{label}.ply")
+        report = run_tool(ctx, scan_in, out, "--percent", "10", "--resample", *options)
+        xyz, props = read_points(out)
+        hole = props["source_index"] == NO_SOURCE
+        box = np.all(np.abs(xyz - centre) < half, axis=1)
+        scan_runs[label] = (xyz[box], {k: v[box] for k, v in props.items()})
+        print(f"    building, holes {label}: {len(scan)} -> {len(xyz)} points, {int(hole.sum())} filling holes "
+              f"(report: {report['hole_points']}), {int((props['border'] == 1).sum())} border points; in the "
+              f"{2 * half:.0f} m box around ({centre[0]}, {centre[1]}, {centre[2]}): {int(in_box.sum())} input points, "
+              f"{int(box.sum())} output points, {int((box & hole).sum())} filling holes")
+
+    fig, axes = new_figure(2, 3, 1200, 700)
+    frame = view_frame(0, 2)
+    a = axes[0]
+    draw_points(a[0], holed, frame, "#6d6d6d", size=0.8, normals=holed, cull=True)
+    a[0].set_title(f"(a) input: {n:,} points on a sphere, holes of\n4 s (left) and 10 s (right): {len(holed):,} left",
+                   fontsize=10)
+    for ax, label, title in ((a[1], "kept", "(b) --resample --keep-holes --size 2000:\nthe small hole stays a gap"),
+                             (a[2], "filled", "(c) --resample --size 2000: {} hole point\n(red), border points (orange); rims dashed")):
+        xyz, props, unit = runs[label]
+        draw_resampled(ax, xyz, props, frame, 11, normals=unit, cull=True)
+        holes = int((props["source_index"] == NO_SOURCE).sum())
+        ax.set_title(title.format(holes).replace("hole point\n", "hole points\n" if holes != 1 else "hole point\n"),
+                     fontsize=10)
+    for ax in a[1:]:  # the holes' rims, dashed
+        for c, r in ((small_centre, small), (large_centre, large)):
+            e1 = np.cross(c, [0.0, 0.0, 1.0])
+            e1 /= np.linalg.norm(e1)
+            t = np.linspace(0, 2 * np.pi, 200)[:, None]
+            rim = np.cos(r) * c + np.sin(r) * (np.cos(t) * e1 + np.sin(t) * np.cross(c, e1))
+            ax.plot(rim @ frame[0], rim @ frame[1], "--", color="#333333", linewidth=0.8, zorder=5)
+    for ax in a:
+        ax.set_xlim(-0.9, 0.9)
+        ax.set_ylim(-0.55, 0.62)
+    top = view_frame(0, 90)
+    b = axes[1]
+    draw_points(b[0], scan[in_box], top, "#6d6d6d", size=2)
+    b[0].set_title(f"(d) building scan, a floor seen from above\n({2 * half:.0f} m across): {int(in_box.sum())} input points",
+                   fontsize=10)
+    for ax, label, title in ((b[1], "kept", "(e) --resample --keep-holes --percent 10"),
+                             (b[2], "filled", "(f) --resample --percent 10:\n{} hole points here")):
+        xyz, props = scan_runs[label]
+        draw_points(ax, scan[in_box], top, "#a8a8a8", size=2)
+        draw_resampled(ax, xyz, props, top, 22)
+        ax.set_title(title.format(int((props["source_index"] == NO_SOURCE).sum())), fontsize=10)
+    cu, cv = centre @ top[0], centre @ top[1]
+    for ax in b:
+        ax.set_xlim(cu - half, cu + half)
+        ax.set_ylim(cv - half, cv + half)
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.93, wspace=0.03, hspace=0.18)
+    save_figure(ctx, fig, "hole_filling")
+
+
+# ---------------------------------------------------------------------------------------------
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="build directory (default: build/)")
+    parser.add_argument("--out", default=os.path.join(ROOT, "doc", "Intrinsic_simplification", "fig"),
+                        help="where the PNGs go (default: doc/Intrinsic_simplification/fig/)")
+    parser.add_argument("figures", nargs="*", help=f"figures to make (default: all): {', '.join(FIGURES)}")
+    args = parser.parse_args()
+    unknown = [f for f in args.figures if f not in FIGURES]
+    if unknown:
+        parser.error(f"unknown figure {', '.join(unknown)}; known: {', '.join(FIGURES)}")
+    ctx = Context(os.path.abspath(args.build), os.path.abspath(args.out),
+                  os.path.join(os.path.abspath(args.build), "figures"))
+    if not os.access(ctx.tool, os.X_OK):
+        sys.exit(f"missing {ctx.tool}: build it (bash scripts/make_figures.sh does)")
+    os.makedirs(ctx.out, exist_ok=True)
+    os.makedirs(ctx.work, exist_ok=True)
+    for name in args.figures or FIGURES:
+        print(f"{name}:")
+        FIGURES[name](ctx)
+
+
+if __name__ == "__main__":
+    main()
