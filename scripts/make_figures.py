@@ -390,6 +390,101 @@ def hole_filling(ctx):
     save_figure(ctx, fig, "hole_filling")
 
 
+def wavy_patch(rng, n, ratio):
+    """n points on the height field z = 0.06 sin(3 pi x) sin(2 pi y) over [0, 1]^2, their density
+    (per unit of the plane) growing linearly from 1 at x = 0 to ratio at x = 1; and the normals."""
+    u = rng.random(n)
+    a = (ratio - 1) / 2  # density 1 + (ratio - 1) x, cumulative x + a x^2, normalised by 1 + a
+    x = (-1 + np.sqrt(1 + 4 * a * (1 + a) * u)) / (2 * a)
+    y = rng.random(n)
+    z = 0.06 * np.sin(3 * np.pi * x) * np.sin(2 * np.pi * y)
+    fx = 0.06 * 3 * np.pi * np.cos(3 * np.pi * x) * np.sin(2 * np.pi * y)
+    fy = 0.06 * 2 * np.pi * np.sin(3 * np.pi * x) * np.cos(2 * np.pi * y)
+    normals = np.column_stack([-fx, -fy, np.ones(n)])
+    return np.column_stack([x, y, z]), normals / np.linalg.norm(normals, axis=1)[:, None]
+
+
+def spacing_ratio(subset, coordinate, low, high):
+    """Mean nearest-neighbour distance within the subset where coordinate < low over the same
+    where coordinate > high (1: as spread at both ends)."""
+    nn = nearest_distances(subset, subset, exclude_self=True)
+    return nn[coordinate < low].mean() / nn[coordinate > high].mean()
+
+
+@figure
+def non_uniform(ctx):
+    """Scans of uneven density simplified to 10 %: a wavy patch whose density grows 1:10 along x,
+    and CGAL's radar scan (a globe sampled where the radar stations are); ours against a plain
+    random subset of the same size."""
+    rng = np.random.default_rng(SEED + 2)
+    n = 20000
+    patch, patch_normals = wavy_patch(rng, n, 10.0)
+    inp, out = ctx.work_file("wavy_patch.ply"), ctx.work_file("wavy_patch_10.ply")
+    write_ply(inp, patch, normals=patch_normals)
+    report = run_tool(ctx, inp, out, "--percent", "10")
+    ours, ours_props = read_points(out)
+    random_patch = patch[rng.choice(n, len(ours), replace=False)]
+    print(f"  wavy patch: {n} points, density 1:10 from x = 0 to x = 1; mean nearest-neighbour distance "
+          f"at x < 0.1 over x > 0.9 (1 = as spread at both ends), Euclidean separation and coverage radius "
+          f"(coverage / separation; 1 for a perfectly even subset):")
+    rows = [("input", patch, None), (f"ours, {len(ours)}", ours, report), (f"random, {len(random_patch)}", random_patch, None)]
+    for label, points, r in rows:
+        line = f"    {label}: spacing ratio {spacing_ratio(points, points[:, 0], 0.1, 0.9):.2f}"
+        if points is not patch:
+            separation, coverage = evenness(points, patch)
+            line += f", separation {separation:.4f}, coverage {coverage:.4f} ({coverage / separation:.2f})"
+        if r is not None:
+            line += f"; the tool's report: rho {r['density']['rho']:.4f}, coverage {r['density']['coverage_radius']:.4f}"
+        print(line)
+
+    scan_in = ctx.data_file("radar.xyz")
+    scan_out = ctx.work_file("radar_10.ply")
+    scan_report = run_tool(ctx, scan_in, scan_out, "--percent", "10")
+    radar, _ = read_points(scan_in)
+    radar_ours, _ = read_points(scan_out)
+    radar_random = radar[rng.choice(len(radar), len(radar_ours), replace=False)]
+    radius = np.linalg.norm(radar, axis=1)
+    print(f"  radar: {len(radar)} points at {radius.min():.2f} to {radius.max():.2f} from the origin (a globe);"
+          f" -> {len(radar_ours)}; nearest-neighbour distance 5th / 50th / 95th percentile, separation, coverage:")
+    for label, points in (("input", radar), (f"ours, {len(radar_ours)}", radar_ours),
+                          (f"random, {len(radar_random)}", radar_random)):
+        nn = nearest_distances(points, points, exclude_self=True)
+        p5, p50, p95 = np.percentile(nn, [5, 50, 95])
+        line = f"    {label}: nearest-neighbour distance {p5:.2f} / {p50:.2f} / {p95:.2f} (95th / 5th: {p95 / p5:.1f})"
+        if points is not radar:
+            separation, coverage = evenness(points, radar)
+            line += f", separation {separation:.3f}, coverage {coverage:.2f} ({coverage / separation:.1f})"
+        print(line)
+    print(f"    the tool's report: rho {scan_report['density']['rho']:.3f}, coverage "
+          f"{scan_report['density']['coverage_radius']:.3f}, {'holds' if scan_report['density']['ok'] else 'fails'}")
+
+    fig, axes = new_figure(2, 3, 1200, 800)
+    frame = view_frame(-90, 62)
+    for ax, (label, points, _), size in zip(axes[0], rows, (0.8, 5, 5)):
+        normals = patch_normals if points is patch else None
+        colour = INPUT_GREY if points is patch else (OURS_BLUE if points is ours else "#7a4bb0")
+        draw_points(ax, points - [0.5, 0.5, 0], frame, colour, size=size, normals=normals, depth_shade=0.35)
+        ax.set_xlim(-0.56, 0.56)
+        ax.set_ylim(-0.36, 0.36)
+    axes[0][0].set_title(f"(a) input: {n:,} points, density growing\n1:10 from left to right", fontsize=10)
+    axes[0][1].set_title(f"(b) ours, --percent 10: {len(ours):,} points,\nevenly spread", fontsize=10)
+    axes[0][2].set_title(f"(c) a random subset of {len(random_patch):,} points\n(for contrast)", fontsize=10)
+    globe = view_frame(-85, 25)
+    for ax, points, colour, size in zip(axes[1], (radar, radar_ours, radar_random),
+                                        ("#555555", OURS_BLUE, "#7a4bb0"), (0.5, 3, 3)):
+        unit = points / np.linalg.norm(points, axis=1)[:, None]
+        draw_points(ax, points, globe, colour, size=size, normals=unit, cull=True, shade=0.5)
+        t = np.linspace(0, 2 * np.pi, 400)
+        ax.plot(100 * np.cos(t), 100 * np.sin(t), color="#bbbbbb", linewidth=0.7, zorder=0)  # the globe's outline
+        ax.set_xlim(-104, 104)
+        ax.set_ylim(-104, 104)
+    axes[1][0].set_title(f"(d) CGAL's radar scan: {len(radar):,} points on a\nglobe, dense where the stations are", fontsize=10)
+    axes[1][1].set_title(f"(e) ours, --percent 10: {len(radar_ours):,} points", fontsize=10)
+    axes[1][2].set_title(f"(f) a random subset of {len(radar_random):,} points", fontsize=10)
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.93, wspace=0.03, hspace=0.15)
+    save_figure(ctx, fig, "non_uniform")
+
+
 # ---------------------------------------------------------------------------------------------
 
 def main():
