@@ -346,7 +346,8 @@ def hole_filling(ctx):
         print(f"    building, holes {label}: {len(scan)} -> {len(xyz)} points, {int(hole.sum())} filling holes "
               f"(report: {report['hole_points']}), {int((props['border'] == 1).sum())} border points; in the "
               f"{2 * half:.0f} m box around ({centre[0]}, {centre[1]}, {centre[2]}): {int(in_box.sum())} input points, "
-              f"{int(box.sum())} output points, {int((box & hole).sum())} filling holes")
+              f"{int(box.sum())} output points, {int((box & hole).sum())} filling holes, "
+              f"{int((hole & (np.linalg.norm(xyz - centre, axis=1) < 1.0)).sum())} of them within 1 m of its centre")
 
     fig, axes = new_figure(2, 3, 1200, 700)
     frame = view_frame(0, 2)
