@@ -126,12 +126,6 @@ def write_ply(path, xyz, normals=None):
         np.savetxt(f, table, fmt="%.17g")
 
 
-def normals_of(props):
-    if all(k in props for k in ("nx", "ny", "nz")):
-        return np.column_stack([props["nx"], props["ny"], props["nz"]])
-    return None
-
-
 # ---------------------------------------------------------------------------------------------
 # The tool
 
@@ -321,8 +315,8 @@ def hole_filling(ctx):
         off = np.abs(np.linalg.norm(xyz[hole], axis=1) - 1).max() if hole.any() else 0.0
         runs[label] = (xyz, props, unit)
         print(f"    holes {label}: {len(xyz)} points, {int(hole.sum())} filling holes (report: {report['hole_points']}; "
-              f"{int((hole & (arc(unit, small_centre) < small)).sum())} in the small hole, at "
-              f"{', '.join(f'{a / s:.2f}' for a in arc(unit[hole], small_centre))} s from its centre, "
+              f"{int((hole & (arc(unit, small_centre) < small)).sum())} in the small hole; from its centre: "
+              f"{', '.join(f'{a / s:.2f} s' for a in arc(unit[hole], small_centre)) or 'none'}; "
               f"within {off / s:.1g} s of the sphere), {int((arc(unit, small_centre) < small).sum())} output points "
               f"in the small hole and {int((arc(unit, large_centre) < large).sum())} in the large one, "
               f"{int((props['border'] == 1).sum())} border points; exact coverage radius "
