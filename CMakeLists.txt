@@ -99,6 +99,7 @@ set(INTRINSIC_SIMPLIFICATION_DATA "${INTRINSIC_SIMPLIFICATION_DATA_DIR}/data")
 
 if(INTRINSIC_SIMPLIFICATION_BUILD_PROGRAMS)
   add_subdirectory(src)
+  add_subdirectory(benchmark)
   add_subdirectory(examples)
 endif()
 if(INTRINSIC_SIMPLIFICATION_BUILD_TESTS)

@@ -10,6 +10,8 @@
 // Usage: benchmark_resampling [points = 20000] [density ratio of the two hemispheres = 1]
 //                             [noise in input spacings = 0.5] [kept fraction = 0.1]
 
+#include "measure.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/grid_simplify_point_set.h>
@@ -17,7 +19,6 @@
 #include <CGAL/jet_smooth_point_set.h>
 #include <CGAL/wlop_simplify_and_regularize_point_set.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -29,6 +30,8 @@ typedef K::Point_3 Point;
 typedef K::Vector_3 Vector;
 namespace IS = CGAL::Intrinsic_simplification;
 namespace ISP = IS::parameters;
+using Intrinsic_simplification_benchmark::Clock;
+using Intrinsic_simplification_benchmark::seconds_since;
 
 namespace {
 
@@ -54,11 +57,6 @@ Error to_sphere(const std::vector<Point>& p, const std::vector<Vector>& normals 
   e.mean /= double(p.size());
   if (!normals.empty()) e.normal_degrees = angle / double(p.size());
   return e;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void print(const std::string& what, const Error& e, double spacing, double seconds, std::size_t size)
@@ -102,7 +100,7 @@ int main(int argc, char** argv)
   print("input", to_sphere(noisy), s, 0, n);
 
   // The subsampling alone, for the cost of the projection.
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   std::vector<Point> subset;
   CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(noisy, std::back_inserter(subset),
                                                           CGAL::parameters::number_of_output_points(m));
@@ -112,7 +110,7 @@ int main(int argc, char** argv)
   const char* names[] = {"unweighted", "gaussian", "b_spline"};
   for (IS::Jet_weighting w : {IS::Jet_weighting::unweighted, IS::Jet_weighting::gaussian, IS::Jet_weighting::b_spline})
     for (int k : {12, 24, 48}) {
-      t0 = std::chrono::steady_clock::now();
+      t0 = Clock::now();
       std::vector<std::pair<Point, Vector> > out;
       CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
           noisy, std::back_inserter(out),
@@ -125,7 +123,7 @@ int main(int argc, char** argv)
     }
 
   for (unsigned int k : {12u, 24u, 48u}) {
-    t0 = std::chrono::steady_clock::now();
+    t0 = Clock::now();
     std::vector<Point> smoothed = noisy;
     CGAL::jet_smooth_point_set<CGAL::Parallel_tag>(smoothed, k);
     // The grid cell that leaves the number of points nearest m (bisection; the time is one grid pass).
@@ -134,7 +132,7 @@ int main(int argc, char** argv)
     for (int step = 0; step < 40; ++step) {
       const double cell = (lo + hi) / 2;
       std::vector<Point> q = smoothed;
-      const auto t1 = std::chrono::steady_clock::now();
+      const auto t1 = Clock::now();
       q.erase(CGAL::grid_simplify_point_set(q, cell), q.end());
       if (step == 0) t += seconds_since(t1);
       if (best.empty() || std::abs(double(q.size()) - double(m)) < std::abs(double(best.size()) - double(m))) best = q;
@@ -143,7 +141,7 @@ int main(int argc, char** argv)
     print("jet_smooth k " + std::to_string(k) + " + grid", to_sphere(best), s, t, best.size());
   }
   {
-    t0 = std::chrono::steady_clock::now();
+    t0 = Clock::now();
     std::vector<Point> wlop, input = noisy;
     CGAL::wlop_simplify_and_regularize_point_set<CGAL::Parallel_tag>(
         input, std::back_inserter(wlop), CGAL::parameters::select_percentage(100.0 * kept));

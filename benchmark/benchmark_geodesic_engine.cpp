@@ -15,11 +15,9 @@
 //
 // A benchmark, not a test: build in Release.
 
+#include "measure.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
-#include <CGAL/Random.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
@@ -27,29 +25,19 @@
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/intrinsic_simplify_point_set.h> // internal::simplification_band_parameters()
 
-#ifdef __GLIBC__
-#include <malloc.h> // malloc_trim
-#endif
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
-#ifndef INTRINSIC_SIMPLIFICATION_DATA
-#define INTRINSIC_SIMPLIFICATION_DATA "data"
-#endif
-
 namespace IS = CGAL::Intrinsic_simplification;
+using namespace Intrinsic_simplification_benchmark;
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
@@ -64,40 +52,6 @@ typedef CGAL::Sequential_tag Fast_tag;
 #endif
 
 namespace {
-
-typedef std::chrono::steady_clock Clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double status_bytes(const char* key) // a field of /proc/self/status, in bytes (-1 when unavailable)
-{
-  std::ifstream in("/proc/self/status");
-  const std::size_t len = std::strlen(key);
-  for (std::string line; std::getline(in, line);)
-    if (line.compare(0, len, key) == 0 && line.size() > len && line[len] == ':')
-      return 1024.0 * std::atof(line.c_str() + len + 1);
-  return -1;
-}
-
-bool reset_peak() // VmHWM := VmRSS (Linux >= 4.0)
-{
-  std::ofstream f("/proc/self/clear_refs");
-  return bool(f << "5" << std::flush);
-}
-
-std::vector<Point> sample_armadillo(std::size_t N)
-{
-  const std::string file = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/meshes/armadillo.off";
-  CGAL::Surface_mesh<Point> mesh;
-  if (!CGAL::IO::read_polygon_mesh(file, mesh) || num_faces(mesh) == 0 || !CGAL::is_triangle_mesh(mesh))
-    throw std::runtime_error("cannot read the triangle mesh '" + file + "'");
-  std::vector<Point> points;
-  points.reserve(N);
-  CGAL::get_default_random() = CGAL::Random(42); // places the point in its triangle (CGAL 5.5)
-  CGAL::Polygon_mesh_processing::sample_triangle_mesh(
-      mesh, std::back_inserter(points),
-      CGAL::parameters::number_of_points_on_faces(N).do_sample_vertices(false).do_sample_edges(false).random_seed(42u));
-  return points;
-}
 
 // k input points spread by Euclidean farthest point sampling from point 0.
 std::vector<Point> spread(const std::vector<Point>& points, std::size_t k)
@@ -125,17 +79,13 @@ struct Row
 Row march(const Band& band, const std::vector<Point>& sources, bool by_sweep)
 {
   Fmm fmm(band);
-#ifdef __GLIBC__
-  malloc_trim(0);
-#endif
-  const bool peak_ok = reset_peak();
-  const double rss0 = status_bytes("VmRSS");
-  const auto t0 = Clock::now();
-  for (std::size_t i = 0; i < sources.size(); ++i) fmm.add_source(sources[i], Fmm::Label(i));
   Row r;
-  r.visits = by_sweep ? fmm.sweep() : fmm.propagate();
-  r.seconds = seconds_since(t0);
-  if (peak_ok && rss0 >= 0) r.peak_bytes = (std::max)(0.0, status_bytes("VmHWM") - rss0);
+  const Measure m = measure([&] {
+    for (std::size_t i = 0; i < sources.size(); ++i) fmm.add_source(sources[i], Fmm::Label(i));
+    r.visits = by_sweep ? fmm.sweep() : fmm.propagate();
+  });
+  r.seconds = m.seconds;
+  if (!std::isnan(m.peak_bytes)) r.peak_bytes = m.peak_bytes;
   r.bends = fmm.number_of_bends();
   r.solver_bytes = double(fmm.memory_bytes());
   return r;
@@ -164,7 +114,7 @@ int main(int argc, char** argv)
 #ifndef NDEBUG
     std::printf("WARNING: assertions on (not a release build): timings mean nothing\n");
 #endif
-    const std::vector<Point> points = sample_armadillo(N);
+    const std::vector<Point> points = sample_armadillo<Point>(N);
     const double s = IS::default_offset_band_parameters<Fast_tag>(points, Point_map(), 1.0, 2.5, 0).spacing;
     const IS::Offset_band_parameters prm = IS::internal::simplification_band_parameters(s, s * std::sqrt(100.0));
     auto t0 = Clock::now();
@@ -188,8 +138,7 @@ int main(int argc, char** argv)
       for (int r = 0; r < repeats; ++r) rows.push_back(march(band, *c.sources, c.by_sweep));
       std::vector<double> t;
       for (const Row& r : rows) t.push_back(r.seconds);
-      std::sort(t.begin(), t.end());
-      const double med = t.size() % 2 ? t[t.size() / 2] : 0.5 * (t[t.size() / 2 - 1] + t[t.size() / 2]);
+      const double med = median(t);
       std::string runs;
       for (const Row& r : rows) runs += (runs.empty() ? "" : " ") + std::to_string(r.seconds).substr(0, 5);
       const Row& r = rows[0]; // the same counts in every run

@@ -1,0 +1,5 @@
+# The benchmarks: not tests (ctest does not run them); build them in Release. They share
+# measure.h (timing, peak memory, inputs from CGAL's data set).
+intrinsic_simplification_program(benchmark_geodesic_engine benchmark_geodesic_engine.cpp)
+intrinsic_simplification_program(benchmark_simplification benchmark_simplification.cpp)
+intrinsic_simplification_program(benchmark_resampling benchmark_resampling.cpp)
