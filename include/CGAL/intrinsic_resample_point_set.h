@@ -47,6 +47,73 @@ Jet_projection_parameters resampling_fit(const NamedParameters& np)
   return fit;
 }
 
+// The samples of a resampling projected onto their jets (scaled frame), with the source of each
+// (an input index, or no_source for a hole point), the input point whose normal orients it, and
+// the sampling's outputs.
+template <class Kernel>
+struct Resampling
+{
+  std::vector<std::pair<typename Kernel::Point_3, typename Kernel::Vector_3> > projected;
+  std::vector<std::size_t> sources, oriented_by;
+  Sampling_result sampling;
+  Scaled_frame frame;
+};
+
+// The resampling of the n points of a range: the fits grown from `fitting_neighbors` neighbours,
+// holes filled when `fill`. Compiled once per point range and map (see Sampling_settings).
+template <class ConcurrencyTag, class Kernel, class PointRange, class PointMap>
+Resampling<Kernel> resample_points(const PointRange& points, PointMap point_map, std::size_t n,
+                                   const Sampling_settings& settings, Jet_projection_parameters fit,
+                                   std::size_t fitting_neighbors, bool fill)
+{
+  typedef typename Kernel::Point_3 Point_3;
+  // The fits compute in the frame the sampling computes in. Enough distinct points for a fit,
+  // checked before the sampling writes its outputs.
+  const Scaled_points<PointRange, PointMap, Point_3> scaled(points, point_map, n, settings.who);
+  const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(
+      [&](std::size_t i) { return scaled(i); });
+  Enhanced_neighborhood_parameters grown;
+  grown.min_neighbors = fitting_neighbors;
+  grown.max_neighbors = (std::max)(grown.max_neighbors, 4 * grown.min_neighbors);
+  if (distinct_positions<ConcurrencyTag>(boost::irange<std::size_t>(0, n), scaled_map, Accept_every_point())
+          .position.size() < grown.min_neighbors + 1)
+    throw Invalid_input(settings.who + "each fit needs fitting_neighbors + 1 = " + std::to_string(grown.min_neighbors + 1) +
+                        " distinct points, and the input has fewer: give a smaller fitting_neighbors.");
+
+  Resampling<Kernel> r;
+  r.frame = scaled.frame();
+  Hole_points<Kernel> holes;
+  r.sampling = sample_points<ConcurrencyTag, Kernel>(points, point_map, n, settings, fill ? &holes : nullptr);
+  const std::vector<std::size_t>& samples = r.sampling.indices;
+  std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
+  neighborhoods.emplace(boost::irange<std::size_t>(0, n), scaled_map, grown, ConcurrencyTag());
+  if (fit.weighting == Jet_weighting::gaussian) {
+    std::vector<double> radii;
+    for (std::size_t i : samples)
+      if (i < n) radii.push_back(CGAL::to_double(neighborhoods->radius(i)));
+    fit.gaussian_scale = radii.empty() ? 1 : robust_mean(std::move(radii)) / 2;
+  }
+
+  // Input points projected; hole points are on their jets already (hole_points()).
+  r.projected.resize(samples.size());
+  r.sources.resize(samples.size());
+  r.oriented_by.resize(samples.size());
+  for_each_index<ConcurrencyTag>(samples.size(), [&](std::size_t j) {
+    const std::size_t i = samples[j];
+    if (i >= n) {
+      r.projected[j] = {holes.position[i - n], holes.normal[i - n]};
+      r.sources[j] = no_source;
+      r.oriented_by[j] = holes.nearest[i - n];
+      return;
+    }
+    std::vector<Point_3> around;
+    for (std::size_t t : neighborhoods->neighbors(i)) around.push_back(scaled(t));
+    r.projected[j] = project_onto_jet<Kernel>(scaled(i), around, fit);
+    r.sources[j] = r.oriented_by[j] = i;
+  });
+  return r;
+}
+
 } // namespace internal
 } // namespace Intrinsic_simplification
 
@@ -108,7 +175,6 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   using CGAL::parameters::is_default_parameter;
   namespace is = Intrinsic_simplification;
   typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
-  typedef typename NP_helper::Const_point_map PointMap;
   typedef typename NP_helper::Geom_traits Kernel;
   typedef typename Kernel::Point_3 Point_3;
   typedef typename Kernel::Vector_3 Vector_3;
@@ -126,60 +192,23 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   if (!(k >= 6 && k <= 1024))
     throw is::Invalid_input(who + "fitting_neighbors is " + is::internal::number(k) + "; it must be 6 to 1024.");
 
-  // The fits compute in the frame the sampling computes in. Enough distinct points for a fit,
-  // checked before the sampling writes its outputs.
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
-  const PointMap point_map = NP_helper::get_const_point_map(points, np);
-  const is::internal::Scaled_points<PointRange, PointMap, Point_3> scaled(points, point_map, n, who);
-  const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(
-      [&](std::size_t i) { return scaled(i); });
-  is::Enhanced_neighborhood_parameters grown;
-  grown.min_neighbors = std::size_t(k);
-  grown.max_neighbors = (std::max)(grown.max_neighbors, 4 * grown.min_neighbors);
-  if (n > 0 && is::internal::distinct_positions<ConcurrencyTag>(boost::irange<std::size_t>(0, n), scaled_map,
-                                                                 is::internal::Accept_every_point())
-                       .position.size() < grown.min_neighbors + 1)
-    throw is::Invalid_input(who + "each fit needs fitting_neighbors + 1 = " + std::to_string(grown.min_neighbors + 1) +
-                            " distinct points, and the input has fewer: give a smaller fitting_neighbors.");
-
+  is::internal::check_number_of_points(n, function);
+  const is::internal::Sampling_settings settings = is::internal::sampling_settings(np, n, function);
   const bool fill = choose_parameter(get_parameter(np, is::internal_np::fill_holes), true);
-  is::internal::Hole_points<Kernel> holes;
-  const std::vector<std::size_t> samples =
-      is::internal::intrinsic_sample<ConcurrencyTag>(points, np, function, fill ? &holes : nullptr);
-  std::optional<is::Enhanced_neighborhoods<Kernel> > neighborhoods;
-  neighborhoods.emplace(boost::irange<std::size_t>(0, n), scaled_map, grown, ConcurrencyTag());
-  if (fit.weighting == is::Jet_weighting::gaussian) {
-    std::vector<double> radii;
-    for (std::size_t i : samples)
-      if (i < n) radii.push_back(CGAL::to_double(neighborhoods->radius(i)));
-    fit.gaussian_scale = radii.empty() ? 1 : is::internal::robust_mean(std::move(radii)) / 2;
-  }
-
-  // Input points projected; hole points are on their jets already (hole_points()).
-  std::vector<std::pair<Point_3, Vector_3> > result(samples.size());
-  std::vector<std::size_t> sources(samples.size()), oriented_by(samples.size());
-  is::internal::for_each_index<ConcurrencyTag>(samples.size(), [&](std::size_t j) {
-    const std::size_t i = samples[j];
-    if (i >= n) {
-      result[j] = {holes.position[i - n], holes.normal[i - n]};
-      sources[j] = is::no_source;
-      oriented_by[j] = holes.nearest[i - n];
-      return;
-    }
-    std::vector<Point_3> around;
-    for (std::size_t t : neighborhoods->neighbors(i)) around.push_back(scaled(t));
-    result[j] = is::project_onto_jet<Kernel>(scaled(i), around, fit);
-    sources[j] = oriented_by[j] = i;
-  });
-  neighborhoods.reset();
+  is::internal::Resampling<Kernel> r = is::internal::resample_points<ConcurrencyTag, Kernel>(
+      points, NP_helper::get_const_point_map(points, np), n, settings, fit, std::size_t(k), fill);
+  std::vector<std::pair<Point_3, Vector_3> >& result = r.projected;
+  const std::vector<std::size_t>& oriented_by = r.oriented_by;
+  const std::size_t m = result.size();
 
   // Normals oriented as the input's (a given normal_map, or a Point_set_3's own), read in one
   // pass over the range (any forward range): the outputs sorted by the input point orienting each.
   if constexpr (NP_helper::has_normal_map()) {
     if (is::internal::has_normals(points)) {
       const auto normal_map = NP_helper::get_normal_map(points, np);
-      std::vector<std::pair<std::size_t, std::size_t> > by_input(samples.size());
-      for (std::size_t j = 0; j < samples.size(); ++j) by_input[j] = {oriented_by[j], j};
+      std::vector<std::pair<std::size_t, std::size_t> > by_input(m);
+      for (std::size_t j = 0; j < m; ++j) by_input[j] = {oriented_by[j], j};
       std::sort(by_input.begin(), by_input.end());
       auto next = by_input.begin();
       std::size_t i = 0;
@@ -189,12 +218,13 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
             result[next->second].second = -result[next->second].second;
     }
   }
-  const is::internal::Scaled_frame& frame = scaled.frame();
+  const is::internal::Scaled_frame& frame = r.frame;
   for (const auto& [p, normal] : result)
     *out++ = std::make_pair(Point_3(frame.to_user(CGAL::to_double(p.x())), frame.to_user(CGAL::to_double(p.y())),
                                     frame.to_user(CGAL::to_double(p.z()))),
                             normal);
-  is::internal::assign_output(np, is::internal_np::source_indices, sources);
+  is::internal::assign_sampling_outputs(np, r.sampling);
+  is::internal::assign_output(np, is::internal_np::source_indices, r.sources);
   return out;
 }
 

@@ -1,0 +1,149 @@
+// Copyright (c) 2026 The Intrinsic_simplification developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SAMPLING_SETTINGS_H
+#define CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SAMPLING_SETTINGS_H
+
+#include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
+#include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Scaled_frame.h>
+#include <CGAL/Intrinsic_simplification/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_simplification {
+namespace internal {
+
+// The named parameters of a sampling, read and checked, as plain values: the sampling itself
+// (sample_points()) is then compiled once per point range and point map, not once per
+// combination of named parameters. Lengths in the caller's units.
+struct Sampling_settings
+{
+  std::string who;            // "function(): ", the messages' prefix
+  std::size_t target = 0;     // how many samples at most
+  bool has_target = true;     // a size or a percentage stops the sampling (else only rho)
+  std::optional<double> rho;  // density_bound
+  unsigned int seed = 42;     // random_seed
+  std::function<bool(double)> callback;
+  std::optional<double> grid_spacing, offset_radius, max_offset_radius;
+  std::optional<std::size_t> max_band_nodes;
+  bool wants_borders = false, wants_cells = false, wants_report = false; // outputs asked for
+};
+
+// What a sampling gives: the samples (indices, in progressive order) and the outputs asked for.
+struct Sampling_result
+{
+  std::vector<std::size_t> indices;
+  std::vector<double> radii;       // insertion radii, caller's units
+  std::vector<bool> border;        // per input point, when asked for
+  std::vector<std::size_t> cells;  // per input point, when asked for
+  std::size_t band_nodes = 0;
+  Density_report report;           // when asked for
+};
+
+template <class NP, class Tag, class T>
+void assign_output(const NP& np, Tag tag, const T& value)
+{
+  if constexpr (!CGAL::parameters::is_default_parameter<NP, Tag>::value)
+    CGAL::parameters::get_parameter(np, tag).get() = value;
+}
+
+// A sampling needs at least one point, and indices that fit 32 bits.
+inline void check_number_of_points(std::size_t n, const std::string& function)
+{
+  const std::string who = function + "(): ";
+  if (n == 0) throw Invalid_input(who + "the point range is empty.");
+  if (n >= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw Invalid_input(who + std::to_string(n) + " points; at most 4294967294 are supported: split the input.");
+}
+
+// The settings of `np` for `n` points, each checked with a message naming `function`.
+template <class NamedParameters>
+Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, const std::string& function)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace ip = Intrinsic_simplification::internal_np;
+  Sampling_settings s;
+  s.who = function + "(): ";
+  const std::string& who = s.who;
+
+  // How many samples: number_of_output_points, else select_percentage (default 10%), capped by n.
+  const bool has_size = !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_output_points_t>::value;
+  const bool has_percentage = !is_default_parameter<NamedParameters, CGAL::internal_np::select_percentage_t>::value;
+  if constexpr (!is_default_parameter<NamedParameters, ip::density_bound_t>::value) {
+    const double rho = double(get_parameter(np, ip::density_bound));
+    if (!(rho > 0 && std::isfinite(rho)))
+      throw Invalid_input(who + "density_bound is " + number(rho) + "; it must be finite and > 0.");
+    s.rho = rho;
+  }
+  s.target = n;
+  if (has_size) {
+    const double m = double(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_output_points), 0));
+    if (!(m >= 1)) throw Invalid_input(who + "number_of_output_points is " + number(m) + "; it must be >= 1.");
+    s.target = std::size_t((std::min)(m, double(n)));
+  } else if (has_percentage || !s.rho) {
+    const double pct = choose_parameter(get_parameter(np, CGAL::internal_np::select_percentage), 10.0);
+    if (!(pct > 0 && pct <= 100))
+      throw Invalid_input(who + "select_percentage is " + number(pct) + "; it must be in (0, 100].");
+    s.target = (std::max)(std::size_t(1), std::size_t(std::llround(double(n) * pct / 100.0)));
+  }
+  s.has_target = has_size || has_percentage || !s.rho;
+  s.callback = choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  s.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
+
+  // The band parameters given, checked in the caller's units.
+  const auto positive = [&](auto tag, const char* name, std::optional<double>& value) {
+    if constexpr (!is_default_parameter<NamedParameters, decltype(tag)>::value) {
+      const double v = double(get_parameter(np, tag));
+      if (!(v > 0 && std::isfinite(v)))
+        throw Invalid_input(who + name + " is " + number(v) + "; it must be finite and > 0.");
+      value = v;
+    }
+  };
+  positive(ip::max_offset_radius, "max_offset_radius", s.max_offset_radius);
+  positive(ip::grid_spacing, "grid_spacing", s.grid_spacing);
+  positive(ip::offset_radius, "offset_radius", s.offset_radius);
+  if (s.grid_spacing && s.offset_radius && !(*s.offset_radius >= *s.grid_spacing && *s.offset_radius <= 64 * *s.grid_spacing))
+    throw Invalid_input(who + "offset_radius is " + number(*s.offset_radius) + " with grid_spacing " +
+                        number(*s.grid_spacing) +
+                        "; the radius must be 1 to 64 grid spacings, so that every point has band nodes around it.");
+  if constexpr (!is_default_parameter<NamedParameters, ip::max_band_nodes_t>::value)
+    s.max_band_nodes = std::size_t(get_parameter(np, ip::max_band_nodes));
+
+  s.wants_borders = !is_default_parameter<NamedParameters, ip::border_points_t>::value;
+  s.wants_cells = !is_default_parameter<NamedParameters, ip::voronoi_cells_t>::value;
+  s.wants_report = !is_default_parameter<NamedParameters, ip::density_report_t>::value;
+  return s;
+}
+
+// The outputs of `result` written to the references `np` holds.
+template <class NamedParameters>
+void assign_sampling_outputs(const NamedParameters& np, const Sampling_result& result)
+{
+  namespace ip = Intrinsic_simplification::internal_np;
+  assign_output(np, ip::insertion_radii, result.radii);
+  assign_output(np, ip::border_points, result.border);
+  assign_output(np, ip::voronoi_cells, result.cells);
+  assign_output(np, ip::number_of_band_nodes, result.band_nodes);
+  assign_output(np, ip::density_report, result.report);
+}
+
+} // namespace internal
+} // namespace Intrinsic_simplification
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SAMPLING_SETTINGS_H
