@@ -2,14 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P] [--rho R] [--seed S] [--report FILE]
-//                    [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]
+//                    [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]] [--quiet]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
 // property survives in PLY): the kept points in progressive order, each with its insertion radius,
 // and a density report (JSON). Without INPUT it runs on CGAL's building scan; without --size,
 // --percent or --rho it keeps 10 % of the input. With --resample each kept point is projected onto
 // a local jet (intrinsic_resample_point_set) and gets the jet's normal and its source index, and
-// the holes the band bridges are filled.
+// the holes the band bridges are filled. The report is printed on stdout (and written to FILE with
+// --report); a progress bar on stderr when it is a terminal; --quiet prints neither.
 //
 // The input is checked before the computation (see point_set_file.h: declared counts against the
 // file size, every point read that the file declares, finite coordinates, x, y and z present) and
@@ -46,6 +47,8 @@
 #include <regex>
 #include <string>
 #include <vector>
+
+#include <unistd.h> // isatty
 
 #ifdef CGAL_LINKED_WITH_TBB
 typedef CGAL::Parallel_tag Concurrency_tag;
@@ -136,6 +139,8 @@ struct Options
   unsigned int seed = 42;
   bool has_size = false, has_percent = false, has_rho = false;
   bool resample = false, keep_holes = false;
+  bool quiet = false;    // nothing on stdout, only errors and warnings on stderr
+  bool progress = false; // the progress bar: stderr is a terminal and not --quiet
   unsigned int fit_neighbors = 24;
   double max_hole_radius = 0; // 0: the function's default
 };
@@ -201,7 +206,8 @@ Point_set::iterator simplify(Point_set& points, const Options& o, Result& result
   const auto common = ISP::combine(
       ISP::insertion_radii(std::ref(result.radii)), ISP::border_points(std::ref(result.border)),
       ISP::density_report(std::ref(result.report)),
-      CGAL::parameters::point_map(points.point_map()).random_seed(o.seed).callback(std::function<bool(double)>(progress))
+      CGAL::parameters::point_map(points.point_map()).random_seed(o.seed)
+          .callback(o.progress ? std::function<bool(double)>(progress) : std::function<bool(double)>())
           .number_of_output_points(target));
   const auto call = [&](const auto& np) {
     if (!o.resample) return CGAL::intrinsic_simplify_point_set<Concurrency_tag>(points, np);
@@ -280,13 +286,13 @@ int run(const Options& o)
   Point_set points;
   std::string comments;
   PSF::read(o.input, points, comments);
-  std::cerr << program << o.input << ", " << points.size() << " points\n";
+  if (!o.quiet) std::cerr << program << o.input << ", " << points.size() << " points\n";
 
   Result result;
   const auto t0 = std::chrono::steady_clock::now();
   const Point_set::iterator first_removed = simplify(points, o, result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cerr << '\n';
+  if (o.progress) std::cerr << '\n';
   keep_with_radii(points, first_removed, result.radii, result.border);
   if (o.resample) move_to_projections(points, result);
   const std::vector<bool>& border = result.border;
@@ -310,7 +316,7 @@ int run(const Options& o)
   if (files.report) files.report->stream() << json << '\n';
   files.output->commit();
   if (files.report) files.report->commit();
-  std::cout << json << '\n';
+  if (!o.quiet) std::cout << json << '\n';
 
   if (report.number_of_close_pairs > 0)
     std::cerr << program << report.number_of_close_pairs
@@ -387,6 +393,7 @@ int main(int argc, char** argv)
                "project every kept point onto a local jet (denoises; writes normals and source_index) and fill the "
                "holes the band bridges");
   app.add_flag("--keep-holes", o.keep_holes, "with --resample: do not fill holes");
+  app.add_flag("-q,--quiet", o.quiet, "print nothing but errors and warnings (no report on stdout, no progress bar)");
   std::string hole_text;
   app.add_option("--max-hole-radius", hole_text,
                  "largest ball of the adaptive band (max_offset_radius, finite, > 0): a hole is bridged, and filled "
@@ -425,7 +432,7 @@ int main(int argc, char** argv)
     std::cerr << program << e.what() << '\n'
               << "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
                  "         [--size N | --percent P] [--rho R] [--seed S] [--report REPORT.json]\n"
-                 "         [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
+                 "         [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]] [--quiet]\n"
                  "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
     return 2;
   }
@@ -438,6 +445,7 @@ int main(int argc, char** argv)
     return 2;
   }
   if (!inputs.empty()) o.input = inputs.front();
+  o.progress = !o.quiet && isatty(STDERR_FILENO) == 1;
   o.has_size = size_opt->count() > 0;
   o.has_percent = percent_opt->count() > 0;
   o.has_rho = o.rho > 0;

@@ -67,6 +67,14 @@ if(TARGET intrinsic_simplify)
   intrinsic_simplify_tool(kitten_size 0 "\"kept\": 100,"
                           "${_kitten}|-o|${_tool_dir}/kitten_100.xyz|--size|100|--seed|7|--report|${_tool_dir}/kitten_100.json"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_100.xyz|${_tool_dir}/kitten_100.json")
+  # Under ctest stderr is no terminal: no progress bar; --quiet prints nothing at all.
+  intrinsic_simplify_tool(no_progress_bar_off_a_terminal 0 "\"kept\": 100,"
+                          "${_kitten}|-o|${_tool_dir}/kitten_bar.xyz|--size|100"
+                          "-DEXPECT_NO_REGEX=\\[#|%"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_bar.xyz")
+  intrinsic_simplify_tool(quiet 0 "^$"
+                          "${_kitten}|-o|${_tool_dir}/kitten_quiet.ply|--size|100|--quiet|--report|${_tool_dir}/kitten_quiet.json"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_quiet.ply|${_tool_dir}/kitten_quiet.json")
   intrinsic_simplify_tool(kitten_percent_rho 0 "\"kept\": [0-9]+,"
                           "${_kitten}|-o|${_tool_dir}/kitten_rho.ply|--percent|5|--rho|0.05"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_rho.ply")

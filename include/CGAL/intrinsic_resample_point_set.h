@@ -8,8 +8,14 @@
 
 #include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
 #include <CGAL/Intrinsic_simplification/Jet_projection.h>
+#include <CGAL/Intrinsic_simplification/errors.h>
+#include <CGAL/Intrinsic_simplification/internal/Distinct_positions.h>
+#include <CGAL/Intrinsic_simplification/internal/Hole_filling.h>
+#include <CGAL/Intrinsic_simplification/internal/Sampling_settings.h>
+#include <CGAL/Intrinsic_simplification/internal/Scaled_frame.h>
 #include <CGAL/Intrinsic_simplification/internal/parallel.h>
 #include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
+#include <CGAL/Intrinsic_simplification/internal/sample_points.h>
 
 #include <CGAL/Point_set_3.h>
 
@@ -17,6 +23,8 @@
 #include <boost/range/irange.hpp>
 
 #include <algorithm>
+#include <cstddef>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <utility>
@@ -60,7 +68,8 @@ struct Resampling
 };
 
 // The resampling of the n points of a range: the fits grown from `fitting_neighbors` neighbours,
-// holes filled when `fill`. Compiled once per point range and map (see Sampling_settings).
+// holes filled when `fill`. Compiled once per concurrency tag, kernel, point range and map (see
+// Sampling_settings).
 template <class ConcurrencyTag, class Kernel, class PointRange, class PointMap>
 Resampling<Kernel> resample_points(const PointRange& points, PointMap point_map, std::size_t n,
                                    const Sampling_settings& settings, Jet_projection_parameters fit,
@@ -68,7 +77,7 @@ Resampling<Kernel> resample_points(const PointRange& points, PointMap point_map,
 {
   typedef typename Kernel::Point_3 Point_3;
   // The fits compute in the frame the sampling computes in. Enough distinct points for a fit,
-  // checked before the sampling writes its outputs.
+  // checked before the sampling's work.
   const Scaled_points<PointRange, PointMap, Point_3> scaled(points, point_map, n, settings.who);
   const auto scaled_map = boost::make_function_property_map<std::size_t, Point_3>(
       [&](std::size_t i) { return scaled(i); });
@@ -83,7 +92,7 @@ Resampling<Kernel> resample_points(const PointRange& points, PointMap point_map,
   Resampling<Kernel> r;
   r.frame = scaled.frame();
   Hole_points<Kernel> holes;
-  r.sampling = sample_points<ConcurrencyTag, Kernel>(points, point_map, n, settings, fill ? &holes : nullptr);
+  r.sampling = sample_points<ConcurrencyTag, Kernel>(scaled, settings, fill ? &holes : nullptr);
   const std::vector<std::size_t>& samples = r.sampling.indices;
   std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
   neighborhoods.emplace(boost::irange<std::size_t>(0, n), scaled_map, grown, ConcurrencyTag());

@@ -5,13 +5,13 @@
 #define CGAL_INTRINSIC_SIMPLIFY_POINT_SET_H
 
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
-#include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Sampling_settings.h>
 #include <CGAL/Intrinsic_simplification/internal/sample_points.h>
 #include <CGAL/Intrinsic_simplification/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <cstddef>
@@ -30,19 +30,19 @@ template <class T, class Tag, class Base>
 struct is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base> > : std::true_type {};
 
 // The samples (input indices, in progressive order) of a point range, the named parameters'
-// outputs written. With `holes`, the band's bridged holes are filled (see sample_points()).
-template <class ConcurrencyTag, class PointRange, class NamedParameters,
-          class Kernel = typename CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>::Geom_traits>
-std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np,
-                                          const std::string& function = "intrinsic_simplify_point_set",
-                                          Hole_points<Kernel>* holes = nullptr)
+// outputs written.
+template <class ConcurrencyTag, class PointRange, class NamedParameters>
+std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedParameters& np)
 {
   typedef CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Geom_traits Kernel;
+  const std::string function = "intrinsic_simplify_point_set";
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
   check_number_of_points(n, function);
   const Sampling_settings settings = sampling_settings(np, n, function);
-  Sampling_result result =
-      sample_points<ConcurrencyTag, Kernel>(points, NP_helper::get_const_point_map(points, np), n, settings, holes);
+  const Scaled_points<PointRange, typename NP_helper::Const_point_map, typename Kernel::Point_3> scaled(
+      points, NP_helper::get_const_point_map(points, np), n, settings.who);
+  Sampling_result result = sample_points<ConcurrencyTag, Kernel>(scaled, settings, nullptr);
   assign_sampling_outputs(np, result);
   return std::move(result.indices);
 }

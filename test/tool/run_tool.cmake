@@ -1,9 +1,9 @@
 # Runs intrinsic_simplify and checks its exit code and what it prints.
-#   cmake -DTOOL=<exe> -DARGS="a|b|c" -DEXPECT_RC=<n> [-DEXPECT_REGEX=<regex>] [-DEXPECT_FILE=<path>]
-#         -P run_tool.cmake
-# ARGS is separated by '|' (an empty ARGS runs without arguments); EXPECT_REGEX is matched against
-# stdout and stderr together; the files of EXPECT_FILE ('|'-separated) are removed before the run
-# and must exist and be non-empty after it.
+#   cmake -DTOOL=<exe> -DARGS="a|b|c" -DEXPECT_RC=<n> [-DEXPECT_REGEX=<regex>] [-DEXPECT_NO_REGEX=<regex>]
+#         [-DEXPECT_FILE=<path>] -P run_tool.cmake
+# ARGS is separated by '|' (an empty ARGS runs without arguments); EXPECT_REGEX must match, and
+# EXPECT_NO_REGEX must not, stdout and stderr together; the files of EXPECT_FILE ('|'-separated)
+# are removed before the run and must exist and be non-empty after it.
 cmake_minimum_required(VERSION 3.16)
 if(NOT DEFINED TOOL OR NOT DEFINED EXPECT_RC)
   message(FATAL_ERROR "run_tool.cmake: TOOL and EXPECT_RC are required")
@@ -27,6 +27,9 @@ if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
 endif()
 if(DEFINED EXPECT_REGEX AND NOT "${all}" MATCHES "${EXPECT_REGEX}")
   message(FATAL_ERROR "output does not match '${EXPECT_REGEX}'\n--- output:\n${all}")
+endif()
+if(DEFINED EXPECT_NO_REGEX AND "${all}" MATCHES "${EXPECT_NO_REGEX}")
+  message(FATAL_ERROR "output matches '${EXPECT_NO_REGEX}'\n--- output:\n${all}")
 endif()
 foreach(f IN LISTS files)
   if(NOT EXISTS "${f}")

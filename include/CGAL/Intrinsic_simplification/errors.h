@@ -5,6 +5,7 @@
 #define CGAL_INTRINSIC_SIMPLIFICATION_ERRORS_H
 
 #include <cstddef>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,18 @@ public:
   std::size_t node_limit;      ///< the limit in force
 };
 
+namespace internal {
+
+// A number in a message: 6 significant digits.
+inline std::string number(double v)
+{
+  std::ostringstream o;
+  o.precision(6);
+  o << v;
+  return o.str();
+}
+
+} // namespace internal
 } // namespace Intrinsic_simplification
 } // namespace CGAL
 

@@ -6,7 +6,6 @@
 
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
-#include <CGAL/Intrinsic_simplification/internal/Scaled_frame.h>
 #include <CGAL/Intrinsic_simplification/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -28,12 +27,13 @@ namespace internal {
 
 // The named parameters of a sampling, read and checked, as plain values: the sampling itself
 // (sample_points()) is then compiled once per point range and point map, not once per
-// combination of named parameters. Lengths in the caller's units.
+// combination of named parameters (once per concurrency tag, kernel, range and map). Lengths in
+// the caller's units.
 struct Sampling_settings
 {
   std::string who;            // "function(): ", the messages' prefix
   std::size_t target = 0;     // how many samples at most
-  bool has_target = true;     // a size or a percentage stops the sampling (else only rho)
+  bool has_target = true;     // a size or a percentage (given, or the default 10 % without rho) stops it
   std::optional<double> rho;  // density_bound
   unsigned int seed = 42;     // random_seed
   std::function<bool(double)> callback;
@@ -54,10 +54,10 @@ struct Sampling_result
 };
 
 template <class NP, class Tag, class T>
-void assign_output(const NP& np, Tag tag, const T& value)
+void assign_output(const NP& np, Tag tag, T&& value)
 {
   if constexpr (!CGAL::parameters::is_default_parameter<NP, Tag>::value)
-    CGAL::parameters::get_parameter(np, tag).get() = value;
+    CGAL::parameters::get_parameter(np, tag).get() = std::forward<T>(value);
 }
 
 // A sampling needs at least one point, and indices that fit 32 bits.
@@ -130,14 +130,14 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
   return s;
 }
 
-// The outputs of `result` written to the references `np` holds.
+// The outputs of `result` moved to the references `np` holds (the samples stay).
 template <class NamedParameters>
-void assign_sampling_outputs(const NamedParameters& np, const Sampling_result& result)
+void assign_sampling_outputs(const NamedParameters& np, Sampling_result& result)
 {
   namespace ip = Intrinsic_simplification::internal_np;
-  assign_output(np, ip::insertion_radii, result.radii);
-  assign_output(np, ip::border_points, result.border);
-  assign_output(np, ip::voronoi_cells, result.cells);
+  assign_output(np, ip::insertion_radii, std::move(result.radii));
+  assign_output(np, ip::border_points, std::move(result.border));
+  assign_output(np, ip::voronoi_cells, std::move(result.cells));
   assign_output(np, ip::number_of_band_nodes, result.band_nodes);
   assign_output(np, ip::density_report, result.report);
 }

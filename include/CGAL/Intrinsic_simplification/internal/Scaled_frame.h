@@ -4,7 +4,6 @@
 #ifndef CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SCALED_FRAME_H
 #define CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SCALED_FRAME_H
 
-#include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
 #include <CGAL/Intrinsic_simplification/errors.h>
 
 #include <CGAL/number_utils.h>
@@ -15,7 +14,6 @@
 #include <cstddef>
 #include <iterator>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -24,7 +22,7 @@ namespace CGAL {
 namespace Intrinsic_simplification {
 namespace internal {
 
-// The frame the function computes in: the points scaled by a power of two (exactly), so that the
+// The frame sample_points() and resample_points() compute in: the points scaled by a power of two (exactly), so that the
 // largest half-extent of their bounding box lies in [0.5, 1). Every finite input then has
 // distances of order 1, far from the overflow and underflow of squared distances (double) and of
 // arrival times (float), and the result does not depend on the unit: points scaled by 2^k give
@@ -81,7 +79,7 @@ class Scaled_points
 
 public:
   Scaled_points(const PointRange& points, PointMap point_map, std::size_t n, const std::string& who)
-      : points_(points), point_map_(point_map)
+      : points_(points), point_map_(point_map), n_(n)
   {
     if constexpr (!random_access) {
       copy_.reserve(n);
@@ -106,30 +104,15 @@ public:
   }
 
   const Scaled_frame& frame() const { return frame_; }
+  std::size_t size() const { return n_; }
 
 private:
   const PointRange& points_;
   PointMap point_map_;
+  std::size_t n_;
   std::vector<Point_3> copy_;
   Scaled_frame frame_;
 };
-
-// Lengths of a density report, computed in the scaled frame, back in user units.
-inline void to_user_units(Density_report& r, const Scaled_frame& frame)
-{
-  for (double* v : {&r.rho, &r.tolerance, &r.coverage_tolerance, &r.neighbor_tolerance, &r.mean_edge_length,
-                    &r.neighbor_edge_limit, &r.min_separation, &r.min_close_pair_graph_distance, &r.coverage_radius,
-                    &r.coverage_radius_of_reached_points, &r.max_neighbor_distance, &r.min_neighbor_distance})
-    *v = frame.to_user(*v);
-}
-
-inline std::string number(double v)
-{
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
 
 } // namespace internal
 } // namespace Intrinsic_simplification

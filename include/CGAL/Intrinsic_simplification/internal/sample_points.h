@@ -14,6 +14,9 @@
 #include <CGAL/Intrinsic_simplification/internal/Sampling_settings.h>
 #include <CGAL/Intrinsic_simplification/internal/Scaled_frame.h>
 #include <CGAL/Intrinsic_simplification/internal/robust_mean.h>
+#include <CGAL/Intrinsic_simplification/parameters.h>
+
+#include <CGAL/assertions.h>
 
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/range/irange.hpp>
@@ -22,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -256,17 +260,26 @@ double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& 
   return next().second;
 }
 
+// Lengths of a density report, computed in the scaled frame, back in user units.
+inline void to_user_units(Density_report& r, const Scaled_frame& frame)
+{
+  for (double* v : {&r.rho, &r.tolerance, &r.coverage_tolerance, &r.neighbor_tolerance, &r.mean_edge_length,
+                    &r.neighbor_edge_limit, &r.min_separation, &r.min_close_pair_graph_distance, &r.coverage_radius,
+                    &r.coverage_radius_of_reached_points, &r.max_neighbor_distance, &r.min_neighbor_distance})
+    *v = frame.to_user(*v);
+}
+
 // The samples (input indices, in progressive order) of the n points of a range, with the outputs
 // the settings ask for. With `holes`, the band's bridged holes are filled (`hole_points()`): the
 // samples may then be hole points, of indices `n + k` for `holes->position[k]` (scaled frame, as
 // it returns them).
 template <class ConcurrencyTag, class Kernel, class PointRange, class PointMap>
-Sampling_result sample_points(const PointRange& points, PointMap point_map, std::size_t n,
+Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename Kernel::Point_3>& scaled_points,
                               const Sampling_settings& settings, Hole_points<Kernel>* holes)
 {
   typedef typename Kernel::Point_3 Point_3;
   const std::string& who = settings.who;
-  const Scaled_points<PointRange, PointMap, Point_3> scaled_points(points, point_map, n, who);
+  const std::size_t n = scaled_points.size();
   const Scaled_frame& frame = scaled_points.frame();
   const auto point_at = [&](std::size_t i) -> Point_3 { // input points, then the holes' points
     return i < n ? scaled_points(i) : holes->position[i - n];
