@@ -39,7 +39,8 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   const std::string function = "intrinsic_simplify_point_set";
   const std::size_t n = std::size_t(std::distance(points.begin(), points.end()));
   check_number_of_points(n, function);
-  const Sampling_settings settings = sampling_settings(np, n, function);
+  Sampling_settings settings = sampling_settings(np, n, function);
+  read_point_weights(points, np, settings);
   const Scaled_points<PointRange, typename NP_helper::Const_point_map, typename Kernel::Point_3> scaled(
       points, NP_helper::get_const_point_map(points, np), n, settings.who);
   Sampling_result result = sample_points<ConcurrencyTag, Kernel>(scaled, settings, nullptr);

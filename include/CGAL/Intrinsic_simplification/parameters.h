@@ -25,6 +25,7 @@ enum voronoi_cells_t { voronoi_cells };
 enum density_report_t { density_report };
 enum number_of_band_nodes_t { number_of_band_nodes };
 enum border_points_t { border_points };
+enum point_weights_t { point_weights };
 enum jet_weighting_t { jet_weighting };
 enum fitting_neighbors_t { fitting_neighbors };
 enum source_indices_t { source_indices };
@@ -75,6 +76,8 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(number_of_band_nodes)
 /// Output: `std::vector<bool>&` receiving, per input point (input order), whether it is a border point (`Enhanced_neighborhoods::is_border()`: the rim of a boundary or of a hole too large to bridge; its ball does not grow across it).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(border_points)
+/// A readable property map from the range's value type to a number, the weight `w > 0` of every point (a `Point_set_3` property map works): distances are integrals of `w` along the path, and samples crowd where it is large (`intrinsic_simplify_point_set()`).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(point_weights)
 
 /// Resampling: the weights of the local fit, a `Jet_weighting` (`intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(jet_weighting)

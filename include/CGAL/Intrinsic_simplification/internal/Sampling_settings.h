@@ -40,6 +40,7 @@ struct Sampling_settings
   std::optional<double> grid_spacing, offset_radius, max_offset_radius;
   std::optional<std::size_t> max_band_nodes;
   bool wants_borders = false, wants_cells = false, wants_report = false; // outputs asked for
+  std::vector<float> weights; // point_weights, per input point (input order); empty without them
 };
 
 // What a sampling gives: the samples (indices, in progressive order) and the outputs asked for.
@@ -127,7 +128,36 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
   s.wants_borders = !is_default_parameter<NamedParameters, ip::border_points_t>::value;
   s.wants_cells = !is_default_parameter<NamedParameters, ip::voronoi_cells_t>::value;
   s.wants_report = !is_default_parameter<NamedParameters, ip::density_report_t>::value;
+  // The checker measures Euclidean and k-NN-graph lengths, the weighted sampling guarantees
+  // weighted ones: a report would check something else than the result claims (manual, "Weights").
+  if (s.wants_report && !is_default_parameter<NamedParameters, ip::point_weights_t>::value)
+    throw Invalid_input(who + "density_report is not available with point_weights: the report checks Euclidean and "
+                              "graph distances, and the weighted sampling's are integrals of the weights; leave out "
+                              "one of the two (insertion_radii gives the weighted distances).");
   return s;
+}
+
+// The weights of `point_weights` read into `s.weights`, one per point of the range, in input
+// order: the sampling then takes a plain vector, compiled once whatever the weight map. Each is
+// checked: finite and > 0, and a normal float (the band stores speeds as float).
+template <class PointRange, class NamedParameters>
+void read_point_weights(const PointRange& points, const NamedParameters& np, Sampling_settings& s)
+{
+  namespace ip = Intrinsic_simplification::internal_np;
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, ip::point_weights_t>::value) {
+    const auto weight_map = CGAL::parameters::get_parameter(np, ip::point_weights);
+    std::vector<float> weights;
+    std::size_t i = 0;
+    for (auto it = points.begin(); it != points.end(); ++it, ++i) {
+      const double w = double(get(weight_map, *it));
+      if (!(w >= double((std::numeric_limits<float>::min)()) && w <= double((std::numeric_limits<float>::max)())))
+        throw Invalid_input(s.who + "point_weights: the weight of point " + std::to_string(i) + " is " + number(w) +
+                            "; weights must be finite and > 0 (from 1.2e-38 to 3.4e38, the range of float): "
+                            "give that point a positive weight.");
+      weights.push_back(float(w));
+    }
+    s.weights = std::move(weights);
+  }
 }
 
 // The outputs of `result` moved to the references `np` holds (the samples stay).

@@ -155,10 +155,13 @@ struct Group_bands
   std::size_t global(std::size_t g, std::size_t j) const { return groups.members.empty() ? j : groups.members[g][j]; }
 };
 
-// The bands of the points 0 .. total-1 (`point_at`, scaled frame), within the plan's node limit.
+// The bands of the points 0 .. total-1 (`point_at`, scaled frame), within the plan's node limit;
+// with `speeds` (one per point, else empty: uniform), each band's nodes get the speed of their
+// nearest point.
 template <class ConcurrencyTag, class Kernel, class PointAt>
 void build_group_bands(Group_bands<Kernel>& result, std::size_t total, const PointAt& point_at, Band_plan& plan,
-                       const Scaled_frame& frame, const Sampling_settings& settings)
+                       const Scaled_frame& frame, const Sampling_settings& settings,
+                       const std::vector<float>& speeds)
 {
   typedef typename Group_bands<Kernel>::Band Band;
   typedef typename Kernel::Point_3 Point_3;
@@ -196,6 +199,16 @@ void build_group_bands(Group_bands<Kernel>& result, std::size_t total, const Poi
                                    (settings.offset_radius ? " or a smaller offset_radius" : "") +
                                    ", a larger max_band_nodes, or split the input.",
                                result.nodes + e.estimated_nodes, plan.node_limit);
+    }
+    if (!speeds.empty()) {
+      if (members.empty())
+        result.bands.back()->set_point_speeds(speeds);
+      else {
+        std::vector<float> group_speeds;
+        group_speeds.reserve(members[g].size());
+        for (std::size_t i : members[g]) group_speeds.push_back(speeds[i]);
+        result.bands.back()->set_point_speeds(std::move(group_speeds));
+      }
     }
     result.nodes += result.bands.back()->number_of_nodes();
   }
@@ -297,7 +310,7 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
   }
   if (holes == nullptr) neighborhoods.reset(); // freed before the band is built
   Group_bands<Kernel> bands;
-  build_group_bands<ConcurrencyTag>(bands, n, point_at, plan, frame, settings);
+  build_group_bands<ConcurrencyTag>(bands, n, point_at, plan, frame, settings, settings.weights);
   // Hole filling: the band built again with the holes' points, each with the smallest ball of
   // the input points (the band's source radius unchanged); the node limit is the input's.
   if (holes != nullptr && neighborhoods) {
@@ -311,7 +324,11 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
     if (!holes->position.empty()) {
       std::vector<double>& radii = plan.prm.radii;
       if (!radii.empty()) radii.resize(n + holes->position.size(), *std::min_element(radii.begin(), radii.end()));
-      build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings);
+      // A hole point weighs as the input point nearest to it, as a node does.
+      std::vector<float> speeds = settings.weights;
+      if (!speeds.empty())
+        for (std::size_t k = 0; k < holes->position.size(); ++k) speeds.push_back(settings.weights[holes->nearest[k]]);
+      build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings, speeds);
     }
   }
   const double farthest_distance = farthest_point_sampling(bands, point_at, n, settings, frame, result);
