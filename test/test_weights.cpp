@@ -52,33 +52,42 @@ double one(const Point&) { return 1.0; }
 // weight 1 region.
 BOOST_AUTO_TEST_CASE(samples_crowd_as_the_square_of_the_weight)
 {
-  Point_set ps;
-  for (const Point& p : analytic::plane<Point>(60000, 1.0)) ps.insert(p);
-  auto weight = ps.add_property_map<float>("weight", 1.f).first;
-  for (auto i : ps) weight[i] = float(half_weight(ps.point(i)));
-
-  std::vector<double> radii;
-  auto first_removed = CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-      ps, ISP::combine(ISP::point_weights(weight), ISP::insertion_radii(std::ref(radii)),
-                       CGAL::parameters::point_map(ps.point_map()).number_of_output_points(2000)));
-  BOOST_REQUIRE(std::size_t(std::distance(ps.begin(), first_removed)) == 2000u);
-  // Counted away from the square's border and from the line where the weight changes (2.5 and 5
-  // times the final spacing of the weight 1 side), whose samples follow the border.
+  // Three planes and seeds, 60,000 points to 1,000 each; the counts summed over them.
   std::size_t light = 0, heavy = 0, misplaced = 0;
-  for (auto it = ps.begin(); it != first_removed; ++it) {
-    const Point& p = ps.point(*it);
-    misplaced += weight[*it] != float(half_weight(p)); // properties follow the points
-    if (p.y() < 0.1 || p.y() > 0.9) continue;
-    if (p.x() > 0.1 && p.x() < 0.4) ++light;
-    if (p.x() > 0.6 && p.x() < 0.9) ++heavy;
+  for (unsigned int seed : {1u, 2u, 3u}) {
+    Point_set ps;
+    for (const Point& p : analytic::plane<Point>(60000, 1.0, 0, seed)) ps.insert(p);
+    auto weight = ps.add_property_map<float>("weight", 1.f).first;
+    for (auto i : ps) weight[i] = float(half_weight(ps.point(i)));
+    std::vector<double> radii;
+    auto first_removed = CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+        ps, ISP::combine(ISP::point_weights(weight), ISP::insertion_radii(std::ref(radii)),
+                         CGAL::parameters::point_map(ps.point_map()).number_of_output_points(1000).random_seed(seed)));
+    BOOST_REQUIRE(std::size_t(std::distance(ps.begin(), first_removed)) == 1000u);
+    // Counted away from the square's border and from the line where the weight changes (2.5
+    // final spacings of the weight 1 side, 5 of the weight 2 side), whose samples follow them.
+    std::size_t l = 0, h = 0;
+    for (auto it = ps.begin(); it != first_removed; ++it) {
+      const Point& p = ps.point(*it);
+      misplaced += weight[*it] != float(half_weight(p)); // the property follows its point
+      if (p.y() < 0.1 || p.y() > 0.9) continue;
+      if (p.x() > 0.1 && p.x() < 0.4) ++l;
+      if (p.x() > 0.6 && p.x() < 0.9) ++h;
+    }
+    BOOST_TEST_MESSAGE("seed " << seed << ": weight 2 / weight 1 samples per area " << h << " / " << l << " = "
+                       << double(h) / double(l) << ", final weighted radius " << radii.back());
+    light += l;
+    heavy += h;
   }
   const double ratio = double(heavy) / double(light);
-  BOOST_TEST_MESSAGE("weight 2 / weight 1 samples per area: " << heavy << " / " << light << " = " << ratio
-                     << ", final weighted radius " << radii.back());
+  BOOST_TEST_MESSAGE("weight 2 / weight 1 samples per area, 3 seeds: " << heavy << " / " << light << " = " << ratio);
   BOOST_TEST(misplaced == 0u);
-  // Tolerance 10 %: a region of the weight 1 side holds about 220 samples, whose count varies by
-  // a few percent with the seed and the packing's phase against the region's edges (measured
-  // ratio: see the message above).
+  // Measured 3.89 (3.80, 3.90, 3.96 per seed). 4 is the limit of a continuous surface: coverage
+  // is owed to input points only, and the weight 2 side holds 4 times fewer of them per weighted
+  // area, so it needs a little less than 4 times the samples (3.72 at 2,000 samples, 4.02 at
+  // 1,000 from 240,000 points). The 10 % tolerance holds that bias and the seeds' spread (3.80
+  // to 3.96 one by one), and refuses any other law (2 for a density linear in the
+  // weight, 16 for its fourth power).
   BOOST_TEST(ratio > 4 * 0.9);
   BOOST_TEST(ratio < 4 * 1.1);
 }

@@ -87,7 +87,8 @@ it where the surface bends; every input point's distance is evaluated at the poi
 the next sample is the farthest input point. With `rho` the final farthest distance, kept points
 are at least `rho` apart, every input point is within `rho` of a kept point, and neighbouring kept
 points are at most `2 rho` apart; `density_report` checks this in metrics that share nothing with
-the band (`Neighbor_graph_density_checker`).
+the band (`Neighbor_graph_density_checker`). With `point_weights` all of this holds in the weighted
+metric, lengths being integrals of the weight.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the enhanced neighbourhoods, the
         band construction and the density report on all cores; the same result either way)
@@ -104,11 +105,17 @@ the band (`Neighbor_graph_density_checker`).
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::point_weights}
+    \cgalParamDescription{the weight `w` of every point: the speed of the front (`Offset_band_grid_3::set_point_speeds()`), each band node taking the weight of its nearest input point. Distances are then integrals of `w` along the path, and so are rho, `density_bound` and `insertion_radii`: samples crowd where `w` is large, a region of weight 2 getting about 4 times the samples per area of a region of weight 1. Weights all equal to one give the unweighted result bit for bit. Not with `density_report`, whose distances are unweighted (user manual, "Weights")}
+    \cgalParamType{a readable property map from the range's value type to a number, finite and > 0 (from 1.2e-38 to 3.4e38: weights are stored as `float`), for instance a `Point_set_3` property map}
+    \cgalParamDefault{`w = 1` everywhere}
+  \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_offset_radius, max_band_nodes} the offset band (defaults: the grid spacing half the expected output spacing within [0.9 s, 1.5 s], `s` the average spacing of the points; adaptive balls (`adaptive_offset_radii()`) from the uniform radius `r0 = max(2.5 s, 2.5 h / 1.5)` up to `max_offset_radius`, default `2 r0`, reaching each point's enhanced neighbourhood (`Enhanced_neighborhoods`); a given `offset_radius` gives every ball that radius instead; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report, number_of_band_nodes, border_points} outputs (pass `std::ref(x)`; `border_points` is all false for a set of fewer than 9 distinct positions, where no neighbourhood is computed) \cgalParamNEnd
 \cgalNamedParamsEnd
 
-\throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters.
+\throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters
+        (a weight out of range names the point's index and its value; `density_report` with `point_weights`).
 \throws Intrinsic_simplification::Band_size_exceeded when the offset band would be too large.
 */
 template <class ConcurrencyTag, class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters,
