@@ -16,6 +16,7 @@
 #include <CGAL/intrinsic_simplify_point_set.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -44,6 +45,47 @@ std::vector<Weighted_point> weighted(const std::vector<Point>& points, double (*
 }
 
 double one(const Point&) { return 1.0; }
+
+double length(double ax, double ay, double bx, double by) { return std::hypot(bx - ax, by - ay); }
+
+// The smallest of a convex function over [lo, hi], by ternary search.
+template <class F>
+double convex_min(const F& f, double lo, double hi)
+{
+  for (int i = 0; i < 100 && hi - lo > 1e-12; ++i) {
+    const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+    if (f(a) < f(b)) hi = b; else lo = a;
+  }
+  return f(0.5 * (lo + hi));
+}
+
+// The exact distance of the metric of half_weight() on the plane z = 0: the shortest path is
+// straight within a half, and crosses the line x = 1/2 where it refracts (the light half is never
+// dearer, so a light-light path stays in it; a light-heavy path crosses once; a heavy-heavy path
+// is straight or dips into the light half, crossing twice). Each refraction point minimises a
+// convex function of its ordinate.
+double weighted_distance(const Point& p, const Point& q)
+{
+  const double c = 0.5;
+  const bool hp = half_weight(p) > 1, hq = half_weight(q) > 1;
+  const double ax = p.x(), ay = p.y(), bx = q.x(), by = q.y();
+  if (!hp && !hq) return length(ax, ay, bx, by);
+  if (hp != hq) { // light a, heavy b
+    const double lx = hp ? bx : ax, ly = hp ? by : ay, hx = hp ? ax : bx, hy = hp ? ay : by;
+    return convex_min([&](double t) { return length(lx, ly, c, t) + 2 * length(c, t, hx, hy); },
+                      (std::min)(ly, hy), (std::max)(ly, hy));
+  }
+  const double straight = 2 * length(ax, ay, bx, by);
+  if (length(ax, ay, bx, by) + (ax - c) + (bx - c) >= straight) return straight; // a lower bound of any dip
+  const double lo = (std::min)(ay, by), hi = (std::max)(ay, by);
+  const double dip = convex_min(
+      [&](double t1) {
+        return convex_min([&](double t2) { return 2 * length(ax, ay, c, t1) + std::abs(t2 - t1) + 2 * length(c, t2, bx, by); },
+                          lo, hi);
+      },
+      lo, hi);
+  return (std::min)(straight, dip);
+}
 
 } // namespace
 
@@ -92,6 +134,52 @@ BOOST_AUTO_TEST_CASE(samples_crowd_as_the_square_of_the_weight)
   BOOST_TEST(ratio < 4 * 1.1);
 }
 
+// The guarantee in the weighted metric, against its exact distances (which share nothing with the
+// band): samples at least rho apart, every input point within rho of a sample, rho the last
+// insertion radius.
+BOOST_AUTO_TEST_CASE(guarantee_holds_in_the_exact_weighted_metric)
+{
+  std::vector<Weighted_point> points = weighted(analytic::plane<Point>(60000, 1.0), half_weight);
+  std::vector<double> radii;
+  const double h = 0.006; // about the default (1.5 average spacings), given to state the tolerance
+  auto first_removed = CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      points, ISP::combine(ISP::point_weights(CGAL::Second_of_pair_property_map<Weighted_point>()),
+                           ISP::insertion_radii(std::ref(radii)), ISP::grid_spacing(h),
+                           CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Weighted_point>())
+                               .number_of_output_points(1000)));
+  const std::size_t m = std::size_t(first_removed - points.begin());
+  BOOST_REQUIRE(m == 1000u);
+  const double rho = radii.back();
+  // Weighted lengths are at least Euclidean ones (w >= 1): only pairs closer than rho matter.
+  double separation = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t j = i + 1; j < m; ++j)
+      if (CGAL::squared_distance(points[i].first, points[j].first) < rho * rho)
+        separation = (std::min)(separation, weighted_distance(points[i].first, points[j].first));
+  double coverage = 0, coverage_away = 0; // over all points; over those farther than rho from the jump
+  for (std::size_t k = 0; k < points.size(); k += 7) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < m; ++i)
+      if (CGAL::squared_distance(points[k].first, points[i].first) < 1.2 * 1.2 * rho * rho)
+        nearest = (std::min)(nearest, weighted_distance(points[k].first, points[i].first));
+    coverage = (std::max)(coverage, nearest);
+    if (std::abs(points[k].first.x() - 0.5) > rho) coverage_away = (std::max)(coverage_away, nearest);
+  }
+
+  BOOST_TEST_MESSAGE("weighted metric, rho " << rho << ": separation " << separation / rho << " rho, coverage "
+                     << coverage / rho << " rho, " << (coverage - rho) / h << " grid spacings over rho; farther than rho "
+                     << "from the jump " << coverage_away / rho << " rho");
+  // 2 % of rho: the band's distances where the weight is constant (chord against arc, floats; the
+  // unweighted tests' tolerance). Measured: separation 1.00 rho, coverage 0.997 rho away from the jump.
+  BOOST_TEST(separation >= rho * 0.98);
+  BOOST_TEST(coverage_away <= rho * 1.02);
+  // Next to the jump, a node takes the weight of its nearest point and a point is evaluated at
+  // its home node's weight: the band moves the line x = 1/2 by up to about a grid spacing, which
+  // a path crossing it pays (2 - 1) h less or more. Measured: coverage 1.027 rho, 0.17 h over rho
+  // (on the default grid, 1.09 rho at a point 0.9 average spacings from the line).
+  BOOST_TEST(coverage <= rho * 1.02 + (2 - 1) * h);
+}
+
 // Weights all one: the metric of no weights, the same samples and radii bit for bit, in place,
 // copied and resampled.
 BOOST_AUTO_TEST_CASE(weights_all_one_change_nothing)
@@ -109,6 +197,18 @@ BOOST_AUTO_TEST_CASE(weights_all_one_change_nothing)
                             CGAL::parameters::point_map(point_map).number_of_output_points(500)));
   BOOST_TEST((with == without));
   BOOST_TEST((radii_with == radii_without));
+  // Weights all 2: every length doubled, exactly (a power of two), the same samples.
+  std::vector<Weighted_point> doubled = weighted(points, [](const Point&) { return 2.0; });
+  std::vector<double> radii_doubled;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      doubled, ISP::combine(ISP::point_weights(weight_map), ISP::insertion_radii(std::ref(radii_doubled)),
+                            CGAL::parameters::point_map(point_map).number_of_output_points(500)));
+  BOOST_TEST(std::equal(doubled.begin(), doubled.end(), without.begin(),
+                        [](const Weighted_point& a, const Weighted_point& b) { return a.first == b.first; }));
+  BOOST_REQUIRE(radii_doubled.size() == radii_without.size());
+  std::size_t not_doubled = 0;
+  for (std::size_t i = 0; i < radii_doubled.size(); ++i) not_doubled += !(radii_doubled[i] == 2 * radii_without[i]);
+  BOOST_TEST(not_doubled == 0u);
 
   // Resampled (the holes' points weighing as their nearest input point).
   const std::vector<Weighted_point> input = weighted(points, one);
