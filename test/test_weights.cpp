@@ -180,6 +180,37 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_the_exact_weighted_metric)
   BOOST_TEST(coverage <= rho * 1.02 + (2 - 1) * h);
 }
 
+// Parts too far apart for one grid get bands of their own (members of groups): each keeps its
+// own points' weights; and Parallel_tag gives the same result.
+BOOST_AUTO_TEST_CASE(weights_follow_their_points_into_separate_bands)
+{
+  std::vector<Weighted_point> points = weighted(analytic::plane<Point>(20000, 1.0, 0, 5), one);
+  for (const Point& p : analytic::plane<Point>(20000, 1.0, 0, 6)) points.emplace_back(Point(p.x() + 1e5, p.y(), 0), 2.0);
+  const CGAL::First_of_pair_property_map<Weighted_point> point_map;
+  const CGAL::Second_of_pair_property_map<Weighted_point> weight_map;
+  std::size_t nodes = 0;
+  std::vector<Weighted_point> sequential = points, parallel = points;
+  auto first_removed = CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      sequential, ISP::combine(ISP::point_weights(weight_map), ISP::number_of_band_nodes(std::ref(nodes)),
+                               CGAL::parameters::point_map(point_map).number_of_output_points(2000)));
+  // Counted away from the borders (3 final spacings of the weight 1 square).
+  std::size_t light = 0, heavy = 0;
+  for (auto it = sequential.begin(); it != first_removed; ++it) {
+    const double x = it->first.x() - (it->second > 1 ? 1e5 : 0), y = it->first.y();
+    if (x > 0.15 && x < 0.85 && y > 0.15 && y < 0.85) (it->second > 1 ? heavy : light) += 1;
+  }
+  BOOST_TEST_MESSAGE("two far parts, weights 1 and 2: " << heavy << " / " << light << " samples inside");
+  BOOST_TEST(nodes > 0u);
+  // Measured 3.85; the tolerance of samples_crowd_as_the_square_of_the_weight, for its reasons.
+  BOOST_TEST(double(heavy) / double(light) > 4 * 0.9);
+  BOOST_TEST(double(heavy) / double(light) < 4 * 1.1);
+#ifdef CGAL_LINKED_WITH_TBB
+  CGAL::intrinsic_simplify_point_set<CGAL::Parallel_tag>(
+      parallel, ISP::point_weights(weight_map).point_map(point_map).number_of_output_points(2000));
+  BOOST_TEST((parallel == sequential));
+#endif
+}
+
 // Weights all one: the metric of no weights, the same samples and radii bit for bit, in place,
 // copied and resampled.
 BOOST_AUTO_TEST_CASE(weights_all_one_change_nothing)
