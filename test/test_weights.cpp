@@ -46,6 +46,13 @@ std::vector<Weighted_point> weighted(const std::vector<Point>& points, double (*
 
 double one(const Point&) { return 1.0; }
 
+std::vector<Weighted_point> points_with(const std::vector<Point>& points, double weight)
+{
+  std::vector<Weighted_point> out;
+  for (const Point& p : points) out.emplace_back(p, weight);
+  return out;
+}
+
 double length(double ax, double ay, double bx, double by) { return std::hypot(bx - ax, by - ay); }
 
 // The smallest of a convex function over [lo, hi], by ternary search.
@@ -228,18 +235,21 @@ BOOST_AUTO_TEST_CASE(weights_all_one_change_nothing)
                             CGAL::parameters::point_map(point_map).number_of_output_points(500)));
   BOOST_TEST((with == without));
   BOOST_TEST((radii_with == radii_without));
-  // Weights all 2: every length doubled, exactly (a power of two), the same samples.
-  std::vector<Weighted_point> doubled = weighted(points, [](const Point&) { return 2.0; });
-  std::vector<double> radii_doubled;
-  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-      doubled, ISP::combine(ISP::point_weights(weight_map), ISP::insertion_radii(std::ref(radii_doubled)),
-                            CGAL::parameters::point_map(point_map).number_of_output_points(500)));
-  BOOST_TEST(std::equal(doubled.begin(), doubled.end(), without.begin(),
-                        [](const Weighted_point& a, const Weighted_point& b) { return a.first == b.first; }));
-  BOOST_REQUIRE(radii_doubled.size() == radii_without.size());
-  std::size_t not_doubled = 0;
-  for (std::size_t i = 0; i < radii_doubled.size(); ++i) not_doubled += !(radii_doubled[i] == 2 * radii_without[i]);
-  BOOST_TEST(not_doubled == 0u);
+  // Weights all 2, 2^99 or 2^-99 (the ends of the accepted range): the same samples, every length
+  // scaled by the power of two exactly (no overflow nor underflow of the float times).
+  for (const double c : {2.0, std::ldexp(1.0, 99), std::ldexp(1.0, -99)}) {
+    std::vector<Weighted_point> scaled = points_with(points, c);
+    std::vector<double> radii_scaled;
+    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+        scaled, ISP::combine(ISP::point_weights(weight_map), ISP::insertion_radii(std::ref(radii_scaled)),
+                             CGAL::parameters::point_map(point_map).number_of_output_points(500)));
+    BOOST_TEST(std::equal(scaled.begin(), scaled.end(), without.begin(),
+                          [](const Weighted_point& a, const Weighted_point& b) { return a.first == b.first; }));
+    BOOST_REQUIRE(radii_scaled.size() == radii_without.size());
+    std::size_t not_scaled = 0;
+    for (std::size_t i = 0; i < radii_scaled.size(); ++i) not_scaled += !(radii_scaled[i] == c * radii_without[i]);
+    BOOST_TEST(not_scaled == 0u, "weight " << c << ": " << not_scaled << " radii not scaled exactly");
+  }
 
   // Resampled (the holes' points weighing as their nearest input point).
   const std::vector<Weighted_point> input = weighted(points, one);
@@ -260,7 +270,7 @@ BOOST_AUTO_TEST_CASE(bad_weights_are_refused_and_the_input_left_intact)
   const CGAL::First_of_pair_property_map<Weighted_point> point_map;
   const CGAL::Second_of_pair_property_map<Weighted_point> weight_map;
   const double bad[] = {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                        1e-300, 1e300};
+                        1e-300, 1e300, 3e38, 0.9e-30, 1.1e30};
   for (double w : bad) {
     std::vector<Weighted_point> points = weighted(analytic::plane<Point>(3000, 1.0), one);
     points[17].second = w;

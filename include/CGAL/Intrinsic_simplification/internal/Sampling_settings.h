@@ -139,7 +139,8 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
 
 // The weights of `point_weights` read into `s.weights`, one per point of the range, in input
 // order: the sampling then takes a plain vector, compiled once whatever the weight map. Each is
-// checked: finite and > 0, and a normal float (the band stores speeds as float).
+// checked: finite and > 0, within [1e-30, 1e30] as grid spacings are (arrival times are floats:
+// all weights 3e38 overflowed them to infinity, measured).
 template <class PointRange, class NamedParameters>
 void read_point_weights(const PointRange& points, const NamedParameters& np, Sampling_settings& s)
 {
@@ -150,10 +151,10 @@ void read_point_weights(const PointRange& points, const NamedParameters& np, Sam
     std::size_t i = 0;
     for (auto it = points.begin(); it != points.end(); ++it, ++i) {
       const double w = double(get(weight_map, *it));
-      if (!(w >= double((std::numeric_limits<float>::min)()) && w <= double((std::numeric_limits<float>::max)())))
+      if (!(w >= 1e-30 && w <= 1e30))
         throw Invalid_input(s.who + "point_weights: the weight of point " + std::to_string(i) + " is " + number(w) +
-                            "; weights must be finite and > 0 (from 1.2e-38 to 3.4e38, the range of float): "
-                            "give that point a positive weight.");
+                            "; weights must be finite and > 0, from 1e-30 to 1e30 (arrival times are floats): "
+                            "give that point such a weight, or scale all the weights.");
       weights.push_back(float(w));
     }
     s.weights = std::move(weights);
