@@ -77,7 +77,7 @@ Costs: a kd-tree over the distinct positions (`internal::Implicit_kd_tree_3`), t
 query of 1.5 `min_neighbors` neighbours, doubled while the neighbourhood does not close, and a
 3x3 eigen-decomposition per step. On CGAL's armadillo sampled to 1M points: 1.9 s on 2 cores
 with `CGAL::Parallel_tag`; 54 % of the points close at 8 neighbours, 86 % within 12 (11 on
-average). Memory: 40 bytes per distinct position (normal, radii, spacing and gap as floats), 4 per
+average). Memory: 40 bytes per distinct position (normal, radii, spacing, gap and variation as floats), 4 per
 input point and 4 per neighbour: about 90 bytes per point on that sampling; 60 more per position
 while they are computed (the positions and the kd-tree).
 
@@ -150,6 +150,12 @@ public:
   /// The largest angle between successive neighbours of `i` around it, on its tangent plane (radians).
   double max_angle_gap(std::size_t i) const { return summary_[position_of_[i]].gap; }
 
+  /// The surface variation of `i` (Pauly, Gross and Kobbelt 2002): `l0 / (l0 + l1 + l2)`, the
+  /// eigenvalues `l0 <= l1 <= l2` of its neighbourhood's weighted covariance; 0 on a plane, at
+  /// most 1/3 (isotropic points). On a smooth surface it grows as the square of the curvature times
+  /// the neighbourhood's radius.
+  double surface_variation(std::size_t i) const { return summary_[position_of_[i]].variation; }
+
   /// Whether the normal of `i` passed the eigenvalue test (false at creases and corners that no
   /// step could resolve; the neighbourhood is then the largest step's).
   bool has_reliable_normal(std::size_t i) const { return summary_[position_of_[i]].reliable != 0; }
@@ -186,6 +192,7 @@ private:
     double gap = 0;
     bool closed = false, reliable = false;
     double radius = 0;     // distance of the farthest kept neighbour
+    double variation = 0;  // l0 / (l0 + l1 + l2) of the weighted covariance
     double off_sheet = std::numeric_limits<double>::infinity();
   };
 
@@ -283,6 +290,7 @@ private:
         sum.spacing = float(spacing);
         sum.gap = float(v.gap);
         sum.off_sheet = float(v.off_sheet);
+        sum.variation = float(v.variation);
         sum.border = !v.closed;
         sum.reliable = v.reliable;
       }
@@ -345,6 +353,8 @@ private:
       const Eigen::Vector3d n = eigen.eigenvectors().col(0).normalized();
       v.normal = {{n[0], n[1], n[2]}};
       v.reliable = lambda[1] > 0 && lambda[0] <= prm.max_normal_eigenvalue_ratio * lambda[1];
+      const double trace = lambda.sum();
+      v.variation = trace > 0 ? (std::max)(0.0, lambda[0]) / trace : 0;
       // Directions of the neighbours on the tangent plane, sorted by a pseudo-angle (monotone in
       // the polar angle, no atan2), and the largest angle between successive ones.
       const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), w = n.cross(u);
@@ -370,11 +380,11 @@ private:
     return last;
   }
 
-  // What is kept of a position's neighbourhood (floats: 36 bytes).
+  // What is kept of a position's neighbourhood (floats: 40 bytes).
   struct Summary
   {
     float normal[3];
-    float radius, standard_radius, spacing, gap, off_sheet;
+    float radius, standard_radius, spacing, gap, off_sheet, variation;
     std::uint8_t border, reliable;
   };
   // The neighbour lists of `block_size` consecutive positions in one array (no allocation per point).

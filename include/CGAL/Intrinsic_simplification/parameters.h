@@ -26,6 +26,7 @@ enum density_report_t { density_report };
 enum number_of_band_nodes_t { number_of_band_nodes };
 enum border_points_t { border_points };
 enum point_weights_t { point_weights };
+enum curvature_sensitivity_t { curvature_sensitivity };
 enum jet_weighting_t { jet_weighting };
 enum fitting_neighbors_t { fitting_neighbors };
 enum source_indices_t { source_indices };
@@ -78,6 +79,8 @@ CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(number_of_band_nodes)
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(border_points)
 /// A readable property map from the range's value type to a number, the weight `w > 0` of every point (a `Point_set_3` property map works): distances are integrals of `w` along the path, and samples crowd where it is large (`intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(point_weights)
+/// Curvature-sensitive sampling: a strength `S` in [0, 100] (default 0: uniform); the points weigh `1` where flat to `1 + S` where most curved, from their surface variation (`curvature_weights()`, `estimate_surface_variation()`).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(curvature_sensitivity)
 
 /// Resampling: the weights of the local fit, a `Jet_weighting` (`intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(jet_weighting)

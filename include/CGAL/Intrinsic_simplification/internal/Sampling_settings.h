@@ -41,6 +41,7 @@ struct Sampling_settings
   std::optional<std::size_t> max_band_nodes;
   bool wants_borders = false, wants_cells = false, wants_report = false; // outputs asked for
   std::vector<float> weights; // point_weights, per input point (input order); empty without them
+  double curvature_strength = 0; // curvature_sensitivity: weights (times point_weights) from the surface variation
 };
 
 // What a sampling gives: the samples (indices, in progressive order) and the outputs asked for.
@@ -128,12 +129,22 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
   s.wants_borders = !is_default_parameter<NamedParameters, ip::border_points_t>::value;
   s.wants_cells = !is_default_parameter<NamedParameters, ip::voronoi_cells_t>::value;
   s.wants_report = !is_default_parameter<NamedParameters, ip::density_report_t>::value;
+  if constexpr (!is_default_parameter<NamedParameters, ip::curvature_sensitivity_t>::value) {
+    const double strength = double(get_parameter(np, ip::curvature_sensitivity));
+    if (!(strength >= 0 && strength <= 100))
+      throw Invalid_input(who + "curvature_sensitivity is " + number(strength) +
+                          "; it must be in [0, 100] (0: uniform; the most curved points weigh 1 + it).");
+    s.curvature_strength = strength;
+  }
   // The checker measures Euclidean and k-NN-graph lengths, the weighted sampling guarantees
   // weighted ones: a report would check something else than the result claims (manual, "Weights").
-  if (s.wants_report && !is_default_parameter<NamedParameters, ip::point_weights_t>::value)
-    throw Invalid_input(who + "density_report is not available with point_weights: the report checks Euclidean and "
-                              "graph distances, and the weighted sampling's are integrals of the weights; leave out "
-                              "one of the two (insertion_radii gives the weighted distances).");
+  const bool weighted = !is_default_parameter<NamedParameters, ip::point_weights_t>::value;
+  if (s.wants_report && (weighted || s.curvature_strength > 0))
+    throw Invalid_input(who + "density_report is not available with " +
+                        (weighted ? "point_weights" : "curvature_sensitivity > 0") +
+                        ": the report checks Euclidean and graph distances, and the weighted sampling's are "
+                        "integrals of the weights; leave out one of the two (insertion_radii gives the weighted "
+                        "distances).");
   return s;
 }
 

@@ -4,6 +4,7 @@
 #ifndef CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SAMPLE_POINTS_H
 #define CGAL_INTRINSIC_SIMPLIFICATION_INTERNAL_SAMPLE_POINTS_H
 
+#include <CGAL/Intrinsic_simplification/Curvature_estimation.h>
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
 #include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
 #include <CGAL/Intrinsic_simplification/Farthest_point_sampler_3.h>
@@ -273,6 +274,23 @@ double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& 
   return next().second;
 }
 
+// The speeds of a curvature-sensitive sampling: `curvature_weights()` of the surface variation of
+// the enhanced neighbourhoods, times the point weights if any; all 1 where there are no
+// neighbourhoods (fewer than 9 distinct positions).
+template <class Kernel>
+std::vector<float> curvature_speeds(const std::optional<Enhanced_neighborhoods<Kernel> >& neighborhoods, std::size_t n,
+                                    const Sampling_settings& settings)
+{
+  std::vector<double> variation(n, 0.0);
+  if (neighborhoods)
+    for (std::size_t i = 0; i < n; ++i) variation[i] = neighborhoods->surface_variation(i);
+  const std::vector<double> w = curvature_weights(variation, settings.curvature_strength);
+  std::vector<float> speeds(n);
+  for (std::size_t i = 0; i < n; ++i)
+    speeds[i] = float((std::min)(1e30, settings.weights.empty() ? w[i] : w[i] * double(settings.weights[i])));
+  return speeds;
+}
+
 // Lengths of a density report, computed in the scaled frame, back in user units.
 inline void to_user_units(Density_report& r, const Scaled_frame& frame)
 {
@@ -301,8 +319,12 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
 
   Sampling_result result;
   std::optional<Enhanced_neighborhoods<Kernel> > neighborhoods;
+  const bool curved = settings.curvature_strength > 0;
   Band_plan plan = plan_band<ConcurrencyTag, Kernel>(
-      n, scaled_map, settings, frame, !settings.offset_radius || settings.wants_borders || holes != nullptr, neighborhoods);
+      n, scaled_map, settings, frame, !settings.offset_radius || settings.wants_borders || holes != nullptr || curved,
+      neighborhoods);
+  const std::vector<float> curvature = curved ? curvature_speeds(neighborhoods, n, settings) : std::vector<float>();
+  const std::vector<float>& speeds = curved ? curvature : settings.weights;
   if (settings.wants_borders) {
     result.border.assign(n, false);
     if (neighborhoods)
@@ -310,7 +332,7 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
   }
   if (holes == nullptr) neighborhoods.reset(); // freed before the band is built
   Group_bands<Kernel> bands;
-  build_group_bands<ConcurrencyTag>(bands, n, point_at, plan, frame, settings, settings.weights);
+  build_group_bands<ConcurrencyTag>(bands, n, point_at, plan, frame, settings, speeds);
   // Hole filling: the band built again with the holes' points, each with the smallest ball of
   // the input points (the band's source radius unchanged); the node limit is the input's.
   if (holes != nullptr && neighborhoods) {
@@ -325,10 +347,10 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
       std::vector<double>& radii = plan.prm.radii;
       if (!radii.empty()) radii.resize(n + holes->position.size(), *std::min_element(radii.begin(), radii.end()));
       // A hole point weighs as the input point nearest to it, as a node does.
-      std::vector<float> speeds = settings.weights;
+      std::vector<float> all_speeds = speeds;
       if (!speeds.empty())
-        for (std::size_t k = 0; k < holes->position.size(); ++k) speeds.push_back(settings.weights[holes->nearest[k]]);
-      build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings, speeds);
+        for (std::size_t k = 0; k < holes->position.size(); ++k) all_speeds.push_back(speeds[holes->nearest[k]]);
+      build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings, all_speeds);
     }
   }
   const double farthest_distance = farthest_point_sampling(bands, point_at, n, settings, frame, result);
