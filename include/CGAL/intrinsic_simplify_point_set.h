@@ -110,12 +110,18 @@ metric, lengths being integrals of the weight.
     \cgalParamType{a readable property map from the range's value type to a number, finite and > 0, from 1e-30 to 1e30 (arrival times are floats), for instance a `Point_set_3` property map}
     \cgalParamDefault{`w = 1` everywhere}
   \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::curvature_sensitivity}
+    \cgalParamDescription{curvature-sensitive sampling (paper figure 8): every point weighs `w = 1 + S min(1, c / c95)`, `c` its surface variation (`estimate_surface_variation()`, from the enhanced neighbourhoods the call computes anyway), `c95` the value below which 95 % of the points lie (`curvature_weights()`): samples crowd where the surface bends, up to `(1 + S)^2` times the density of flat parts. Times `point_weights` when both are given; distances are weighted, as with `point_weights`. Not with `density_report` when `S > 0` (user manual, "Curvature-sensitive sampling")}
+    \cgalParamType{`double` `S` in [0, 100]}
+    \cgalParamDefault{0: uniform (the result without it, bit for bit)}
+  \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing, offset_radius, max_offset_radius, max_band_nodes} the offset band (defaults: the grid spacing half the expected output spacing within [0.9 s, 1.5 s], `s` the average spacing of the points; adaptive balls (`adaptive_offset_radii()`) from the uniform radius `r0 = max(2.5 s, 2.5 h / 1.5)` up to `max_offset_radius`, default `2 r0`, reaching each point's enhanced neighbourhood (`Enhanced_neighborhoods`); a given `offset_radius` gives every ball that radius instead; the node limit 16 per input point, at least 10^8) \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii, voronoi_cells, density_report, number_of_band_nodes, border_points} outputs (pass `std::ref(x)`; `border_points` is all false for a set of fewer than 9 distinct positions, where no neighbourhood is computed) \cgalParamNEnd
 \cgalNamedParamsEnd
 
 \throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters
-        (a weight out of range names the point's index and its value; `density_report` with `point_weights`).
+        (a weight out of range names the point's index and its value; `density_report` with `point_weights`
+        or with `curvature_sensitivity` > 0).
 \throws Intrinsic_simplification::Band_size_exceeded when the offset band would be too large.
 */
 template <class ConcurrencyTag, class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters,

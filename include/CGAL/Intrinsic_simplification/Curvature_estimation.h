@@ -66,10 +66,12 @@ simplification of point-sampled surfaces", 2002), as the paper does for its curv
 sampling: `l0 / (l0 + l1 + l2)`, the eigenvalues `l0 <= l1 <= l2` of the weighted covariance of the
 point's enhanced neighbourhood (`Enhanced_neighborhoods`, grown from `k` nearest neighbours).
 
-It is 0 on a plane and at most 1/3; on a smooth surface of principal curvatures `k1`, `k2` it is
-about `(k1^2 + k2^2) r^2 / 64` for a neighbourhood of radius `r` (uniform sampling, the B-spline
-weights), so it grows as the square of the curvature and depends on `k`. At creases and corners
-it is large, where `estimate_jet_curvature()` fits no smooth polynomial.
+It is 0 on a plane and at most 1/3; on a smooth surface it grows as the square of the curvature
+times the neighbourhood's radius, so it depends on `k` and on the local spacing, and it is rough
+on a random sampling: on a spheroid its rank correlation with the exact curvature is 0.45 at
+`k` = 8 and 0.64 at 24, against 0.9999 for `estimate_jet_curvature()` (user manual,
+"Curvature-sensitive sampling"). It is large at creases and corners, where a jet fits no smooth
+polynomial. It costs a fraction of the jets (no fit: a 3x3 eigen-decomposition per step).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 \tparam PointRange a model of `Range` with a `ForwardIterator`
@@ -103,11 +105,11 @@ curvatures of a jet fitted by CGAL's `Monge_via_jet_fitting` to the point and it
 neighbourhood (`Enhanced_neighborhoods`, grown from `k` nearest neighbours), in the points' inverse
 unit.
 
-Unlike `estimate_surface_variation()` it is an estimate of the curvature itself (the inverse of a
-length, 1 on a unit sphere whatever `k`), and it sees saddles and cylinders as they are; where the
-neighbourhood spans a crease it fits the polynomial that bends most, so its value there depends on
-`k`. About 25 times slower than `estimate_surface_variation()` at `k` = 24 (one least-squares fit
-per point).
+Unlike `estimate_surface_variation()` it estimates the curvature itself (the inverse of a
+length: on a spheroid the median relative error is 0.14 % at `k` = 24), and it sees saddles and
+cylinders as they are; where the neighbourhood spans a crease it fits the polynomial that bends
+most, so its value there depends on `k`. It costs one least-squares fit per point: several times
+the surface variation (benchmarks.md, "Curvature estimates").
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
 \tparam PointRange a model of `Range` with a `ForwardIterator`
