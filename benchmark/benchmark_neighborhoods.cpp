@@ -20,6 +20,8 @@
 //                            of the default band for N -> N/100 up to twice it, as the call does
 //   jet k 18, jet k 24       CGAL::jet_estimate_normals, on a copy made before the clock starts
 //   pca k 18                 CGAL::pca_estimate_normals, likewise
+//   surface variation k 8    estimate_surface_variation() (the estimate of curvature_sensitivity)
+//   jet curvature k 24       estimate_jet_curvature(), likewise
 // with CGAL::Parallel_tag, and with CGAL::Sequential_tag too under --sequential.
 // Then the resampling cost: intrinsic_resample_point_set<Parallel_tag> against
 // intrinsic_simplify_point_set<Parallel_tag> (default parameters) at 1 % and 10 % kept, in turn,
@@ -44,6 +46,7 @@
 #include <CGAL/tags.h>
 #include <CGAL/version.h>
 
+#include <CGAL/Intrinsic_simplification/Curvature_estimation.h>
 #include <CGAL/Intrinsic_simplification/Enhanced_neighborhoods.h>
 #include <CGAL/intrinsic_resample_point_set.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
@@ -141,32 +144,21 @@ double default_min_radius(const IS::Enhanced_neighborhoods<K>& nb, std::size_t n
   return IS::internal::simplification_band_parameters(s, s * std::sqrt(double(n) / double(m))).radius;
 }
 
-template <class Tag>
-Measure run_jet(const std::vector<Point>& points, unsigned k, double& kept)
+// Runs `estimate(pairs)`, a CGAL-style estimation writing into the second of (point, value) pairs,
+// on a copy of the points made before the clock starts.
+template <class Value, class Estimate>
+Measure run_on_pairs(const std::vector<Point>& points, const Estimate& estimate, double& kept)
 {
-  std::vector<Point_with_normal> pwn(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) pwn[i].first = points[i];
-  return measure_kept(
-      [&] {
-        CGAL::jet_estimate_normals<Tag>(pwn, k,
-                                        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                                            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
-      },
-      kept);
+  std::vector<std::pair<Point, Value> > pairs(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) pairs[i].first = points[i];
+  return measure_kept([&] { estimate(pairs); }, kept);
 }
 
-template <class Tag>
-Measure run_pca(const std::vector<Point>& points, unsigned k, double& kept)
+template <class Pair>
+auto pair_maps()
 {
-  std::vector<Point_with_normal> pwn(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) pwn[i].first = points[i];
-  return measure_kept(
-      [&] {
-        CGAL::pca_estimate_normals<Tag>(pwn, k,
-                                        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-                                            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>()));
-      },
-      kept);
+  return CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pair>())
+      .normal_map(CGAL::Second_of_pair_property_map<Pair>());
 }
 
 std::string load_cell(const std::vector<double>& others, const std::vector<double>& times)
@@ -218,9 +210,33 @@ void neighborhoods_case(const std::string& title, const std::vector<Point>& poin
         std::vector<double> radii;
         return measure_kept([&] { radii = IS::adaptive_offset_radii(*base, r0, 2 * r0); }, kept);
       });
-    add("jet_estimate_normals k 18", tag_name, [&](double& kept) { return run_jet<Tag>(points, 18, kept); });
-    add("jet_estimate_normals k 24", tag_name, [&](double& kept) { return run_jet<Tag>(points, 24, kept); });
-    add("pca_estimate_normals k 18", tag_name, [&](double& kept) { return run_pca<Tag>(points, 18, kept); });
+    const auto jet = [&](unsigned k) {
+      return [&, k](double& kept) {
+        return run_on_pairs<Vector>(points, [&](auto& pairs) {
+          CGAL::jet_estimate_normals<Tag>(pairs, k, pair_maps<Point_with_normal>());
+        }, kept);
+      };
+    };
+    add("jet_estimate_normals k 18", tag_name, jet(18));
+    add("jet_estimate_normals k 24", tag_name, jet(24));
+    add("pca_estimate_normals k 18", tag_name, [&](double& kept) {
+      return run_on_pairs<Vector>(points, [&](auto& pairs) {
+        CGAL::pca_estimate_normals<Tag>(pairs, 18, pair_maps<Point_with_normal>());
+      }, kept);
+    });
+    typedef std::pair<Point, double> Point_with_value;
+    const auto values = CGAL::Second_of_pair_property_map<Point_with_value>();
+    const auto points_of_pairs = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_value>());
+    add("estimate_surface_variation k 8", tag_name, [&](double& kept) {
+      return run_on_pairs<double>(points, [&](auto& pairs) {
+        IS::estimate_surface_variation<Tag>(pairs, 8, values, points_of_pairs);
+      }, kept);
+    });
+    add("estimate_jet_curvature k 24", tag_name, [&](double& kept) {
+      return run_on_pairs<double>(points, [&](auto& pairs) {
+        IS::estimate_jet_curvature<Tag>(pairs, 24, values, points_of_pairs);
+      }, kept);
+    });
   };
   add_tag(CGAL::Parallel_tag(), "Parallel");
   if (opt.sequential) add_tag(CGAL::Sequential_tag(), "Sequential");

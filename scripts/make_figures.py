@@ -51,7 +51,8 @@ class Context:
         return os.path.join(self.work, name)
 
     def data_file(self, name):
-        path = os.path.join(self.data, name)
+        """A file of CGAL's data set: NAME in points_3/, or meshes/NAME."""
+        path = os.path.join(os.path.dirname(self.data), name) if "/" in name else os.path.join(self.data, name)
         if not os.path.exists(path):
             sys.exit(f"missing {path}: configure the build (cmake) to extract CGAL's data set")
         return path
@@ -129,9 +130,17 @@ def write_ply(path, xyz, normals=None):
 # ---------------------------------------------------------------------------------------------
 # The tool
 
-def run_tool(ctx, inp, out, *options):
+def run_tool(ctx, inp, out, *options, report=True):
     """Runs intrinsic_simplify INPUT -o OUTPUT OPTIONS --report; returns its JSON report.
-    Exit code 3 (written, density report fails) is accepted and said; anything else stops."""
+    Exit code 3 (written, density report fails) is accepted and said; anything else stops.
+    report=False for runs without a density report (weighted ones): returns None."""
+    if not report:
+        command = [ctx.tool, inp, "-o", out, "--seed", str(TOOL_SEED), "--quiet", *options]
+        done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode != 0:
+            sys.exit(f"{' '.join(command)} failed ({done.returncode}):\n{done.stderr[-2000:]}")
+        print(f"  ran: intrinsic_simplify {' '.join(os.path.basename(c) for c in command[1:])}")
+        return None
     report = out + ".json"
     command = [ctx.tool, inp, "-o", out, "--seed", str(TOOL_SEED), "--report", report, *options]
     start = time.time()
@@ -478,6 +487,60 @@ def non_uniform(ctx):
     axes[1][2].set_title(f"(f) a random subset of {len(radar_random):,} points", fontsize=10)
     fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.93, wspace=0.03, hspace=0.15)
     save_figure(ctx, fig, "non_uniform")
+
+
+def surface_variation(points, k=16, block=512):
+    """Per point, l0 / (l0 + l1 + l2) of the covariance of its k nearest neighbours and itself
+    (Pauly et al. 2002, unweighted): an estimate independent of the tool's, for the captions."""
+    p2 = np.einsum("ij,ij->i", points, points)
+    result = np.empty(len(points))
+    for start in range(0, len(points), block):
+        q = points[start:start + block]
+        d2 = np.einsum("ij,ij->i", q, q)[:, None] + p2[None, :] - 2.0 * q @ points.T
+        nearest = np.argpartition(d2, k, axis=1)[:, :k + 1]
+        local = points[nearest] - points[nearest].mean(axis=1)[:, None, :]
+        eigen = np.linalg.eigvalsh(np.einsum("nki,nkj->nij", local, local))
+        result[start:start + block] = eigen[:, 0] / np.maximum(eigen.sum(axis=1), 1e-300)
+    return result
+
+
+@figure
+def curvature(ctx):
+    """CGAL's bunny (its mesh's vertices) simplified to 2 %, uniformly and curvature-sensitively
+    (--curvature 3), as the paper's figure 8; and the input coloured by its surface variation."""
+    inp = ctx.data_file("meshes/bunny00.off")
+    with open(inp) as f:
+        f.readline()
+        n = int(f.readline().split()[0])
+        bunny = np.loadtxt(f, max_rows=n)[:, :3]
+    variation = surface_variation(bunny)
+    runs = {}
+    for label, options in (("uniform", []), ("curvature", ["--curvature", "3"])):
+        out = ctx.work_file(f"bunny_{label}.ply")
+        run_tool(ctx, inp, out, "--percent", "2", *options, report=label == "uniform")
+        xyz, _ = read_points(out)
+        index = np.array([np.argmin(np.linalg.norm(bunny - x, axis=1)) for x in xyz])  # samples are input points
+        spacing = nearest_distances(xyz, xyz, exclude_self=True)
+        bent = variation[index] >= np.quantile(variation, 0.9)
+        flat = variation[index] <= np.quantile(variation, 0.5)
+        runs[label] = xyz
+        print(f"    {label}: {len(bunny)} -> {len(xyz)} points; mean distance to the nearest other sample where the "
+              f"input's surface variation (16 neighbours) is in its top 10 %: {spacing[bent].mean():.5f} "
+              f"({int(bent.sum())} samples), in its lower half: {spacing[flat].mean():.5f} ({int(flat.sum())} samples); "
+              f"ratio {spacing[flat].mean() / spacing[bent].mean():.2f}")
+    fig, axes = new_figure(1, 3, 1200, 520)
+    frame = view_frame(90, 10)
+    a = axes[0]
+    order = np.argsort(variation)
+    colours = plt.get_cmap("viridis")(np.clip(np.sqrt(variation / np.quantile(variation, 0.95)), 0, 1))
+    draw_points(a[0], bunny[order], frame, colours[order], size=0.6, depth_shade=0.3)
+    a[0].set_title(f"(a) input: {len(bunny):,} points, coloured by\nsurface variation (yellow: bends most)", fontsize=10)
+    draw_points(a[1], runs["uniform"], frame, OURS_BLUE, size=6, depth_shade=0.5)
+    a[1].set_title(f"(b) --percent 2: {len(runs['uniform'])} points, uniform", fontsize=10)
+    draw_points(a[2], runs["curvature"], frame, OURS_BLUE, size=6, depth_shade=0.5)
+    a[2].set_title(f"(c) --percent 2 --curvature 3: {len(runs['curvature'])}\npoints, crowded where it bends", fontsize=10)
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.9, wspace=0.03)
+    save_figure(ctx, fig, "curvature")
 
 
 # ---------------------------------------------------------------------------------------------
