@@ -382,3 +382,52 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
   }
   BOOST_TEST(out.empty());
 }
+
+// Hole points only where there is a hole: the gaps of a uniform random sampling (the largest
+// empty disc among N random points is about sqrt(ln N / 8) times the 8-neighbour radius, 1.1 times
+// at 20,000 points) are not holes, and on the sphere with a hole of radius 4 s every hole point lies
+// in that hole. Returns the hole points (without a hole, and outside the hole) at m output points.
+std::pair<std::size_t, std::size_t> hole_points_without_a_hole(std::size_t m)
+{
+  const Sphere_sample sphere = noisy_sphere(20000, 0);
+  const double s = sphere.spacing, small = 4 * s;
+  const Vector small_centre(1, 0, 0);
+  std::vector<Point> holed;
+  for (const Point& p : sphere.clean)
+    if (arc(p, small_centre) >= small) holed.push_back(p);
+  std::size_t outside = 0, inside = 0, anywhere = 0;
+  for (const std::vector<Point>* pts : std::vector<const std::vector<Point>*>{&sphere.clean, &holed}) {
+    std::vector<std::pair<Point, Vector> > out;
+    std::vector<std::size_t> sources;
+    CGAL::intrinsic_resample_point_set<CGAL::Parallel_tag>(
+        *pts, std::back_inserter(out),
+        ISP::combine(ISP::source_indices(std::ref(sources)), CGAL::parameters::number_of_output_points(m)));
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      if (sources[j] != IS::no_source) continue;
+      if (pts == &sphere.clean) ++anywhere;
+      else (arc(out[j].first, small_centre) < small ? inside : outside) += 1;
+    }
+  }
+  std::cout << "sphere, 20000 points -> " << m << ": " << anywhere << " hole points without a hole; with a hole of "
+            << "radius 4 s: " << inside << " in it, " << outside << " elsewhere\n";
+  return {anywhere, outside};
+}
+
+BOOST_AUTO_TEST_CASE(no_hole_points_where_there_is_no_hole)
+{
+  for (std::size_t m : {2000, 4000}) {
+    const auto [anywhere, outside] = hole_points_without_a_hole(m);
+    BOOST_TEST(anywhere == 0u);
+    BOOST_TEST(outside == 0u);
+  }
+}
+
+// Known limit: at 40 % kept the grid is finer (0.9 s) and more nodes are candidates: 2 hole
+// points fall in gaps of the random sampling (16 with a threshold of 1 standard radius instead of
+// Hole_filling.h's 1.25; 0 at 1.5, which no longer fills the hole of radius 4 s at 10 %).
+BOOST_AUTO_TEST_CASE(no_hole_points_where_there_is_no_hole_at_40_percent, *boost::unit_test::expected_failures(1))
+{
+  const auto [anywhere, outside] = hole_points_without_a_hole(8000);
+  BOOST_TEST(anywhere == 0u);
+  BOOST_TEST(outside == 0u);
+}

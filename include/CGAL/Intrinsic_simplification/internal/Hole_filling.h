@@ -36,9 +36,16 @@ nearest input points must surround it on their weighted support plane (no angle 
 successive ones above `max_angle_gap`, as an enhanced neighbourhood; beyond the rim of a border
 or of a scan they all lie on one side) and determine a quadratic jet fitted with the paper's
 B-spline weights; the node is moved onto it when it is the grid node nearest to the point of the
-jet (within half a spacing along every axis), and kept if no input point is within its standard
-radius of the result.
+jet (within half a spacing along every axis), and kept if no input point is within 1.25 times
+its standard radius of the result: a random sampling has gaps wider than its neighbourhoods (the
+largest empty disc among N uniform random points is about sqrt(ln N / 8) times the 8-neighbour
+radius: 1.1 at 20,000 points, 1.3 at 10^6), and they are no holes. The rim of a true hole inflates
+that radius (half its disc is empty), so the factor cannot grow much: on a sphere of 20,000
+points with a hole of radius 4 s (test_resample), 1.5 fills no hole at 10 % kept; 1.25 fills it
+and leaves no hole point in the gaps of the sampling at 10 % and 20 % (2 at 40 %, 16 at factor 1).
 */
+constexpr double empty_disc_factor = 1.25;
+
 template <class Kernel>
 struct Hole_points
 {
@@ -130,9 +137,9 @@ Hole_points<Kernel> hole_points(const std::vector<std::unique_ptr<Band> >& bands
     if (largest_angle_gap(sc.directions) > max_angle_gap) return; // not surrounded: beyond a rim
     const auto [y, n_y] = jet_on_plane(plane, sc.p, weights, 2);
     if ((y - x).cwiseAbs().maxCoeff() > candidates[c].half_spacing) return; // another node is nearer to the jet here
-    const double reach = candidates[c].reach;
+    const double reach = empty_disc_factor * candidates[c].reach;
     for (const auto& q : sc.p)
-      if ((q - y).squaredNorm() <= reach * reach) return; // an input point's neighbourhood reaches it
+      if ((q - y).squaredNorm() <= reach * reach) return; // a gap of the sampling, not a hole
     kept[c] = 1;
     moved[c] = y;
     normal[c] = n_y;
