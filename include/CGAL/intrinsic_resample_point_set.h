@@ -205,6 +205,7 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   is::internal::check_number_of_points(n, function);
   is::internal::Sampling_settings settings = is::internal::sampling_settings(np, n, function);
   is::internal::read_point_weights(points, np, settings);
+  is::internal::read_local_density_bound(points, np, settings);
   const bool fill = choose_parameter(get_parameter(np, is::internal_np::fill_holes), true);
   is::internal::Resampling<Kernel> r = is::internal::resample_points<ConcurrencyTag, Kernel>(
       points, NP_helper::get_const_point_map(points, np), n, settings, fit, std::size_t(k), fill);

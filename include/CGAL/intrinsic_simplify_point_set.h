@@ -41,6 +41,7 @@ std::vector<std::size_t> intrinsic_sample(const PointRange& points, const NamedP
   check_number_of_points(n, function);
   Sampling_settings settings = sampling_settings(np, n, function);
   read_point_weights(points, np, settings);
+  read_local_density_bound(points, np, settings);
   const Scaled_points<PointRange, typename NP_helper::Const_point_map, typename Kernel::Point_3> scaled(
       points, NP_helper::get_const_point_map(points, np), n, settings.who);
   Sampling_result result = sample_points<ConcurrencyTag, Kernel>(scaled, settings, nullptr);

@@ -71,6 +71,25 @@ struct Density_report
   bool coverage_ok = false;           ///< no unreached point and coverage_radius <= rho + coverage_tolerance
   bool neighbors_ok = false;          ///< (b) max_neighbor_distance <= 2 rho + neighbor_tolerance
 
+  /// \name Local bound
+  /// With a bound `rho(p)` per point (`Neighbor_graph_density_checker::operator()()` with local
+  /// bounds, `local_density_bound`), the clauses are local and these fields tell them. `rho` and
+  /// the three tolerances are then those of the largest local bound, `min_separation`,
+  /// `coverage_radius` and `coverage_radius_of_reached_points` stay absolute lengths, and
+  /// `min_close_pair_graph_distance`, `max_neighbor_distance` and `min_neighbor_distance` are NaN
+  /// (the ratios below replace them).
+  /// @{
+  bool local = false;                 ///< the clauses were checked against a local bound
+  double local_rho_scale = 1;         ///< the factor the caller's local bound was multiplied by (`intrinsic_simplify_point_set()`: the largest ratio distance / rho(p) left, as `rho` is the farthest distance left)
+  double min_local_rho = 0;           ///< the smallest local bound of an input point (as checked: times `local_rho_scale`)
+  double max_local_rho = 0;           ///< the largest
+  double min_separation_ratio = 0;    ///< smallest over pairs of samples of their Euclidean distance over the smaller of their bounds (exact when below 2, else +inf)
+  double min_close_pair_graph_ratio = 0; ///< smallest over the close pairs (Euclidean ratio below 1 - 0.02) of their graph distance over the smaller bound (+inf when there is none, or none joined within the bound of the sample searched from)
+  double coverage_ratio = 0;          ///< largest over input points of the graph distance to the nearest sample over the point's bound (+inf if one is unreached)
+  std::size_t number_of_uncovered_points = 0; ///< reached input points farther than their bound `rho(p)` plus its coverage tolerance
+  double max_neighbor_allowance_ratio = 0; ///< largest over neighbouring samples of the smallest over their shared edges `(i, j)` of `d(i) + |ij| + d(j)` over its allowance `rho(i) + rho(j)` plus the neighbour tolerance at their mean: at most 1 where the clause holds
+  /// @}
+
   bool ok() const { return separation_ok && coverage_ok && neighbors_ok; }
   /// The clauses that failed, empty when `ok()`.
   std::string failed_clauses() const
@@ -119,6 +138,17 @@ struct Density_report
     flag("coverage_ok", coverage_ok);
     flag("neighbors_ok", neighbors_ok);
     flag("ok", ok());
+    if (local) { // only then: the report of a constant bound reads as before
+      flag("local", local);
+      num("local_rho_scale", local_rho_scale);
+      num("min_local_rho", min_local_rho);
+      num("max_local_rho", max_local_rho);
+      num("min_separation_ratio", min_separation_ratio);
+      num("min_close_pair_graph_ratio", min_close_pair_graph_ratio);
+      num("coverage_ratio", coverage_ratio);
+      count("number_of_uncovered_points", number_of_uncovered_points);
+      num("max_neighbor_allowance_ratio", max_neighbor_allowance_ratio);
+    }
     o << "}";
     return o.str();
   }
@@ -300,6 +330,18 @@ other sample along the graph instead: 2.6 nodes settled per node there. On the a
 1M -> 10k: 8 close pairs, 2759 nodes settled in 0.5 ms (3.7 ms on a first call, which sets up
 the threads' buffers), against 0.25 s for the whole check.
 
+<b>Local bound</b> (`operator()(samples, point_rho, sample_rho)`): a bound `rho(p)` per input
+point and one per sample (for a sampling of the points, the bound of its point), as a
+farthest point sampling by ratio `distance / rho(p)` guarantees it (user manual, "Local density
+bound"): the Euclidean or graph distance of two samples is at least `(1 - 0.02) min(rho(a),
+rho(b))` (the pairs closer than that in Euclidean distance, found by a search within `2 rho(a)`
+of each sample `a`, are measured along the graph from each, within its own bound); every input
+point `p` is within `rho(p) + tol_c(rho(p))` of a sample along the graph; two neighbouring
+samples whose cells share the edge `(i, j)` are at most `rho(i) + rho(j) + tol_n((rho(i) +
+rho(j)) / 2)` apart along it (a node's bound is the smallest of its points', a sample's own edge
+into another cell uses the sample's bound). The tolerances are the default ones at each local
+bound. With a constant bound every clause is the constant one, and the verdicts the same.
+
 <b>Bad input</b>: without samples coverage fails (every point unreached, `coverage_radius`
 infinite) and the other clauses pass; one sample passes separation (`min_separation` infinite);
 a NaN or negative `rho` fails all three; a sample with a non-finite coordinate is not attached
@@ -438,6 +480,102 @@ public:
                                               r.min_close_pair_graph_distance >= threshold);
     r.coverage_ok = valid_rho && unreached == 0 && r.coverage_radius <= rho + tol.coverage;
     r.neighbors_ok = valid_rho && r.max_neighbor_distance <= 2 * rho + tol.neighbor;
+    return r;
+  }
+
+  /*!
+  Checks `samples` against a local bound (see the class documentation): `point_rho[i]` for input
+  point `i` (input order), `sample_rho[j]` for sample `j`, with the default tolerances at each.
+  A NaN or negative bound fails all three clauses.
+  \throws std::invalid_argument if the sizes do not match the input points and the samples
+  */
+  Density_report operator()(const std::vector<Point_3>& samples, const std::vector<double>& point_rho,
+                            const std::vector<double>& sample_rho) const
+  {
+    if (point_rho.size() != number_of_input_points() || sample_rho.size() != samples.size())
+      throw std::invalid_argument("Neighbor_graph_density_checker: " + std::to_string(point_rho.size()) +
+                                  " point bounds and " + std::to_string(sample_rho.size()) + " sample bounds for " +
+                                  std::to_string(number_of_input_points()) + " input points and " +
+                                  std::to_string(samples.size()) + " samples; give one per point and per sample.");
+    const double inf = std::numeric_limits<double>::infinity();
+    Density_report r;
+    r.local = true;
+    bool valid_rho = true;
+    r.min_local_rho = inf;
+    r.max_local_rho = point_rho.empty() ? 0 : -inf;
+    for (double x : point_rho) {
+      valid_rho = valid_rho && x >= 0; // false for NaN
+      r.min_local_rho = (std::min)(r.min_local_rho, x);
+      r.max_local_rho = (std::max)(r.max_local_rho, x);
+    }
+    for (double x : sample_rho) valid_rho = valid_rho && x >= 0;
+    const Density_tolerances tol = default_tolerances(r.max_local_rho);
+    r.rho = r.max_local_rho;
+    r.tolerance = tol.separation;
+    r.coverage_tolerance = tol.coverage;
+    r.neighbor_tolerance = tol.neighbor;
+    r.k = k_;
+    r.mean_edge_length = mean_edge_length_;
+    r.neighbor_edge_limit = neighbor_edge_limit();
+    r.number_of_input_points = number_of_input_points();
+    r.number_of_samples = samples.size();
+
+    const std::vector<Sample> s = to_samples(samples);
+    const Euclidean_separation euclidean = local_euclidean_separation(s, sample_rho, r.min_separation_ratio);
+    r.min_separation = euclidean.min;
+    r.number_of_close_pairs = euclidean.pairs;
+
+    Attachments att;
+    const States state = propagate(s, att);
+
+    // Coverage per input point, against its own bound.
+    const Stretch_bound b = stretch_bound(k_);
+    double reached_max = 0;
+    std::size_t unreached = 0, uncovered = 0, first_unreached = none, farthest = 0;
+    r.coverage_ratio = 0;
+    for (std::size_t i = 0; i < node_of_point_.size(); ++i) {
+      const std::uint32_t t = node_of_point_[i];
+      const double d = t == none ? inf : distance(state, t);
+      if (d == inf) {
+        if (unreached++ == 0) first_unreached = i;
+        continue;
+      }
+      reached_max = (std::max)(reached_max, d);
+      const double ratio = d / point_rho[i]; // NaN for 0 / 0 (a point on a sample, bound 0): not kept
+      if (ratio > r.coverage_ratio) {
+        r.coverage_ratio = ratio;
+        farthest = i;
+      }
+      uncovered += !(d <= point_rho[i] * (1 + b.relative) + b.coverage_edges * mean_edge_length_);
+    }
+    r.number_of_unreached_points = unreached;
+    r.number_of_uncovered_points = uncovered;
+    r.coverage_radius_of_reached_points = reached_max;
+    r.coverage_radius = unreached > 0 ? inf : reached_max;
+    if (unreached > 0) r.coverage_ratio = inf;
+    r.farthest_point = unreached > 0 ? first_unreached : farthest;
+
+    // Neighbours, each shared edge against its own allowance; a node's bound is its points' smallest.
+    Local_allowance allowance{std::vector<double>(nodes_.size(), inf), sample_rho, 1 + b.relative,
+                              b.neighbor_edges * mean_edge_length_};
+    for (std::size_t i = 0; i < node_of_point_.size(); ++i)
+      if (node_of_point_[i] != none)
+        allowance.node[node_of_point_[i]] = (std::min)(allowance.node[node_of_point_[i]], point_rho[i]);
+    neighbor_pairs(s, state, att, r, &allowance);
+    r.max_neighbor_allowance_ratio = r.number_of_neighbor_pairs > 0 ? r.max_neighbor_distance : 0;
+    r.max_neighbor_distance = r.min_neighbor_distance = std::numeric_limits<double>::quiet_NaN();
+
+    graph_separation(s, att, euclidean.close, 0, 0, r, &sample_rho);
+    r.min_close_pair_graph_ratio = r.min_close_pair_graph_distance;
+    r.min_close_pair_graph_distance = std::numeric_limits<double>::quiet_NaN();
+
+    const double threshold = 1 - separation_relative_tolerance;
+    const bool fewer_than_two = samples.size() < 2 && !std::isnan(r.min_separation);
+    r.separation_proven = valid_rho && (fewer_than_two || r.min_separation_ratio >= threshold);
+    r.separation_ok = r.separation_proven || (valid_rho && !std::isnan(r.min_separation) &&
+                                              r.min_close_pair_graph_ratio >= threshold);
+    r.coverage_ok = valid_rho && unreached == 0 && uncovered == 0;
+    r.neighbors_ok = valid_rho && r.max_neighbor_allowance_ratio <= 1;
     return r;
   }
 
@@ -729,6 +867,84 @@ private:
     return out;
   }
 
+  // The local Euclidean separation: per sample `a` the samples within `2 rho(a)` (k nearest, k
+  // doubled until the k-th is farther); a pair is close when it is nearer than `(1 - tol)
+  // min(rho(a), rho(b))`, found from both its ends. `min_ratio`: the smallest distance over
+  // the smaller bound among the pairs found (every pair whose ratio is below 2 is found from its
+  // end of smaller bound), +inf if none.
+  Euclidean_separation local_euclidean_separation(const std::vector<Sample>& s, const std::vector<double>& rho,
+                                                  double& min_ratio) const
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    min_ratio = inf;
+    Euclidean_separation out;
+    for (const Sample& x : s)
+      if (!x.finite) {
+        out.min = min_ratio = std::numeric_limits<double>::quiet_NaN();
+        return out;
+      }
+    if (s.size() < 2) {
+      out.min = inf;
+      return out;
+    }
+    std::vector<Entry> e;
+    e.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
+    Tree tree;
+    if (parallel_) {
+#ifdef CGAL_LINKED_WITH_TBB
+      tree.build<CGAL::Parallel_tag>(e);
+#endif
+    } else
+      tree.build<CGAL::Sequential_tag>(e);
+    struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
+    const Positions pos{e};
+    const double keep = 1 - separation_relative_tolerance;
+    std::vector<double> nearest(e.size()), ratio(e.size());
+    std::vector<std::size_t> partners(e.size(), 0);
+    for_each(e.size(), [&](std::size_t t) {
+      const double ra = rho[e[t].i], reach2 = 4 * ra * ra;
+      std::vector<std::uint32_t> idx;
+      std::vector<double> d2;
+      int found = 0;
+      for (int k = 8;; k *= 2) {
+        const int want = int((std::min)(std::size_t(k), e.size() - 1));
+        idx.resize(std::size_t(want));
+        d2.resize(std::size_t(want));
+        found = tree.nearest(pos, e[t].p, want, idx.data(), d2.data(), std::uint32_t(t));
+        if (found < want || std::size_t(want) == e.size() - 1 || !(d2[std::size_t(found) - 1] < reach2)) break;
+      }
+      nearest[t] = found > 0 ? d2[0] : inf;
+      ratio[t] = inf;
+      for (int j = 0; j < found && d2[std::size_t(j)] < reach2; ++j) {
+        const double m = (std::min)(ra, rho[e[idx[std::size_t(j)]].i]), d = std::sqrt(d2[std::size_t(j)]);
+        ratio[t] = (std::min)(ratio[t], d / m);
+        partners[t] += d < keep * m;
+      }
+    });
+    out.min = std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
+    min_ratio = *std::min_element(ratio.begin(), ratio.end());
+    std::size_t ends = 0;
+    for (std::size_t t = 0; t < e.size(); ++t)
+      if (partners[t] > 0) {
+        out.close.push_back(e[t].i);
+        ends += partners[t];
+      }
+    out.pairs = ends / 2;
+    std::sort(out.close.begin(), out.close.end());
+    return out;
+  }
+
+  // The allowances of the local neighbour clause: per node its bound, per sample its own, and the
+  // shared edge (i, j) allowed `relative (rho(i) + rho(j)) + edges`.
+  struct Local_allowance
+  {
+    std::vector<double> node;
+    const std::vector<double>& sample;
+    double relative, edges;
+    double operator()(double a, double b) const { return relative * (a + b) + edges; }
+  };
+
   struct Target // a close sample attached to a node
   {
     std::uint32_t node, sample;
@@ -743,6 +959,7 @@ private:
     std::size_t per;                      // attachments per sample
     double threshold2;                    // squared Euclidean distance below which two samples are a close pair
     double bound;                         // no node farther than this along the graph is settled
+    const std::vector<double>* rho;       // local: per sample its bound (its search's bound, its pairs' thresholds); else null
   };
   struct Search_buffers // a thread's, reused from search to search
   {
@@ -752,9 +969,11 @@ private:
 
   // The separation along the graph of the close pairs: from each sample of `close`, a bounded
   // search (below) for the nearest sample along the graph among those closer than `threshold`
-  // in Euclidean distance; the smallest found and the nodes settled go to `r`.
+  // in Euclidean distance; the smallest found and the nodes settled go to `r`. With `rho` (local)
+  // the thresholds and bounds are the samples' own, and the smallest is a ratio (see below).
   void graph_separation(const std::vector<Sample>& s, const Attachments& att, const std::vector<std::uint32_t>& close,
-                        double threshold, double bound, Density_report& r) const
+                        double threshold, double bound, Density_report& r,
+                        const std::vector<double>* rho = nullptr) const
   {
     r.min_close_pair_graph_distance = std::numeric_limits<double>::infinity();
     r.number_of_separation_visits = 0;
@@ -774,7 +993,7 @@ private:
     });
     std::vector<std::uint64_t> is_target((nodes_.size() + 63) / 64, 0); // a bit per node: most settled nodes are not
     for (const Target& x : targets) is_target[x.node / 64] |= std::uint64_t(1) << (x.node % 64);
-    const Close_pair_search search{s, att, targets, is_target, per, threshold > 0 ? threshold * threshold : 0, bound};
+    const Close_pair_search search{s, att, targets, is_target, per, threshold > 0 ? threshold * threshold : 0, bound, rho};
 
     internal::Per_thread<Search_buffers> buffers;
     std::vector<double> nearest(close.size());
@@ -792,7 +1011,9 @@ private:
   // it than the threshold in Euclidean distance, +inf if farther than the bound: Dijkstra from
   // i's attachments (its node at length 0 for an input point, and so from that node), which
   // stops when its frontier passes the bound or the nearest such sample met; `visits` counts
-  // the nodes it settles.
+  // the nodes it settles. Local: the bound is i's, a pair (i, x) is close below (1 - tol)
+  // min(rho(i), rho(x)), and what is returned is the smallest graph distance over that minimum,
+  // the search stopping once its frontier over rho(i) passes it (no later pair can be lower).
   double nearest_close_sample_along_graph(const Close_pair_search& q, std::uint32_t i, Search_buffers& b,
                                           std::size_t& visits) const
   {
@@ -800,8 +1021,11 @@ private:
     const auto later = [](const Entry_of_heap& x, const Entry_of_heap& y) { return x > y; }; // a min-heap, ties by node
     b.distance.clear();
     b.heap.clear();
+    const bool local = q.rho != nullptr;
+    const double unit = local ? (*q.rho)[i] : 1.0, bound = local ? (*q.rho)[i] : q.bound;
+    const double keep = 1 - separation_relative_tolerance;
     const auto reach = [&](std::uint32_t t, double d) {
-      if (!(d <= q.bound)) return;
+      if (!(d <= bound)) return;
       double& dt = b.distance[t];
       if (d < dt) {
         dt = d;
@@ -815,7 +1039,7 @@ private:
     visits = 0;
     while (!b.heap.empty()) {
       const Entry_of_heap top = b.heap.front();
-      if (!(top.first < nearest)) break; // any other sample met from here on is farther
+      if (!(top.first / unit < nearest)) break; // any other sample met from here on is farther
       std::pop_heap(b.heap.begin(), b.heap.end(), later);
       b.heap.pop_back();
       const double d = top.first;
@@ -825,13 +1049,21 @@ private:
       if ((q.is_target[t / 64] >> (t % 64)) & 1u) {
         auto x = std::lower_bound(q.targets.begin(), q.targets.end(), t,
                                   [](const Target& a, std::uint32_t node) { return a.node < node; });
-        for (; x != q.targets.end() && x->node == t; ++x)
-          if (x->sample != i && squared_distance(q.samples[i].p, q.samples[x->sample].p) < q.threshold2)
-            nearest = (std::min)(nearest, d + double(x->length));
+        for (; x != q.targets.end() && x->node == t; ++x) {
+          if (x->sample == i) continue;
+          const double d2 = squared_distance(q.samples[i].p, q.samples[x->sample].p);
+          if (!local) {
+            if (d2 < q.threshold2) nearest = (std::min)(nearest, d + double(x->length));
+          } else {
+            const double m = (std::min)(unit, (*q.rho)[x->sample]), g = d + double(x->length);
+            if (d2 < keep * keep * m * m && g <= bound) nearest = (std::min)(nearest, g / m);
+          }
+        }
       }
       for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) reach(knn_[e], d + double(knn_length_[e]));
       for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) reach(extra_[e], d + double(extra_length_[e]));
     }
+    if (local) return nearest;
     return nearest <= q.bound ? nearest : std::numeric_limits<double>::infinity();
   }
 
@@ -976,8 +1208,10 @@ private:
   }
 
   // Neighbour pairs and their distances, over the edges between cells (each once) and the edges
-  // of the samples into other cells.
-  void neighbor_pairs(const std::vector<Sample>& s, const States& state, const Attachments& att, Density_report& r) const
+  // of the samples into other cells. With `allow` (local) each edge's estimate is over its
+  // allowance, and the report's neighbour distances are these ratios.
+  void neighbor_pairs(const std::vector<Sample>& s, const States& state, const Attachments& att, Density_report& r,
+                      const Local_allowance* allow = nullptr) const
   {
     typedef internal::Distance_per_key<std::uint64_t> Pairs;
     const double inf = std::numeric_limits<double>::infinity();
@@ -1004,7 +1238,9 @@ private:
           auto visit = [&](std::uint32_t j, float l) {
             if (j <= t || double(l) > gap) return;
             const std::uint32_t lj = sample(state, j);
-            if (lj != lt && lj != none) offer(pairs, lt, lj, dt + double(l) + distance(state, j));
+            if (lj == lt || lj == none) return;
+            const double est = dt + double(l) + distance(state, j);
+            offer(pairs, lt, lj, allow ? est / (*allow)(allow->node[t], allow->node[j]) : est);
           };
           for (std::size_t e = 0; e < kk_; ++e) visit(knn_[t * kk_ + e], knn_length_[t * kk_ + e]);
           for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) visit(extra_[e], extra_length_[e]);
@@ -1021,7 +1257,8 @@ private:
         const std::uint32_t t = att.node[i * per + e], lt = sample(state, t);
         if (lt != std::uint32_t(i) && double(att.length[i * per + e]) <= gap) {
           const std::uint64_t a = (std::min)(std::uint32_t(i), lt), b = (std::max)(std::uint32_t(i), lt);
-          list.emplace_back((a << 32) | b, double(att.length[i * per + e]) + distance(state, t));
+          const double est = double(att.length[i * per + e]) + distance(state, t);
+          list.emplace_back((a << 32) | b, allow ? est / (*allow)(allow->sample[i], allow->node[t]) : est);
         }
       }
     sort(list.begin(), list.end(), [](const std::pair<std::uint64_t, double>& x, const std::pair<std::uint64_t, double>& y) {

@@ -9,6 +9,7 @@
 #include <CGAL/Intrinsic_simplification/errors.h>
 #include <CGAL/Intrinsic_simplification/internal/Point_components.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/tags.h>
 
 
@@ -50,11 +51,21 @@ paper keeps the Voronoi vertices in that heap; they are the local maxima of this
 top is the same; tiles of nodes adjacent in memory make the update a short scan instead of one heap
 operation per changed node.) Insertion radii never increase: times only go down.
 
+<b>Local scales</b> (`set_point_scales()`): with a scale `rho(p) > 0` per input point (a locally
+varying density bound), points are taken in the order of their ratio `distance / rho(p)` instead:
+the top of the heap is the point of largest ratio, and `next_insertion_ratio()` is that ratio.
+A ratio only goes down as samples are added (distances only go down, scales are fixed), so every
+prefix of the samples is a farthest point sampling in ratio, and a sample `b` inserted at ratio
+`x` is at distance at least `x rho(b)` from the earlier samples. Insertion radii stay distances
+(they may then increase from one sample to the next). Without scales the order is the distance's,
+as before: the scales cost nothing when unset.
+
 Each connected component of the domain receives samples: while one has none, it is infinitely
 far, and the next sample is a random point (from `seed`) of the largest such component.
 
 Memory: the solver's (16 bytes per node), and per input point 25 bytes (its index, its offset from
-its home node and its distance in single precision, its cell, its place in the tile) and a bit.
+its home node and its distance in single precision, its cell, its place in the tile) and a bit;
+8 bytes more with scales.
 
 \tparam Domain a model of `FastMarchingDomain` with `home_node(i)` and `number_of_input_points()`
         (for instance `Offset_band_grid_3`)
@@ -111,7 +122,30 @@ public:
   const std::vector<Sample>& samples() const { return samples_; }
   const Solver& solver() const { return fmm_; }
 
-  /// The largest distance from an input point to the samples (infinity while a component has none).
+  /*!
+  Sets the scale `rho(i) > 0` of every input point `i` (`scales[i]`, one per input point of the
+  domain, in its order; finite): points are then taken by largest `distance / rho` (see the class
+  documentation). The division is exact enough that `next_insertion_ratio() < 1` if and only if
+  the next point's distance is below its scale, and a constant scale gives the order of no
+  scales, bit for bit. Call it before the first insertion.
+  \pre `samples().empty()`, `scales.size() == domain.number_of_input_points()`, every scale finite and > 0
+  */
+  void set_point_scales(std::vector<double> scales)
+  {
+    CGAL_precondition(samples_.empty() && scales.size() == point_of_slot_.size());
+    scale_.resize(scales.size());
+    for (std::uint32_t k = 0; k < point_of_slot_.size(); ++k) {
+      CGAL_precondition(scales[point_of_slot_[k]] > 0 && std::isfinite(scales[point_of_slot_[k]]));
+      scale_[k] = scales[point_of_slot_[k]];
+    }
+    // Tiles enter the heap at their first refresh: none has yet, no key to redo.
+  }
+  bool has_point_scales() const { return !scale_.empty(); }
+  /// The scale of input point `i` (1 without scales).
+  double point_scale(std::size_t i) const { return scale_.empty() ? 1.0 : scale_[slot_of_point(i)]; }
+
+  /// The largest distance from an input point to the samples (infinity while a component has none);
+  /// with scales, the largest ratio `distance / rho`.
   Time farthest_distance() const
   {
     if (!components_.all_sampled()) return Solver::infinity();
@@ -125,6 +159,21 @@ public:
   documentation), so this is the largest distance from an input point to the samples.
   */
   Time next_insertion_radius()
+  {
+    if (!components_.all_sampled()) return Solver::infinity();
+    if (farthest_.empty()) return Time(0);
+    verify_top();
+    const Entry top = farthest_.top();
+    return is_sample_[point_of_slot_[top.slot]] ? Time(0) : Time(distance_[top.slot]);
+  }
+
+  /*!
+  The ratio `distance / rho` of the next sample, which `insert_next()` would insert (the largest
+  over the input points; below 1 when every point is within its scale of a sample): infinity
+  while a component has no sample, 0 when every input point is at distance 0 from the samples.
+  Without scales, `next_insertion_radius()`.
+  */
+  Time next_insertion_ratio()
   {
     if (!components_.all_sampled()) return Solver::infinity();
     if (farthest_.empty()) return Time(0);
@@ -159,7 +208,7 @@ public:
       verify_top();
       const Entry top = farthest_.top();
       s.point = point_of_slot_[top.slot];
-      s.insertion_radius = top.t;
+      s.insertion_radius = Time(distance_[top.slot]); // top.t without scales
       if (!(top.t > 0) || is_sample_[s.point]) return nullptr;
     }
     is_sample_[s.point] = true;
@@ -197,7 +246,8 @@ public:
     return fmm_.memory_bytes() + is_sample_.capacity() / 8 + components_.memory_bytes() +
            point_of_slot_.capacity() * sizeof(std::uint32_t) + offset_.capacity() * sizeof(offset_[0]) +
            node_in_tile_.capacity() + (distance_.capacity() + cell_.capacity()) * 4 + tile_first_slot_.capacity() * sizeof(std::uint32_t) +
-           tile_handle_.capacity() * (sizeof(Handle) + 2 + 48); // + heap node, as allocated by Boost.Heap
+           tile_handle_.capacity() * (sizeof(Handle) + 2 + 48) + // + heap node, as allocated by Boost.Heap
+           scale_.capacity() * sizeof(double);
   }
   /// Total number of node visits over all insertions (`Fast_marching_3::sweep()` may visit a node
   /// again when its time drops a second time).
@@ -325,6 +375,15 @@ private:
   }
   Point_3 point_at_slot(std::uint32_t slot) const { return point_at(slot, home_of_slot(slot, tile_of_slot(slot))); }
 
+  // The key of the point at `slot` in the heap: its distance, over its scale when there are scales.
+  // Double division of a float: distinct distances keep distinct keys under one scale (their
+  // relative gap, 2^-24 or more, exceeds the rounding's), and a key is below 1 exactly when the
+  // distance is below the scale (IEEE division is correctly rounded and monotone).
+  Time key(std::uint32_t slot) const
+  {
+    return scale_.empty() ? Time(distance_[slot]) : Time(distance_[slot]) / Time(scale_[slot]);
+  }
+
   // The farthest point of a tile with at least one (the smallest slot on ties, as the heap order).
   // A point's distance is the smallest over the fronts that reached its home node: the node's
   // newest anchor may lie farther from the point than an earlier one.
@@ -338,7 +397,8 @@ private:
         distance_[k] = t;
         cell_[k] = fmm_.label(home);
       }
-      if (Time(distance_[k]) > best.t) best = Entry{Time(distance_[k]), k};
+      const Time kt = key(k);
+      if (kt > best.t) best = Entry{kt, k};
     }
     return best;
   }
@@ -392,6 +452,7 @@ private:
   std::vector<std::uint8_t> node_in_tile_;        // per point in tile order: its home node's place in the tile
   std::vector<float> distance_;                   // per point in tile order: its distance to the samples
   std::vector<std::uint32_t> cell_;               // per point in tile order: the label of its nearest sample
+  std::vector<double> scale_;                     // per point in tile order: its scale rho; empty without scales
   internal::Point_components<Domain> components_;
 };
 

@@ -16,6 +16,7 @@ namespace internal_np {
 // Tags of the package's own named parameters (kept out of CGAL::parameters, where a later CGAL
 // may add the same names).
 enum density_bound_t { density_bound };
+enum local_density_bound_t { local_density_bound };
 enum grid_spacing_t { grid_spacing };
 enum offset_radius_t { offset_radius };
 enum max_offset_radius_t { max_offset_radius };
@@ -58,6 +59,8 @@ namespace parameters {
 
 /// Density bound rho > 0: sampling stops once the farthest distance is below it.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_bound)
+/// A readable property map from the range's value type to a length rho(p) > 0, a density bound per point: sampling stops once every point is within its rho of a sample (`intrinsic_simplify_point_set()`).
+CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(local_density_bound)
 /// Grid spacing h of the offset band.
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(grid_spacing)
 /// Radius r of the offset balls.

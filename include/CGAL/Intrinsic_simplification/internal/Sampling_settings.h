@@ -35,12 +35,14 @@ struct Sampling_settings
   std::size_t target = 0;     // how many samples at most
   bool has_target = true;     // a size or a percentage (given, or the default 10 % without rho) stops it
   std::optional<double> rho;  // density_bound
+  bool local_bound = false;   // local_density_bound given (its values: local_rho)
   unsigned int seed = 42;     // random_seed
   std::function<bool(double)> callback;
   std::optional<double> grid_spacing, offset_radius, max_offset_radius;
   std::optional<std::size_t> max_band_nodes;
   bool wants_borders = false, wants_cells = false, wants_report = false; // outputs asked for
   std::vector<float> weights; // point_weights, per input point (input order); empty without them
+  std::vector<double> local_rho; // local_density_bound, per input point (input order, caller's units); empty without it
 };
 
 // What a sampling gives: the samples (indices, in progressive order) and the outputs asked for.
@@ -91,18 +93,24 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
       throw Invalid_input(who + "density_bound is " + number(rho) + "; it must be finite and > 0.");
     s.rho = rho;
   }
+  s.local_bound = !is_default_parameter<NamedParameters, ip::local_density_bound_t>::value;
+  // One bound or the other: a point would have two, and which one stops is not the caller's to guess.
+  if (s.rho && s.local_bound)
+    throw Invalid_input(who + "density_bound and local_density_bound are both given; give one: a constant "
+                              "local_density_bound is density_bound.");
+  const bool has_bound = s.rho || s.local_bound;
   s.target = n;
   if (has_size) {
     const double m = double(choose_parameter(get_parameter(np, CGAL::internal_np::number_of_output_points), 0));
     if (!(m >= 1)) throw Invalid_input(who + "number_of_output_points is " + number(m) + "; it must be >= 1.");
     s.target = std::size_t((std::min)(m, double(n)));
-  } else if (has_percentage || !s.rho) {
+  } else if (has_percentage || !has_bound) {
     const double pct = choose_parameter(get_parameter(np, CGAL::internal_np::select_percentage), 10.0);
     if (!(pct > 0 && pct <= 100))
       throw Invalid_input(who + "select_percentage is " + number(pct) + "; it must be in (0, 100].");
     s.target = (std::max)(std::size_t(1), std::size_t(std::llround(double(n) * pct / 100.0)));
   }
-  s.has_target = has_size || has_percentage || !s.rho;
+  s.has_target = has_size || has_percentage || !has_bound;
   s.callback = choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
   s.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
 
@@ -158,6 +166,28 @@ void read_point_weights(const PointRange& points, const NamedParameters& np, Sam
       weights.push_back(float(w));
     }
     s.weights = std::move(weights);
+  }
+}
+
+// The local density bounds of `local_density_bound` read into `s.local_rho`, one per point of the
+// range, in input order, each checked finite and > 0 (doubles: a constant bound is density_bound
+// bit for bit).
+template <class PointRange, class NamedParameters>
+void read_local_density_bound(const PointRange& points, const NamedParameters& np, Sampling_settings& s)
+{
+  namespace ip = Intrinsic_simplification::internal_np;
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, ip::local_density_bound_t>::value) {
+    const auto rho_map = CGAL::parameters::get_parameter(np, ip::local_density_bound);
+    std::vector<double> rho;
+    std::size_t i = 0;
+    for (auto it = points.begin(); it != points.end(); ++it, ++i) {
+      const double r = double(get(rho_map, *it));
+      if (!(r > 0 && std::isfinite(r)))
+        throw Invalid_input(s.who + "local_density_bound: the bound of point " + std::to_string(i) + " is " + number(r) +
+                            "; every bound must be a finite length > 0: give that point one.");
+      rho.push_back(r);
+    }
+    s.local_rho = std::move(rho);
   }
 }
 

@@ -109,10 +109,13 @@ Band_plan plan_band(std::size_t n, const PointMap& scaled_map, const Sampling_se
     if (!(s > 0))
       throw Invalid_input(who + std::to_string(n) + " points at fewer than 7 distinct positions: the default offset "
                                 "band needs 7 to estimate the spacing; give both grid_spacing and offset_radius.");
-    // The expected output spacing: s times the square root of the size ratio, or rho.
-    double output_spacing = settings.has_target ? s * std::sqrt(double(n) / double(settings.target))
-                                                : to_frame(*settings.rho);
-    if (settings.rho) output_spacing = (std::min)(output_spacing, to_frame(*settings.rho));
+    // The expected output spacing: s times the square root of the size ratio, or rho (the
+    // smallest local rho: the grid serves the finest cells; a constant one is density_bound).
+    const std::optional<double> rho = settings.local_rho.empty()
+        ? settings.rho
+        : std::optional<double>(*std::min_element(settings.local_rho.begin(), settings.local_rho.end()));
+    double output_spacing = settings.has_target ? s * std::sqrt(double(n) / double(settings.target)) : to_frame(*rho);
+    if (rho) output_spacing = (std::min)(output_spacing, to_frame(*rho));
     prm = simplification_band_parameters(s, output_spacing,
                                          given_spacing ? std::optional<double>(to_frame(*settings.grid_spacing))
                                                        : std::nullopt);
@@ -216,12 +219,15 @@ void build_group_bands(Group_bands<Kernel>& result, std::size_t total, const Poi
 
 // Farthest point sampling over the groups' bands: while a component has no sample, a point of the
 // largest such; then the group of the farthest point. Before every insertion: the target not
-// reached, the density bound not reached, and the callback not refusing. Fills the result's
-// indices, radii and (when asked for) cells of the n input points; returns the farthest distance
-// left (scaled frame).
+// reached, the density bound not reached, and the callback not refusing. With `local_rho` (per
+// point of the bands, scaled frame; else empty) the samplers take points by distance over local
+// rho, and the bound is reached when every ratio is below 1. Fills the result's indices, radii
+// and (when asked for) cells of the n input points; returns the farthest distance left (scaled
+// frame), or with `local_rho` the largest ratio left.
 template <class Kernel, class PointAt>
 double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& point_at, std::size_t n,
-                               const Sampling_settings& settings, const Scaled_frame& frame, Sampling_result& result)
+                               const Sampling_settings& settings, const Scaled_frame& frame, Sampling_result& result,
+                               const std::vector<double>& local_rho = {})
 {
   typedef Farthest_point_sampler_3<typename Group_bands<Kernel>::Band> Sampler;
   const std::size_t number_of_groups = bands.bands.size();
@@ -230,6 +236,12 @@ double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& 
     samplers.push_back(std::make_unique<Sampler>(
         *bands.bands[g], [&, g](std::size_t j) { return point_at(bands.global(g, j)); },
         settings.seed + 0x9E3779B9u * unsigned(g))); // the seed itself for the first group
+  if (!local_rho.empty())
+    for (std::size_t g = 0; g < number_of_groups; ++g) {
+      std::vector<double> scales(bands.bands[g]->number_of_input_points());
+      for (std::size_t j = 0; j < scales.size(); ++j) scales[j] = local_rho[bands.global(g, j)];
+      samplers[g]->set_point_scales(std::move(scales));
+    }
 
   const auto next = [&]() -> std::pair<std::size_t, double> {
     std::size_t best = number_of_groups, best_size = 0;
@@ -240,7 +252,7 @@ double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& 
     if (best != number_of_groups) return {best, std::numeric_limits<double>::infinity()};
     double radius = -1;
     for (std::size_t g = 0; g < number_of_groups; ++g) {
-      const double t = double(samplers[g]->next_insertion_radius());
+      const double t = double(samplers[g]->next_insertion_ratio()); // the radius without local rho
       if (t > radius) best = g, radius = t;
     }
     return {best, radius};
@@ -252,7 +264,7 @@ double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& 
     const std::size_t done = result.indices.size();
     if (done >= settings.target) break;
     const auto [g, radius] = next();
-    if (!(radius > 0) || (settings.rho && radius < rho)) break;
+    if (!(radius > 0) || (settings.rho && radius < rho) || (!local_rho.empty() && radius < 1)) break;
     if (callback && !callback(double(done) / double(settings.target))) break;
     const auto* sample = samplers[g]->insert_next();
     CGAL_assertion(sample != nullptr);
@@ -280,6 +292,29 @@ inline void to_user_units(Density_report& r, const Scaled_frame& frame)
                     &r.neighbor_edge_limit, &r.min_separation, &r.min_close_pair_graph_distance, &r.coverage_radius,
                     &r.coverage_radius_of_reached_points, &r.max_neighbor_distance, &r.min_neighbor_distance})
     *v = frame.to_user(*v);
+  r.min_local_rho = frame.to_user(r.min_local_rho);
+  r.max_local_rho = frame.to_user(r.max_local_rho);
+}
+
+// The local density bound of the n input points and the holes' points (each that of its nearest
+// input point, as its weight), in the scaled frame; empty without one.
+template <class Kernel>
+std::vector<double> local_rho_in_frame(const Sampling_settings& settings, std::size_t n, const Scaled_frame& frame,
+                                       const Hole_points<Kernel>* holes)
+{
+  std::vector<double> rho;
+  if (settings.local_rho.empty()) return rho;
+  rho.reserve(n + (holes ? holes->position.size() : 0));
+  for (std::size_t i = 0; i < n; ++i) {
+    rho.push_back(frame.to_frame(settings.local_rho[i])); // times a power of 2: exact unless out of range
+    if (!(rho.back() > 0 && std::isfinite(rho.back())))
+      throw Invalid_input(settings.who + "local_density_bound: the bound of point " + std::to_string(i) + ", " +
+                          number(settings.local_rho[i]) + ", is out of the range of doubles once the points are " +
+                          "scaled to a unit box: give bounds closer to the points' extent.");
+  }
+  if (holes)
+    for (std::size_t k = 0; k < holes->position.size(); ++k) rho.push_back(rho[holes->nearest[k]]);
+  return rho;
 }
 
 // The samples (input indices, in progressive order) of the n points of a range, with the outputs
@@ -331,15 +366,24 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
       build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings, speeds);
     }
   }
-  const double farthest_distance = farthest_point_sampling(bands, point_at, n, settings, frame, result);
+  const std::vector<double> local_rho = local_rho_in_frame(settings, n, frame, holes);
+  const double farthest_distance = farthest_point_sampling(bands, point_at, n, settings, frame, result, local_rho);
   result.band_nodes = bands.nodes;
   bands.bands.clear(); // freed before the check
   if (settings.wants_report) {
     std::vector<Point_3> samples;
     for (std::size_t i : result.indices) samples.push_back(point_at(i));
     typedef Neighbor_graph_density_checker<Kernel> Checker;
-    result.report = Checker(boost::irange<std::size_t>(0, n), scaled_map, Checker::default_k, ConcurrencyTag())(
-        samples, farthest_distance);
+    const Checker checker(boost::irange<std::size_t>(0, n), scaled_map, Checker::default_k, ConcurrencyTag());
+    if (local_rho.empty())
+      result.report = checker(samples, farthest_distance);
+    else { // the claim: every local rho times the largest ratio left (as the farthest distance left)
+      std::vector<double> point_rho(local_rho.begin(), local_rho.begin() + std::ptrdiff_t(n)), sample_rho;
+      for (double& r : point_rho) r *= farthest_distance;
+      for (std::size_t i : result.indices) sample_rho.push_back(local_rho[i] * farthest_distance);
+      result.report = checker(samples, point_rho, sample_rho);
+      result.report.local_rho_scale = farthest_distance;
+    }
     to_user_units(result.report, frame);
   }
   return result;
