@@ -106,6 +106,11 @@ metric, lengths being integrals of the weight.
   \cgalParamNBegin{random_seed} the seed of the first sample; default 42: results are reproducible bit for bit \cgalParamNEnd
   \cgalParamNBegin{callback} `std::function<bool(double)>` called with the progress in [0, 1]; returning false stops with a valid progressive prefix \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound} stop when the farthest distance falls below rho; with a size, whichever comes first \cgalParamNEnd
+  \cgalParamNBegin{Intrinsic_simplification::parameters::local_density_bound}
+    \cgalParamDescription{a density bound `rho(p)` per point: points are taken by largest ratio `d(p) / rho(p)` of their distance to the samples over their bound, and sampling stops once every ratio is below 1 (with a size or a percentage, whichever comes first). With `R` the largest ratio left: a sample `b` is at least `R rho(b)` from every earlier sample (so every pair at least `R min(rho(a), rho(b))` apart), every input point `p` within `R rho(p)` of a sample, and two samples whose cells share a boundary point `x` at most `2 R rho(x)` apart; `density_report` checks these local clauses, and `insertion_radii` stay distances, which may then increase (user manual, "Local density bound"). A constant map gives the result of `density_bound` with that value bit for bit. Not with `density_bound`; with `point_weights`, weighted lengths}
+    \cgalParamType{a readable property map from the range's value type to a number, finite and > 0, in the points' units (for instance a `Point_set_3` property map)}
+    \cgalParamDefault{none: the bound, if any, is `density_bound`}
+  \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::point_weights}
     \cgalParamDescription{the weight `w` of every point: the speed of the front (`Offset_band_grid_3::set_point_speeds()`), each band node taking the weight of its nearest input point. Distances are then integrals of `w` along the path, and so are rho, `density_bound` and `insertion_radii`: samples crowd where `w` is large, a region of weight 2 getting about 4 times the samples per area of a region of weight 1. Weights all equal to one give the unweighted result bit for bit. Not with `density_report`, whose distances are unweighted (user manual, "Weights")}
     \cgalParamType{a readable property map from the range's value type to a number, finite and > 0, from 1e-30 to 1e30 (arrival times are floats), for instance a `Point_set_3` property map}
@@ -116,7 +121,8 @@ metric, lengths being integrals of the weight.
 \cgalNamedParamsEnd
 
 \throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters
-        (a weight out of range names the point's index and its value; `density_report` with `point_weights`).
+        (a weight or a local bound out of range names the point's index and its value; `density_report` with
+        `point_weights`; `density_bound` with `local_density_bound`).
 \throws Intrinsic_simplification::Band_size_exceeded when the offset band would be too large.
 */
 template <class ConcurrencyTag, class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters,
