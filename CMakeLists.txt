@@ -107,6 +107,19 @@ if(INTRINSIC_SIMPLIFICATION_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
+# The HTML manual, when doxygen is found: `cmake --build build --target doc` runs it on
+# doc/Intrinsic_simplification/Doxyfile from the source root, into build/doc/html; any warning fails
+# the target (WARN_AS_ERROR in the Doxyfile). Not in `all`; scripts/test.sh builds it, so CI does.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(_doxyfile "${CMAKE_CURRENT_BINARY_DIR}/doc/Doxyfile")
+  file(WRITE "${_doxyfile}" "@INCLUDE = ${CMAKE_CURRENT_SOURCE_DIR}/doc/Intrinsic_simplification/Doxyfile\n"
+                            "OUTPUT_DIRECTORY = ${CMAKE_CURRENT_BINARY_DIR}/doc\n")
+  add_custom_target(doc COMMAND "${DOXYGEN_EXECUTABLE}" "${_doxyfile}"
+                    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                    COMMENT "Doxygen: ${CMAKE_CURRENT_BINARY_DIR}/doc/html/index.html" VERBATIM)
+endif()
+
 # Installation: headers and a CMake package config, so that
 #   find_package(Intrinsic_simplification) + target_link_libraries(app CGAL::Intrinsic_simplification)
 # works after `cmake --install`.

@@ -3,6 +3,7 @@
 # with AddressSanitizer + UndefinedBehaviorSanitizer (-O1, see INTRINSIC_SIMPLIFICATION_SANITIZE in
 # CMakeLists.txt) and runs the suite again under them: any finding (memory error, leak, undefined
 # behaviour) fails its test with the sanitizer's report and stack.
+# The Release pass also builds the manual (the CMake target `doc`: doxygen, failing on any warning).
 # Usage: bash scripts/test.sh [BUILD_DIR]   (default build/, and build-sanitize/)
 # INTRINSIC_SIMPLIFICATION_SANITIZE=<list> picks the sanitizers (default address,undefined); set
 # empty, the sanitizer pass is skipped.
@@ -17,6 +18,8 @@ echo "== Release build and tests in $build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j"$jobs"
 (cd "$build" && ctest --output-on-failure -j"$jobs")
+echo "== Manual (doxygen, warnings are errors) in $build/doc/html"
+cmake --build "$build" --target doc
 echo "== Release pass: ${SECONDS} s"
 
 [ -n "$sanitizers" ] || exit 0
@@ -26,6 +29,7 @@ echo "== Sanitizer ($sanitizers) build and tests in $sbuild"
 cmake -S "$root" -B "$sbuild" -DCMAKE_BUILD_TYPE=Release \
       -DINTRINSIC_SIMPLIFICATION_SANITIZE="$sanitizers" >/dev/null
 cmake --build "$sbuild" -j"$jobs"
+# The examples are not built here (examples/CMakeLists.txt): the tests run their code paths sanitized.
 # A finding exits with code 86, which no test expects (the tool's own errors are 1 and 2, and its
 # tests check the code): a report can never pass for an expected failure. LSan checks leaks at exit;
 # TBB (its worker threads, tbbmalloc) reports none, so no suppression file is needed.
