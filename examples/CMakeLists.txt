@@ -1,3 +1,14 @@
-intrinsic_simplification_program(geodesic_distances geodesic_distances.cpp)
-intrinsic_simplification_program(simplify_point_set simplify_point_set.cpp)
-
+# The examples: each a short program on CGAL's data set, run by ctest (test/CMakeLists.txt).
+# The sanitized build (INTRINSIC_SIMPLIFICATION_SANITIZE, scripts/test.sh) leaves them out of
+# `all` and ctest, as it does the benchmarks: their code paths run sanitized in the tests, and
+# sanitized compiles cost about 3 times as much.
+set(INTRINSIC_SIMPLIFICATION_EXAMPLES
+    geodesic_distances simplify_point_set simplify_vector simplify_with_normals_and_colors
+    progress_and_cancellation density_bound radii_and_cells level_of_detail resample_point_set
+    weighted_simplification custom_domain)
+foreach(_example IN LISTS INTRINSIC_SIMPLIFICATION_EXAMPLES)
+  intrinsic_simplification_program(${_example} ${_example}.cpp)
+  if(INTRINSIC_SIMPLIFICATION_SANITIZE)
+    set_target_properties(${_example} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+endforeach()

@@ -101,9 +101,14 @@ if(TARGET intrinsic_simplify)
   endforeach()
 endif()
 
-# The examples run on CGAL's data set.
-if(TARGET simplify_point_set AND TARGET geodesic_distances)
+# The examples, each on its default input (CGAL's data set); each exits with 0 only when what it
+# shows worked (it checks its own result). Not in the sanitized build (examples/CMakeLists.txt).
+if(INTRINSIC_SIMPLIFICATION_BUILD_PROGRAMS AND NOT INTRINSIC_SIMPLIFICATION_SANITIZE)
   add_test(NAME example_geodesic_distances
            COMMAND geodesic_distances ${INTRINSIC_SIMPLIFICATION_DATA}/points_3/kitten.xyz)
-  add_test(NAME example_simplify_point_set COMMAND simplify_point_set)
+  foreach(_example IN ITEMS simplify_point_set simplify_vector simplify_with_normals_and_colors
+                            progress_and_cancellation density_bound radii_and_cells level_of_detail
+                            resample_point_set weighted_simplification custom_domain)
+    add_test(NAME example_${_example} COMMAND ${_example})
+  endforeach()
 endif()
