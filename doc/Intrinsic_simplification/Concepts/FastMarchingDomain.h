@@ -15,7 +15,12 @@ positive side for odd `d` (see `Grid_direction`), with the same spacing on the t
 in the domain by walking the links through the cubes the segment crosses. The relation must be
 symmetric: `neighbor(neighbor(n, d), d ^ 1) == n` whenever `neighbor(n, d) != null_node()`. The
 solver does not check any of this. A domain that is not a Cartesian grid (a k-NN graph, a mesh)
-needs another visibility test, not only another model.
+needs another visibility test, not only another model. With a uniform speed the walk stops at the
+first node already seen clearly from the same anchor by the same front, trusting that node's own
+walk: near a sharp re-entrant corner of the domain (an L-shaped region of the plane, one layer of
+nodes) the front then sees past the corner along the nodes next to the wall, and the times behind
+the corner come out shorter than the geodesic distance, by an amount that does not shrink with the
+spacing. (With a speed that varies, every walk goes on to the anchor's cell.)
 
 <b>Numbers.</b> The values returned by `spacing()`, `source_radius()` and `speed()` and the
 distances written by `nodes_around()` are converted with `double(x)`, and `nodes_around()` is
@@ -29,6 +34,9 @@ with `number_of_nodes()` at construction: the domain must outlive the solver and
 uniform speed takes the fast path) and read during the marches: after changing the speeds call
 `Fast_marching_3::reset()`.
 
+A model written by a user, with the required members only: \ref custom_domain.cpp "custom_domain.cpp"
+(a one-layer grid over a rectangle, the times compared with exact distances).
+
 \cgalHasModel `CGAL::Intrinsic_simplification::Offset_band_grid_3`
 */
 class FastMarchingDomain
@@ -37,9 +45,10 @@ public:
   /// \name Types
   /// @{
 
-  /// Node handle: an integral type. The nodes are `0, 1, ..., number_of_nodes() - 1`;
-  /// the solver uses them as indices into `std::vector`s and compares them with `<` to break
-  /// ties between equal arrival times. (`Offset_band_grid_3`: `std::uint32_t`.)
+  /// Node handle: an integral type of at most 32 bits (a `static_assert` of the solver, which
+  /// packs a node with a time in 64 bits). The nodes are `0, 1, ..., number_of_nodes() - 1`;
+  /// the solver uses them as indices into `std::vector`s, makes them with `Node(i)`, and compares
+  /// them with `<` to break ties between equal arrival times. (`Offset_band_grid_3`: `std::uint32_t`.)
   typedef unspecified_type Node;
 
   /// The point type of the sources and of `position()`, with `x()`, `y()`, `z()` convertible by
@@ -59,11 +68,13 @@ public:
   /// nodes with it using `==`.
   static Node null_node();
 
-  /// The number of nodes.
+  /// The number of nodes, at most 2^31: a node's anchor holds either a node or a source in 32
+  /// bits, the top bit telling which. The solver does not check it.
   std::size_t number_of_nodes() const;
 
   /// The neighbour of `n` along `direction`, from 0 to 5 with the convention of
-  /// `CGAL::Intrinsic_simplification::Grid_direction`: `2*axis` is the negative and
+  /// `CGAL::Intrinsic_simplification::Grid_direction` (declared in
+  /// `<CGAL/Intrinsic_simplification/Offset_band_grid_3.h>`): `2*axis` is the negative and
   /// `2*axis+1` the positive direction of `axis` (0: x, 1: y, 2: z); `null_node()` when
   /// that grid node is not in the domain.
   Node neighbor(Node n, int direction) const;
