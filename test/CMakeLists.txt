@@ -14,6 +14,7 @@ intrinsic_simplification_test(test_bad_input)
 intrinsic_simplification_test(test_enhanced_neighborhoods)
 intrinsic_simplification_test(test_resample)
 intrinsic_simplification_test(test_weights)
+intrinsic_simplification_test(test_levels_of_detail)
 
 # The installed package works from a user's project (find_package + target_link_libraries).
 add_test(NAME install_and_use_package
