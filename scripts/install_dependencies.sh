@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the package needs on Debian 12 (bookworm): compiler, CMake, CGAL (and its data set,
-# shipped by libcgal-demo), Eigen, Boost (Heap, Test), TBB, CLI11, Python 3 (the tool's bad-input tests).
+# shipped by libcgal-demo), Eigen, Boost (Heap, Test), TBB, CLI11, nlohmann-json (the tool), Python 3 (the tool's bad-input tests).
 set -euo pipefail
-packages=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-test-dev libtbb-dev libcli11-dev python3)
+packages=(g++ make cmake libcgal-dev libcgal-demo libeigen3-dev libboost-dev libboost-test-dev libtbb-dev libcli11-dev nlohmann-json3-dev python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

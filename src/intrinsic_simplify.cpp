@@ -1,37 +1,53 @@
 // Copyright (c) 2026 The Intrinsic_simplification developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P] [--rho R] [--seed S] [--report FILE]
-//                    [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]] [--quiet]
+// intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S]
+//                    [--weights PROPERTY] [--report FILE] [--max-hole-radius R]
+//                    [--resample [--fit-neighbors K] [--keep-holes]] [--quiet]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
 // property survives in PLY): the kept points in progressive order, each with its insertion radius,
-// and a density report (JSON). Without INPUT it runs on CGAL's building scan; without --size,
-// --percent or --rho it keeps 10 % of the input. With --resample each kept point is projected onto
-// a local jet (intrinsic_resample_point_set) and gets the jet's normal and its source index, and
-// the holes the band bridges are filled. The report is printed on stdout (and written to FILE with
-// --report); a progress bar on stderr when it is a terminal; --quiet prints neither.
+// and a density report (JSON, written with nlohmann-json). Without INPUT it runs on CGAL's building
+// scan; without --size, --percent, --levels or --rho it keeps 10 % of the input. With --resample
+// each kept point is projected onto a local jet (intrinsic_resample_point_set) and gets the jet's
+// normal and its source index, and the holes the band bridges are filled. The report is printed on
+// stdout (and written to FILE with --report); a progress bar on stderr when it is a terminal;
+// --quiet prints neither.
+//
+// --levels: one run to the largest level, cut into one file per level (Levels_of_detail), each
+// checked by the independent checker for its own coverage radius. One file each rather than one
+// file with a `level` property: any viewer or program opens a level on its own, and a coarse
+// level is read without the finer ones. --weights: a vertex property of a PLY input as
+// point_weights; the checker measures unweighted distances, so nothing is checked then.
 //
 // The input is checked before the computation (see point_set_file.h: declared counts against the
 // file size, every point read that the file declares, finite coordinates, x, y and z present) and
-// is never overwritten; the output and the report are written under temporary names and renamed
+// is never overwritten; the outputs and the report are written under temporary names and renamed
 // once complete (atomic_output_file.h), so that a failed run leaves no output behind.
 //
-// Exit codes:
-//   0  the output is written and the density report holds
+// Exit codes (also in --help):
+//   0  the output is written and the density report holds (every level's, with --levels); with
+//      --weights the output is written, unchecked
 //   1  error (input, output or computation); no output file is left behind
-//   2  usage error (an option or its value), with a message naming the option
-//   3  the output is written but the density report fails (it says which clause)
+//   2  usage error (an option or its value), with a message naming the option and its range
+//   3  the output is written but the density report fails (it says which clause, and which level)
 
 #include "atomic_output_file.h"
 #include "point_set_file.h"
 
+#include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
+#include <CGAL/Intrinsic_simplification/Levels_of_detail.h>
 #include <CGAL/intrinsic_resample_point_set.h>
 #include <CGAL/intrinsic_simplify_point_set.h>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
+#include <boost/property_map/function_property_map.hpp>
+
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -40,11 +56,12 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
-#include <memory>
-#include <new>
 #include <functional>
 #include <iostream>
+#include <memory>
+#include <new>
 #include <regex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -57,6 +74,7 @@ typedef CGAL::Sequential_tag Concurrency_tag;
 #endif
 
 typedef point_set_file::Point_set Point_set;
+typedef nlohmann::ordered_json Json; // the fields in the order written
 namespace IS = CGAL::Intrinsic_simplification;
 namespace ISP = CGAL::Intrinsic_simplification::parameters;
 
@@ -102,34 +120,59 @@ bool parse_integer(const std::string& s, std::uint64_t lo, std::uint64_t hi, boo
 
 std::string got(const std::string& s) { return ", got '" + s + "'"; }
 
-std::string json_string(const std::string& s)
+// A usage error found after parsing (an option's value against the input): exit code 2.
+struct Usage_error : std::runtime_error
 {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if ((unsigned char)c < 0x20) {
-      char code[8];
-      std::snprintf(code, sizeof code, "\\u%04x", (unsigned)(unsigned char)c);
-      out += code;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  using std::runtime_error::runtime_error;
+};
+
+// The shortest text that reads back as `v` ("0.25", "5", "1e-05"): the levels' file names.
+std::string shortest(double v)
+{
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
 }
 
-const char* const exit_codes =
+// The weights' range, as point_weights checks it (arrival times are floats).
+constexpr double min_weight = 1e-30, max_weight = 1e30;
+
+const char* const footer =
+    "Examples:\n"
+    "  intrinsic_simplify scan.ply -o simple.ply --percent 5\n"
+    "      keeps 5 % of scan.ply in progressive order; the JSON report on stdout, exit code 3 if it fails\n"
+    "  intrinsic_simplify scan.ply -o lod.ply --levels 0.25,1,5 --report lod.json\n"
+    "      one run, three files lod_level_0.25.ply, lod_level_1.ply, lod_level_5.ply, each a prefix of\n"
+    "      the next and checked for its own coverage radius (the report's \"levels\")\n"
+    "  intrinsic_simplify scan.ply -o crowded.ply --size 10000 --weights quality\n"
+    "      samples crowd where the vertex property 'quality' is large (distances integrate it)\n"
+    "  intrinsic_simplify scan.xyz -o clean.ply --rho 0.05 --resample\n"
+    "      every input point within 0.05 of a sample, samples projected on local jets, holes filled\n"
+    "  intrinsic_simplify kitten.xyz -o kitten.ply --size 500 --seed 7 --quiet --report kitten.json\n"
+    "\n"
     "Exit codes:\n"
-    "  0  the output is written and the density report holds\n"
-    "  1  error (input, output or computation); no output file is left behind\n"
-    "  2  usage error (an option or its value)\n"
-    "  3  the output is written but the density report fails (it says which clause)\n"
+    "  0  the output is written and the density report holds (with --levels every level's); with\n"
+    "     --weights the output is written and not checked (the checker's distances are unweighted)\n"
+    "  1  error (input, output or computation, or a --weights value out of range); no output file is\n"
+    "     left behind\n"
+    "  2  usage error (an option or its value, including a --weights property the input lacks); the\n"
+    "     message names the option and the allowed range\n"
+    "  3  the output is written but the density report fails (it says which clause; with --levels,\n"
+    "     which level)\n"
+    "\n"
     "PLY output keeps every property of the input and adds insertion_radius and border (1 for a\n"
     "border point); with --resample the positions are the projected ones, the normals (nx, ny, nz)\n"
     "the jets' (oriented as the input's normals when it has some, else arbitrarily), and\n"
     "source_index is the input point each came from (4294967295 for a point filling a hole); the\n"
     "density report checks the samples before the projection. XYZ and OFF keep the points and their\n"
     "normals only.";
+
+// One level of --levels: a percentage of the input, its file.
+struct Level
+{
+  double percent = 0;
+  std::string file;
+};
 
 struct Options
 {
@@ -143,7 +186,16 @@ struct Options
   bool progress = false; // the progress bar: stderr is a terminal and not --quiet
   unsigned int fit_neighbors = 24;
   double max_hole_radius = 0; // 0: the function's default
+  std::vector<Level> levels;  // --levels, increasing; empty without
+  std::string weights;        // --weights: the PLY vertex property; empty without
 };
+
+// The file of a level: OUTPUT's stem, "_level_", the percentage, OUTPUT's extension.
+std::string level_file(const std::string& output, double percent)
+{
+  const std::filesystem::path p(output);
+  return (p.parent_path() / (p.stem().string() + "_level_" + shortest(percent) + p.extension().string())).string();
+}
 
 // Everything that can be refused without reading the points: formats, the input file, the input
 // named as an output, and outputs that cannot be created (their temporaries are made here).
@@ -151,6 +203,7 @@ struct Files
 {
   point_set_file::Format output_format;
   std::unique_ptr<point_set_file::Atomic_output_file> output, report;
+  std::vector<std::unique_ptr<point_set_file::Atomic_output_file> > levels; // with --levels, instead of output
 };
 
 Files open_files(const Options& o)
@@ -158,21 +211,77 @@ Files open_files(const Options& o)
   namespace PSF = point_set_file;
   Files f;
   PSF::check_input_file(o.input);
-  PSF::format_of(o.input, "input");
+  const PSF::Format input_format = PSF::format_of(o.input, "input");
+  if (!o.weights.empty() && input_format != PSF::Format::ply)
+    throw Usage_error("--weights: needs a PLY input, whose vertices carry the property " + PSF::in_quotes(o.weights) +
+                      "; input " + PSF::in_quotes(o.input) + " is not PLY");
   f.output_format = PSF::format_of(o.output, "output");
-  if (PSF::same_file(o.output, o.input))
-    throw PSF::Error("-o " + PSF::in_quotes(o.output) + " names the input file; the input is never overwritten, "
-                     "give another output name");
+  std::vector<std::string> outputs;
+  if (o.levels.empty()) outputs.push_back(o.output);
+  for (const Level& l : o.levels) outputs.push_back(l.file);
+  for (const std::string& out : outputs)
+    if (PSF::same_file(out, o.input))
+      throw PSF::Error((o.levels.empty() ? "-o " : "--levels: the level file ") + PSF::in_quotes(out) +
+                       " names the input file; the input is never overwritten, give another output name");
   if (!o.report_file.empty()) {
     if (PSF::same_file(o.report_file, o.input))
       throw PSF::Error("--report " + PSF::in_quotes(o.report_file) + " names the input file; the input is never "
                        "overwritten, give another report name");
-    if (PSF::same_file(o.report_file, o.output))
-      throw PSF::Error("--report " + PSF::in_quotes(o.report_file) + " names the output file too; give two names");
+    for (const std::string& out : outputs)
+      if (PSF::same_file(o.report_file, out))
+        throw PSF::Error("--report " + PSF::in_quotes(o.report_file) + " names the output file too; give two names");
     f.report = std::make_unique<PSF::Atomic_output_file>(o.report_file, "report");
   }
-  f.output = std::make_unique<PSF::Atomic_output_file>(o.output, "output");
+  if (o.levels.empty())
+    f.output = std::make_unique<PSF::Atomic_output_file>(o.output, "output");
+  else
+    for (const Level& l : o.levels) f.levels.push_back(std::make_unique<PSF::Atomic_output_file>(l.file, "output"));
   return f;
+}
+
+// The weights of --weights, per point index (a point set read from a file has the indices
+// 0 .. n-1), each checked: the property must be a number, each value within the weights' range.
+std::vector<double> read_weights(Point_set& points, const Options& o)
+{
+  namespace PSF = point_set_file;
+  const std::string option = "--weights " + PSF::in_quotes(o.weights) + ": ";
+  std::vector<double> w(points.size(), 0);
+  const bool numeric = PSF::internal::visit_ply_property(points, o.weights, [&](auto& map) {
+    for (auto it = points.begin(); it != points.end(); ++it) w.at(std::size_t(*it)) = double(map[*it]);
+  });
+  if (!numeric) {
+    // CGAL leaves list properties out of the point set: the header tells.
+    std::ifstream in(o.input, std::ios::binary);
+    const PSF::internal::Ply_header header = PSF::internal::read_ply_header(o.input, in);
+    for (const PSF::internal::Ply_element& e : header.elements)
+      if (PSF::internal::is_vertex_element(e))
+        for (const PSF::internal::Ply_property& p : e.properties)
+          if (p.name == o.weights && !p.count_type.empty())
+            throw Usage_error(option + "a list property (list " + p.count_type + " " + p.type + "); the weights "
+                              "must be a scalar property: char, uchar, short, ushort, int, uint, float or double");
+    const std::vector<std::string> all = points.properties();
+    if (std::find(all.begin(), all.end(), o.weights) != all.end())
+      throw Usage_error(option + "this vertex property is not a number (a list?); the weights must be a scalar "
+                        "property: char, uchar, short, ushort, int, uint, float or double");
+    std::string names;
+    for (const std::string& name : all)
+      if (PSF::internal::visit_ply_property(points, name, [](auto&) {}))
+        names += (names.empty() ? "" : ", ") + name;
+    const bool coordinate = o.weights == "x" || o.weights == "y" || o.weights == "z" || o.weights == "nx" ||
+                            o.weights == "ny" || o.weights == "nz";
+    throw Usage_error(option + "the input's vertices have no such property" +
+                      (coordinate ? std::string(" (coordinates and normals are not weights)") : std::string()) +
+                      "; their number properties: " + (names.empty() ? std::string("none") : names));
+  }
+  std::size_t i = 1;
+  for (auto it = points.begin(); it != points.end(); ++it, ++i) {
+    const double v = w[std::size_t(*it)];
+    if (!(v >= min_weight && v <= max_weight))
+      throw PSF::Error(option + "vertex " + std::to_string(i) + " (counting from 1) has weight " +
+                       IS::internal::number(v) + "; every weight must be a number from 1e-30 to 1e30 (arrival times "
+                       "are floats): fix that vertex, or scale all the weights");
+  }
+  return w;
 }
 
 // What the computation gives besides the reordered points.
@@ -182,11 +291,19 @@ struct Result
   std::vector<bool> border;                            // per input point
   std::vector<std::pair<Point_set::Point_3, Point_set::Vector_3> > resampled; // per kept point, with --resample
   std::vector<std::size_t> sources;                    // per kept point, with --resample
-  IS::Density_report report;
+  IS::Density_report report;                           // without --levels and --weights
 };
 
-// Simplifies (or resamples) `points`, reordered in place: the kept points first, in progressive order.
-Point_set::iterator simplify(Point_set& points, const Options& o, Result& result)
+// The size the function computes from a percentage of n points.
+std::size_t size_of_percent(std::size_t n, double percent)
+{
+  return (std::max)(std::size_t(1), std::size_t(std::llround(double(n) * percent / 100.0)));
+}
+
+// Simplifies (or resamples) `points`, reordered in place: the kept points first, in progressive
+// order. With --levels it samples one point more than the largest level, whose insertion radius is
+// that level's coverage radius, and leaves the check to the caller.
+Point_set::iterator simplify(Point_set& points, const Options& o, const std::vector<double>& weights, Result& result)
 {
   int last_percent = -1;
   auto progress = [&](double p) {
@@ -199,13 +316,13 @@ Point_set::iterator simplify(Point_set& points, const Options& o, Result& result
     return true;
   };
   // The size as the function computes it from a percentage; the whole input when only rho stops.
-  const std::size_t target = o.has_size ? o.size
-      : o.has_percent || !o.has_rho
-          ? (std::max)(std::size_t(1), std::size_t(std::llround(double(points.size()) * o.percent / 100.0)))
-          : points.size();
+  const std::size_t target = !o.levels.empty()
+      ? (std::min)(points.size(), size_of_percent(points.size(), o.levels.back().percent) + 1)
+      : o.has_size ? o.size
+      : o.has_percent || !o.has_rho ? size_of_percent(points.size(), o.percent)
+      : points.size();
   const auto common = ISP::combine(
       ISP::insertion_radii(std::ref(result.radii)), ISP::border_points(std::ref(result.border)),
-      ISP::density_report(std::ref(result.report)),
       CGAL::parameters::point_map(points.point_map()).random_seed(o.seed)
           .callback(o.progress ? std::function<bool(double)>(progress) : std::function<bool(double)>())
           .number_of_output_points(target));
@@ -231,8 +348,17 @@ Point_set::iterator simplify(Point_set& points, const Options& o, Result& result
   const auto with_rho = [&](const auto& np) {
     return o.has_rho ? call(ISP::combine(ISP::density_bound(o.rho), np)) : call(np);
   };
-  return o.max_hole_radius > 0 ? with_rho(ISP::combine(ISP::max_offset_radius(o.max_hole_radius), common))
-                               : with_rho(common);
+  const auto with_hole = [&](const auto& np) {
+    return o.max_hole_radius > 0 ? with_rho(ISP::combine(ISP::max_offset_radius(o.max_hole_radius), np))
+                                 : with_rho(np);
+  };
+  // The speed: the weights of --weights (another speed mode joins here). The function's own report
+  // at uniform speed only (its distances are unweighted), and not with --levels (checked here).
+  const auto weight_map = boost::make_function_property_map<Point_set::Index, double>(
+      [&weights](Point_set::Index i) { return weights[std::size_t(i)]; });
+  if (!o.weights.empty()) return with_hole(ISP::combine(ISP::point_weights(weight_map), common));
+  if (o.levels.empty()) return with_hole(ISP::combine(ISP::density_report(std::ref(result.report)), common));
+  return with_hole(common);
 }
 
 // With --resample: the kept points moved to their projections, with the jets' normals and the
@@ -279,6 +405,20 @@ void keep_with_radii(Point_set& points, Point_set::iterator first_removed, const
   }
 }
 
+// A density report as JSON (nlohmann), from its own to_json().
+Json report_json(const IS::Density_report& r) { return Json::parse(r.to_json()); }
+
+// Prints the close pairs the Euclidean bound could not certify, as the report measured them.
+void note_close_pairs(const IS::Density_report& report, const std::string& what)
+{
+  if (report.number_of_close_pairs > 0)
+    std::cerr << program << what << report.number_of_close_pairs
+              << " pairs of samples closer than rho - tolerance in Euclidean distance; along the graph "
+              << (report.separation_ok ? "none that close (evidence, not a proof)"
+                                       : "the nearest " + std::to_string(report.min_close_pair_graph_distance) + " apart")
+              << '\n';
+}
+
 int run(const Options& o)
 {
   namespace PSF = point_set_file;
@@ -287,16 +427,36 @@ int run(const Options& o)
   std::string comments;
   PSF::read(o.input, points, comments);
   if (!o.quiet) std::cerr << program << o.input << ", " << points.size() << " points\n";
+  const std::size_t n = points.size();
+  const std::vector<double> weights = o.weights.empty() ? std::vector<double>() : read_weights(points, o);
 
   Result result;
   const auto t0 = std::chrono::steady_clock::now();
-  const Point_set::iterator first_removed = simplify(points, o, result);
+  Point_set::iterator first_removed = simplify(points, o, weights, result);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (o.progress) std::cerr << '\n';
+
+  // With --levels: the largest level's coverage radius is the insertion radius of the point
+  // sampled beyond it (0 when every point, or every distinct position, is a sample), and the
+  // checker is built on all the input points before the others are removed.
+  std::unique_ptr<IS::Levels_of_detail> cuts;
+  std::unique_ptr<IS::Neighbor_graph_density_checker<PSF::Kernel> > checker;
+  if (!o.levels.empty()) {
+    const std::size_t largest = size_of_percent(n, o.levels.back().percent);
+    double final_radius = 0;
+    if (result.radii.size() > largest) {
+      final_radius = result.radii[largest];
+      result.radii.resize(largest);
+      first_removed = points.begin() + std::ptrdiff_t(largest);
+    }
+    cuts = std::make_unique<IS::Levels_of_detail>(result.radii, final_radius);
+    if (o.weights.empty())
+      checker = std::make_unique<IS::Neighbor_graph_density_checker<PSF::Kernel> >(
+          points, points.point_map(), IS::Neighbor_graph_density_checker<PSF::Kernel>::default_k, Concurrency_tag());
+  }
   keep_with_radii(points, first_removed, result.radii, result.border);
   if (o.resample) move_to_projections(points, result);
   const std::vector<bool>& border = result.border;
-  const IS::Density_report& report = result.report;
 
   const std::vector<std::string> lost = PSF::properties_lost(points, files.output_format);
   if (!lost.empty()) {
@@ -305,28 +465,86 @@ int run(const Options& o)
     std::cerr << program << "note: " << std::filesystem::path(o.output).extension().string()
               << " keeps the points and normals only; not written: " << list << " (write .ply to keep them)\n";
   }
-  if (!PSF::write(files.output->stream(), files.output_format, points, comments))
-    throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
-  const std::string json = "{\"input\": " + json_string(o.input) + ", \"output\": " + json_string(o.output) +
-                           ", \"kept\": " + std::to_string(points.size()) +
-                           ", \"resampled\": " + (o.resample ? "true" : "false") + ", \"hole_points\": " +
-                           std::to_string(std::count(result.sources.begin(), result.sources.end(), IS::no_source)) + ", \"border_points\": " +
-                           std::to_string(std::count(border.begin(), border.end(), true)) + ", \"seconds\": " + std::to_string(seconds) +
-                           ", \"density\": " + report.to_json() + "}";
-  if (files.report) files.report->stream() << json << '\n';
-  files.output->commit();
-  if (files.report) files.report->commit();
-  if (!o.quiet) std::cout << json << '\n';
 
-  if (report.number_of_close_pairs > 0)
-    std::cerr << program << report.number_of_close_pairs
-              << " pairs of samples closer than rho - tolerance in Euclidean distance; along the graph "
-              << (report.separation_ok ? "none that close (evidence, not a proof)"
-                                       : "the nearest " + std::to_string(report.min_close_pair_graph_distance) + " apart")
-              << '\n';
-  if (!report.ok()) {
-    std::cerr << program << "density check failed: " << report.failed_clauses() << " (the output '" << o.output
-              << "' is written; exit code 3)\n";
+  Json json;
+  json["input"] = o.input;
+  json["output"] = o.output;
+  json["kept"] = points.size();
+  json["resampled"] = o.resample;
+  json["hole_points"] = std::count(result.sources.begin(), result.sources.end(), IS::no_source);
+  json["border_points"] = std::count(border.begin(), border.end(), true);
+  json["seconds"] = seconds;
+  json["weights"] = o.weights.empty() ? Json() : Json(o.weights);
+  IS::Density_report report = result.report; // the whole output's; with --levels, the largest level's
+  bool ok = o.weights.empty();
+  std::string failures;
+  if (o.levels.empty()) {
+    if (!PSF::write(files.output->stream(), files.output_format, points, comments))
+      throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
+    ok = ok && report.ok();
+  } else {
+    Json levels = Json::array();
+    std::vector<PSF::Kernel::Point_3> samples;
+    for (auto it = points.begin(); it != points.end(); ++it) samples.push_back(points.point(*it));
+    for (std::size_t l = 0; l < o.levels.size(); ++l) {
+      const Level& level = o.levels[l];
+      const std::size_t asked = size_of_percent(n, level.percent), k = (std::min)(asked, points.size());
+      if (k < asked)
+        std::cerr << program << "--levels " << shortest(level.percent) << ": " << asked << " points asked, but the "
+                  << "input has " << k << " distinct positions: the level has " << k << '\n';
+      Json j;
+      j["percent"] = level.percent;
+      j["file"] = level.file;
+      j["size"] = k;
+      j["rho"] = cuts->coverage_radius(k);
+      j["separation"] = cuts->separation(k);
+      if (checker) {
+        report = (*checker)(std::vector<PSF::Kernel::Point_3>(samples.begin(), samples.begin() + std::ptrdiff_t(k)),
+                            cuts->coverage_radius(k));
+        j["ok"] = report.ok();
+        j["failed_clauses"] = report.failed_clauses();
+        j["density"] = report_json(report);
+        note_close_pairs(report, "level " + shortest(level.percent) + " %: ");
+        if (!report.ok())
+          failures += (failures.empty() ? "" : "; ") + std::string("level ") + shortest(level.percent) + " % (" +
+                      std::to_string(k) + " points, '" + level.file + "'): " + report.failed_clauses();
+        ok = ok && report.ok();
+      } else {
+        j["ok"] = nullptr;
+      }
+      levels.push_back(j);
+      Point_set cut(points);
+      cut.remove(cut.begin() + std::ptrdiff_t(k), cut.end());
+      cut.collect_garbage();
+      if (!PSF::write(files.levels[l]->stream(), files.output_format, cut, comments))
+        throw PSF::Error("cannot write output file " + PSF::in_quotes(level.file));
+    }
+    json["levels"] = levels;
+  }
+  json["density"] = o.weights.empty() ? report_json(report) : Json();
+  // Invalid UTF-8 in a file name is replaced, not refused: the report is still written.
+  const auto dump = [&](int indent) { return json.dump(indent, ' ', false, Json::error_handler_t::replace); };
+  if (files.report) files.report->stream() << dump(2) << '\n';
+  if (files.output) files.output->commit();
+  for (auto& f : files.levels) f->commit();
+  if (files.report) files.report->commit();
+  if (!o.quiet) std::cout << dump(-1) << '\n';
+
+  if (!o.weights.empty()) {
+    if (!o.quiet)
+      std::cerr << program << "--weights: no density check (the checker measures unweighted distances, the "
+                              "sampling weighted ones); exit code 0 means written, not checked\n";
+    return 0;
+  }
+  if (o.levels.empty()) {
+    note_close_pairs(report, "");
+    if (!report.ok()) {
+      std::cerr << program << "density check failed: " << report.failed_clauses() << " (the output '" << o.output
+                << "' is written; exit code 3)\n";
+      return 3;
+    }
+  } else if (!ok) {
+    std::cerr << program << "density check failed: " << failures << " (the levels are written; exit code 3)\n";
     return 3;
   }
   return 0;
@@ -339,85 +557,146 @@ int main(int argc, char** argv)
   Options o;
   o.input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply";
   std::vector<std::string> inputs;
-  std::string size_text, percent_text, rho_text, seed_text;
+  std::string size_text, percent_text, rho_text, seed_text, levels_text;
   constexpr std::uint64_t max_size = std::uint64_t(1) << 53, max_seed = 0xFFFFFFFFull;
+  const auto validator = [](const char* name, std::function<std::string(std::string&)> f) {
+    return CLI::Validator(std::move(f), "", name);
+  };
 
   CLI::App app("Intrinsic simplification of a point set: the kept points in progressive order, each with its\n"
-               "insertion radius, and a density report (JSON).", "intrinsic_simplify");
-  app.footer(exit_codes);
+               "insertion radius, and a density report (JSON) by an independent checker.", "intrinsic_simplify");
+  app.footer(footer);
   app.add_option("INPUT", inputs, "input point set {ply,xyz,off}; default: CGAL's points_3/building.ply")
       ->type_name("");
-  app.add_option("-o", o.output, "output point set {ply,xyz,off}")->required()->type_name("OUTPUT");
-  auto* size_opt = app.add_option("--size", size_text, "number of points to keep (integer, 1 to 2^53)")
+  app.add_option("-o", o.output,
+                 "output point set {ply,xyz,off}; with --levels, the stem of the level\n"
+                 "files (see --levels)")
+      ->required()->type_name("OUTPUT");
+  auto* size_opt = app.add_option("--size", size_text, "number of points to keep, an integer from 1 to 2^53 (more\n"
+                                                       "than the input keeps every point)")
       ->type_name("N")
-      ->check(CLI::Validator(
-          [&](std::string& s) -> std::string {
-            std::uint64_t v = 0;
-            if (!parse_integer(s, 1, max_size, true, v))
-              return "must be an integer from 1 to 2^53 = " + std::to_string(max_size) + got(s);
-            o.size = std::size_t(v);
-            return {};
-          },
-          "", "size"));
-  auto* percent_opt = app.add_option("--percent", percent_text, "percentage of the input to keep, in (0, 100]; default 10")
+      ->check(validator("size", [&](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        if (!parse_integer(s, 1, max_size, true, v))
+          return "must be an integer from 1 to 2^53 = " + std::to_string(max_size) + got(s);
+        o.size = std::size_t(v);
+        return {};
+      }));
+  auto* percent_opt = app.add_option("--percent", percent_text,
+                                     "percentage of the input to keep, greater than 0 and at most\n"
+                                     "100; default 10 (unless --size, --levels or --rho)")
       ->type_name("P")
-      ->check(CLI::Validator(
-          [&](std::string& s) -> std::string {
-            if (!parse_double(s, o.percent) || !(o.percent > 0) || !(o.percent <= 100))
-              return "must be a number greater than 0 and at most 100" + got(s);
-            return {};
-          },
-          "", "percent"));
+      ->check(validator("percent", [&](std::string& s) -> std::string {
+        if (!parse_double(s, o.percent) || !(o.percent > 0) || !(o.percent <= 100))
+          return "must be a number greater than 0 and at most 100" + got(s);
+        return {};
+      }));
   size_opt->excludes(percent_opt);
-  app.add_option("--rho", rho_text, "density bound: stop when the covering radius drops below R (finite, > 0)")
+  auto* levels_opt = app.add_option(
+      "--levels", levels_text,
+      "levels of detail: percentages of the input separated by commas,\n"
+      "each greater than 0 and at most 100, in any order, no two equal.\n"
+      "One run to the largest, then one file per level: OUTPUT's stem,\n"
+      "'_level_', the percentage, OUTPUT's extension (-o out.ply, 0.5:\n"
+      "out_level_0.5.ply), each a prefix of the next and checked for its\n"
+      "own coverage radius; -o OUTPUT itself is not written. Not with\n"
+      "--size, --percent, --rho or --resample")
+      ->type_name("P1,P2,...")
+      ->check(validator("levels", [&](std::string& s) -> std::string {
+        o.levels.clear();
+        const std::string range = "each level must be a percentage greater than 0 and at most 100";
+        std::size_t start = 0;
+        for (;;) {
+          const std::size_t comma = s.find(',', start);
+          const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+          Level l;
+          if (!parse_double(item, l.percent) || !(l.percent > 0) || !(l.percent <= 100))
+            return range + ", got '" + item + "' in '" + s + "' (percentages separated by commas, no blanks)";
+          o.levels.push_back(l);
+          if (comma == std::string::npos) break;
+          start = comma + 1;
+        }
+        std::sort(o.levels.begin(), o.levels.end(), [](const Level& a, const Level& b) { return a.percent < b.percent; });
+        for (std::size_t i = 1; i < o.levels.size(); ++i)
+          if (o.levels[i].percent == o.levels[i - 1].percent)
+            return "two levels of " + shortest(o.levels[i].percent) + " % in '" + s +
+                   "' (they would write one file); give each percentage once";
+        return {};
+      }));
+  levels_opt->excludes(size_opt)->excludes(percent_opt);
+  auto* rho_opt = app.add_option("--rho", rho_text,
+                                 "density bound: stop once every input point is within R of a\n"
+                                 "sample; finite, greater than 0 (with --size or --percent,\n"
+                                 "whichever stops first)")
       ->type_name("R")
-      ->check(CLI::Validator(
-          [&](std::string& s) -> std::string {
-            if (!parse_double(s, o.rho) || !(o.rho > 0)) return "must be a finite number greater than 0" + got(s);
-            return {};
-          },
-          "", "rho"));
-  app.add_option("--seed", seed_text, "random seed (integer, 0 to 2^32 - 1); default 42")
+      ->check(validator("rho", [&](std::string& s) -> std::string {
+        if (!parse_double(s, o.rho) || !(o.rho > 0)) return "must be a finite number greater than 0" + got(s);
+        return {};
+      }));
+  levels_opt->excludes(rho_opt);
+  app.add_option("--seed", seed_text, "random seed of the first sample, an integer from 0 to 2^32 - 1;\n"
+                                      "default 42")
       ->type_name("S")
-      ->check(CLI::Validator(
-          [&](std::string& s) -> std::string {
-            std::uint64_t v = 0;
-            if (!parse_integer(s, 0, max_seed, false, v))
-              return "must be an integer from 0 to 2^32 - 1 = " + std::to_string(max_seed) + got(s);
-            o.seed = static_cast<unsigned int>(v);
-            return {};
-          },
-          "", "seed"));
-  app.add_option("--report", o.report_file, "also write the JSON report to this file")->type_name("REPORT.json");
+      ->check(validator("seed", [&](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        if (!parse_integer(s, 0, max_seed, false, v))
+          return "must be an integer from 0 to 2^32 - 1 = " + std::to_string(max_seed) + got(s);
+        o.seed = static_cast<unsigned int>(v);
+        return {};
+      }));
+  app.add_option("--weights", o.weights,
+                 "a number property of the PLY input's vertices (char to double),\n"
+                 "each value from 1e-30 to 1e30: distances integrate it, so that\n"
+                 "samples crowd where it is large (point_weights). No density check\n"
+                 "then (the checker's distances are unweighted): exit code 0 means\n"
+                 "written, unchecked, and the report's density is null")
+      ->type_name("PROPERTY")
+      ->check(validator("weights", [](std::string& s) -> std::string {
+        return s.empty() ? "must name a vertex property of the PLY input, got ''" : std::string();
+      }));
+  app.add_option("--report", o.report_file, "also write the JSON report to this file (indented; on stdout,\n"
+                                            "one line)")
+      ->type_name("REPORT.json");
   app.add_flag("--resample", o.resample,
-               "project every kept point onto a local jet (denoises; writes normals and source_index) and fill the "
-               "holes the band bridges");
+               "project every kept point onto a local jet (denoises; writes\n"
+               "normals and source_index) and fill the holes the band bridges");
   app.add_flag("--keep-holes", o.keep_holes, "with --resample: do not fill holes");
-  app.add_flag("-q,--quiet", o.quiet, "print nothing but errors and warnings (no report on stdout, no progress bar)");
+  app.add_flag("-q,--quiet", o.quiet, "print nothing but errors and warnings (no report on stdout, no\n"
+                                      "progress bar; the progress bar is drawn only on a terminal)");
   std::string hole_text;
   app.add_option("--max-hole-radius", hole_text,
-                 "largest ball of the adaptive band (max_offset_radius, finite, > 0): a hole is bridged, and filled "
-                 "with --resample, where its rim's neighbourhoods close across it (within 64 neighbours) and their "
-                 "balls, at most R, meet; default 5 times the average spacing")
+                 "largest ball of the adaptive band (max_offset_radius), finite,\n"
+                 "greater than 0: a hole is bridged, and filled with --resample,\n"
+                 "where its rim's neighbourhoods close across it (within 64\n"
+                 "neighbours) and their balls, at most R, meet; default 5 times the\n"
+                 "average spacing")
       ->type_name("R")
-      ->check(CLI::Validator(
-          [&](std::string& s) -> std::string {
-            if (!parse_double(s, o.max_hole_radius) || !(o.max_hole_radius > 0))
-              return "must be a finite number greater than 0" + got(s);
-            return {};
-          },
-          "", "max-hole-radius"));
+      ->check(validator("max-hole-radius", [&](std::string& s) -> std::string {
+        if (!parse_double(s, o.max_hole_radius) || !(o.max_hole_radius > 0))
+          return "must be a finite number greater than 0" + got(s);
+        return {};
+      }));
   std::string fit_text;
-  auto* fit_opt = app.add_option("--fit-neighbors", fit_text, "with --resample: neighbours of each jet fit (integer, 6 to 1024); default 24")
+  auto* fit_opt = app.add_option("--fit-neighbors", fit_text,
+                                 "with --resample: neighbours of each jet fit, an integer from 6\n"
+                                 "to 1024; default 24")
       ->type_name("K")
-      ->check(CLI::Validator(
-          [&](std::string& s) -> std::string {
-            std::uint64_t v = 0;
-            if (!parse_integer(s, 6, 1024, false, v)) return "must be an integer from 6 to 1024" + got(s);
-            o.fit_neighbors = static_cast<unsigned int>(v);
-            return {};
-          },
-          "", "fit-neighbors"));
+      ->check(validator("fit-neighbors", [&](std::string& s) -> std::string {
+        std::uint64_t v = 0;
+        if (!parse_integer(s, 6, 1024, false, v)) return "must be an integer from 6 to 1024" + got(s);
+        o.fit_neighbors = static_cast<unsigned int>(v);
+        return {};
+      }));
+  const char* const usage =
+      "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
+      "         [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S] [--weights PROPERTY]\n"
+      "         [--report REPORT.json] [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
+      "         [--quiet]\n"
+      "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
+  const auto usage_error = [&](const std::string& message) {
+    std::cerr << program << message << '\n' << usage;
+    return 2;
+  };
   try {
     app.parse(argc, argv);
     if (inputs.size() > 1) {
@@ -429,29 +708,41 @@ int main(int argc, char** argv)
     std::cout << app.help();
     return 0;
   } catch (const CLI::ParseError& e) {
-    std::cerr << program << e.what() << '\n'
-              << "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
-                 "         [--size N | --percent P] [--rho R] [--seed S] [--report REPORT.json]\n"
-                 "         [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]] [--quiet]\n"
-                 "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
-    return 2;
+    // CLI11's own messages (a value missing, or too many) name the option: add its range.
+    const std::pair<const char*, const char*> ranges[] = {
+        {"-o", "OUTPUT, a file name ending in .ply, .xyz or .off"},
+        {"--size", "N, an integer from 1 to 2^53"},
+        {"--percent", "P, a number greater than 0 and at most 100"},
+        {"--levels", "P1,P2,..., percentages greater than 0 and at most 100 separated by commas"},
+        {"--rho", "R, a finite number greater than 0"},
+        {"--seed", "S, an integer from 0 to 2^32 - 1"},
+        {"--weights", "PROPERTY, a number property of the PLY input's vertices"},
+        {"--report", "REPORT.json, a file name"},
+        {"--max-hole-radius", "R, a finite number greater than 0"},
+        {"--fit-neighbors", "K, an integer from 6 to 1024"}};
+    std::string message = e.what();
+    if (message.find("required") != std::string::npos)
+      for (const auto& r : ranges)
+        if (message.rfind(std::string(r.first) + ":", 0) == 0) message += " (" + std::string(r.first) + " takes " + r.second + ")";
+    return usage_error(message);
   }
-  if (fit_opt->count() > 0 && !o.resample) {
-    std::cerr << program << "--fit-neighbors: needs --resample (it sets the neighbours of the jet fits)\n";
-    return 2;
-  }
-  if (o.keep_holes && !o.resample) {
-    std::cerr << program << "--keep-holes: needs --resample (only resampling fills holes)\n";
-    return 2;
-  }
+  if (fit_opt->count() > 0 && !o.resample)
+    return usage_error("--fit-neighbors: needs --resample (it sets the neighbours of the jet fits)");
+  if (o.keep_holes && !o.resample) return usage_error("--keep-holes: needs --resample (only resampling fills holes)");
+  if (!o.levels.empty() && o.resample)
+    return usage_error("--levels: not with --resample (a level's check needs the samples before the projection); "
+                       "resample one level with --size or --percent");
   if (!inputs.empty()) o.input = inputs.front();
+  for (Level& l : o.levels) l.file = level_file(o.output, l.percent);
   o.progress = !o.quiet && isatty(STDERR_FILENO) == 1;
   o.has_size = size_opt->count() > 0;
   o.has_percent = percent_opt->count() > 0;
   o.has_rho = o.rho > 0;
-  if (!o.has_size && !o.has_percent && !o.has_rho) o.percent = 10;
+  if (!o.has_size && !o.has_percent && !o.has_rho && o.levels.empty()) o.percent = 10;
   try {
     return run(o);
+  } catch (const Usage_error& e) {
+    return usage_error(e.what());
   } catch (const std::bad_alloc&) {
     std::cerr << '\n' << program << "out of memory on '" << o.input << "'; no output written\n";
   } catch (const std::exception& e) {

@@ -66,20 +66,66 @@ if(TARGET intrinsic_simplify)
                           "${_kitten}|-o|${_out}|--size|10|--report|/nonexistent/dir/r.json")
   intrinsic_simplify_tool(unwritable_output 1 "cannot open output file '/nonexistent/dir/o.xyz'"
                           "${_kitten}|-o|/nonexistent/dir/o.xyz|--size|10")
-  intrinsic_simplify_tool(kitten_size 0 "\"kept\": 100,"
+  intrinsic_simplify_tool(kitten_size 0 "\"kept\":100,"
                           "${_kitten}|-o|${_tool_dir}/kitten_100.xyz|--size|100|--seed|7|--report|${_tool_dir}/kitten_100.json"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_100.xyz|${_tool_dir}/kitten_100.json")
   # Under ctest stderr is no terminal: no progress bar; --quiet prints nothing at all.
-  intrinsic_simplify_tool(no_progress_bar_off_a_terminal 0 "\"kept\": 100,"
+  intrinsic_simplify_tool(no_progress_bar_off_a_terminal 0 "\"kept\":100,"
                           "${_kitten}|-o|${_tool_dir}/kitten_bar.xyz|--size|100"
                           "-DEXPECT_NO_REGEX=\\[#|%"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_bar.xyz")
   intrinsic_simplify_tool(quiet 0 "^$"
                           "${_kitten}|-o|${_tool_dir}/kitten_quiet.ply|--size|100|--quiet|--report|${_tool_dir}/kitten_quiet.json"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_quiet.ply|${_tool_dir}/kitten_quiet.json")
-  intrinsic_simplify_tool(kitten_percent_rho 0 "\"kept\": [0-9]+,"
+  intrinsic_simplify_tool(kitten_percent_rho 0 "\"kept\":[0-9]+,"
                           "${_kitten}|-o|${_tool_dir}/kitten_rho.ply|--percent|5|--rho|0.05"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_rho.ply")
+
+  # --help: every option, examples, the exit codes.
+  intrinsic_simplify_tool(help 0
+                          "--size N.*--percent P.*--levels P1,P2.*--rho R.*--seed S.*--weights PROPERTY.*Examples:.*--levels 0.25,1,5.*--weights.*Exit codes:.*0 .*1 .*2 .*3 "
+                          "--help")
+  # Options without their value, repeated or combined wrongly: the option and its range named.
+  intrinsic_simplify_tool(size_missing_value 2 "--size: .*missing.*--size takes N, an integer from 1 to 2\\^53"
+                          "${_kitten}|-o|${_out}|--size")
+  intrinsic_simplify_tool(levels_twice 2 "--levels: .*received 2.*percentages greater than 0 and at most 100"
+                          "${_kitten}|-o|${_out}|--levels|1|--levels|2")
+  set(_levels_msg "--levels: each level must be a percentage greater than 0 and at most 100")
+  intrinsic_simplify_tool(levels_zero 2 "${_levels_msg}, got '0' in '0,5'" "${_kitten}|-o|${_out}|--levels|0,5")
+  intrinsic_simplify_tool(levels_above_100 2 "${_levels_msg}, got '101'" "${_kitten}|-o|${_out}|--levels|5,101")
+  intrinsic_simplify_tool(levels_empty_item 2 "${_levels_msg}, got '' in '1,,5'" "${_kitten}|-o|${_out}|--levels|1,,5")
+  intrinsic_simplify_tool(levels_text 2 "${_levels_msg}, got 'all'" "${_kitten}|-o|${_out}|--levels|all")
+  intrinsic_simplify_tool(levels_twice_the_same 2 "--levels: two levels of 1 % in '1,5,1.0'"
+                          "${_kitten}|-o|${_out}|--levels|1,5,1.0")
+  intrinsic_simplify_tool(levels_and_size 2 "--size excludes --levels" "${_kitten}|-o|${_out}|--levels|1|--size|10")
+  intrinsic_simplify_tool(levels_and_rho 2 "--levels excludes --rho" "${_kitten}|-o|${_out}|--levels|1|--rho|0.1")
+  intrinsic_simplify_tool(levels_and_resample 2 "--levels: not with --resample"
+                          "${_kitten}|-o|${_out}|--levels|1|--resample")
+  intrinsic_simplify_tool(weights_xyz_input 2 "--weights: needs a PLY input"
+                          "${_kitten}|-o|${_out}|--weights|w")
+  # --levels: each level file a prefix of the next, each checked for its own radius (test/tool/check_levels.cmake).
+  # The kitten's 5210 points: 0.5, 1, 5 and 10 % are 26, 52, 261 (260.5 rounded up) and 521.
+  function(intrinsic_simplify_levels name)
+    add_test(NAME tool_${name}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:intrinsic_simplify> ${ARGN}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_levels.cmake)
+  endfunction()
+  intrinsic_simplify_levels(levels_kitten
+      "-DARGS=${_kitten}|-o|${_tool_dir}/kitten_lod.ply|--levels|5,0.5,10,1|--report|${_tool_dir}/kitten_lod.json"
+      "-DOUTPUT=${_tool_dir}/kitten_lod.ply" "-DREPORT=${_tool_dir}/kitten_lod.json"
+      "-DPERCENTS=0.5,1,5,10" "-DSIZES=26,52,261,521")
+  # Under --weights: the same nesting, nothing checked, exit code 0.
+  intrinsic_simplify_levels(levels_weights
+      "-DWEIGHTED_FROM=${_kitten}" "-DWEIGHTED_PLY=${_tool_dir}/kitten_w.ply"
+      "-DARGS=${_tool_dir}/kitten_w.ply|-o|${_tool_dir}/kitten_w_lod.ply|--levels|1,5|--weights|w|--report|${_tool_dir}/kitten_w_lod.json"
+      "-DOUTPUT=${_tool_dir}/kitten_w_lod.ply" "-DREPORT=${_tool_dir}/kitten_w_lod.json"
+      "-DPERCENTS=1,5" "-DSIZES=52,261" "-DEXPECT_OK=null" "-DEXPECT_REGEX=--weights: no density check")
+  # The building's 100 points fail their check (a known limit, README): exit code 3, the levels written.
+  intrinsic_simplify_levels(levels_fail_exit_3
+      "-DARGS=${INTRINSIC_SIMPLIFICATION_DATA}/points_3/building.ply|-o|${_tool_dir}/building_lod.ply|--levels|0.1,0.2|--report|${_tool_dir}/building_lod.json"
+      "-DOUTPUT=${_tool_dir}/building_lod.ply" "-DREPORT=${_tool_dir}/building_lod.json"
+      "-DPERCENTS=0.1,0.2" "-DSIZES=100,200" "-DEXPECT_RC=3" "-DEXPECT_OK=mixed"
+      "-DEXPECT_REGEX=density check failed: level 0.1 % \\(100 points")
 
   # Bad and edge input files (issue 14): test/bad_input/bad_input.py makes each case's files in
   # the build tree, runs the tool and checks the exit code, the message, the output's point count

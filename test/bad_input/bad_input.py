@@ -376,13 +376,13 @@ CASES = [
     # A density bound finer than the points: every distinct position, the band's defaults unchanged
     # (on 641d607 a message about an offset radius and a grid spacing the tool has no option for).
     Case("rho_finer_than_the_points", ["{d}/in.xyz", "-o", "{d}/out/out.ply", "--rho", "1e-9"], 0,
-         r'"kept": 2000,', {"in.xyz": xyz_text(S2000).encode()}, points=2000),
-    Case("default_percent_10", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.ply"], 0, r'"kept": 521,', points=521),
+         r'"kept":2000,', {"in.xyz": xyz_text(S2000).encode()}, points=2000),
+    Case("default_percent_10", ["{data}/points_3/kitten.xyz", "-o", "{d}/out/out.ply"], 0, r'"kept":521,', points=521),
     # --- resampling -----------------------------------------------------------------------------------
-    Case("resample_ply", ["{d}/in.xyz", "--resample"] + OUT_PLY, 0, r'"kept": 100, "resampled": true',
+    Case("resample_ply", ["{d}/in.xyz", "--resample"] + OUT_PLY, 0, r'"kept":100,"resampled":true',
          {"in.xyz": xyz_text(S2000).encode()}, points=100, check=resampled_onto_the_sphere(False)),
     Case("resample_oriented_normals", ["{d}/in.ply", "--resample", "--fit-neighbors", "12"] + OUT_PLY, 0,
-         r'"resampled": true', {"in.ply": ply_bytes([("double", c) for c in ("x", "y", "z", "nx", "ny", "nz")],
+         r'"resampled":true', {"in.ply": ply_bytes([("double", c) for c in ("x", "y", "z", "nx", "ny", "nz")],
                                                     [p + p for p in S2000], "binary_little_endian")},
          points=100, check=resampled_onto_the_sphere(True)),
     Case("fit_neighbors_without_resample", ["{d}/in.xyz", "--fit-neighbors", "12"] + OUT_PLY, 2,
@@ -390,14 +390,37 @@ CASES = [
     Case("fit_neighbors_out_of_range", ["{d}/in.xyz", "--resample", "--fit-neighbors", "3"] + OUT_PLY, 2,
          r"--fit-neighbors: must be an integer from 6 to 1024.*got '3'", {"in.xyz": xyz_text(S2000).encode()}),
     Case("resample_fills_hole", ["{d}/in.xyz", "--resample", "-o", "{d}/out/out.ply", "--size", "800"], 0,
-         r'"hole_points": [1-9][0-9]*,', {"in.xyz": xyz_text(with_hole(S8000, HOLE)).encode()}, points=800,
+         r'"hole_points":[1-9][0-9]*,', {"in.xyz": xyz_text(with_hole(S8000, HOLE)).encode()}, points=800,
          check=hole_filled),
     Case("resample_keep_holes", ["{d}/in.xyz", "--resample", "--keep-holes", "-o", "{d}/out/out.ply", "--size", "400"], 0,
-         r'"hole_points": 0,', {"in.xyz": xyz_text(with_hole(S8000, HOLE)).encode()}, points=400),
+         r'"hole_points":0,', {"in.xyz": xyz_text(with_hole(S8000, HOLE)).encode()}, points=400),
     Case("keep_holes_without_resample", ["{d}/in.xyz", "--keep-holes"] + OUT_PLY, 2,
          r"--keep-holes: needs --resample", {"in.xyz": xyz_text(S2000).encode()}),
     Case("max_hole_radius_zero", ["{d}/in.xyz", "--max-hole-radius", "0"] + OUT_PLY, 2,
          r"--max-hole-radius: must be a finite number greater than 0.*got '0'", {"in.xyz": xyz_text(S2000).encode()}),
+    # --- weights (a vertex property of a PLY input) -------------------------------------------------
+    Case("weights_missing_property", ["{d}/in.ply", "--weights", "q"] + OUT_PLY, 2,
+         r"--weights 'q': the input's vertices have no such property; their number properties: w, iw",
+         {"in.ply": ply_bytes(FLOAT + [("float", "w"), ("int", "iw")], [p + (1.0, 2) for p in float_rows(S2000)])}),
+    Case("weights_coordinate", ["{d}/in.ply", "--weights", "z"] + OUT_PLY, 2,
+         r"--weights 'z': .*no such property \(coordinates and normals are not weights\)",
+         {"in.ply": ply_bytes(FLOAT + [("float", "w")], [p + (1.0,) for p in float_rows(S2000)])}),
+    Case("weights_list_property", ["{d}/in.ply", "--weights", "w"] + OUT_PLY, 2,
+         r"--weights 'w': a list property \(list uchar int\); the weights must be a scalar property",
+         {"in.ply": ply_bytes(FLOAT + [("list uchar int", "w")], [p + (2, 1, 1) for p in float_rows(S2000)])}),
+    Case("weights_zero", ["{d}/in.ply", "--weights", "w"] + OUT_PLY, 1,
+         r"--weights 'w': vertex 18 \(counting from 1\) has weight 0; every weight must be a number from 1e-30 to 1e30",
+         {"in.ply": ply_bytes(FLOAT + [("float", "w")], [p + (0.0 if i == 17 else 1.0,)
+                                                         for i, p in enumerate(float_rows(S2000))])}),
+    Case("weights_above_1e30", ["{d}/in.ply", "--weights", "w"] + OUT_PLY, 1,
+         r"--weights 'w': vertex 1 \(counting from 1\) has weight 1e\+31",
+         {"in.ply": ply_bytes(FLOAT + [("double", "w")], [p + (1e31 if i == 0 else 1.0,)
+                                                          for i, p in enumerate(float_rows(S2000))])}),
+    # An int property; the weights kept in the output, no report, exit code 0.
+    Case("weights_int_property", ["{d}/in.ply", "--weights", "w"] + OUT_PLY, 0,
+         r'"weights":"w","density":null.*--weights: no density check',
+         {"in.ply": ply_bytes(FLOAT + [("int", "w")], [p + (1 + (p[2] > 0),) for p in float_rows(S2000)])},
+         points=100, check=output_properties("w", "insertion_radius", "border")),
     Case("resample_too_few_points", ["{d}/in.xyz", "--resample", "-o", "{d}/out/out.ply", "--size", "5"], 1,
          r"intrinsic_resample_point_set\(\): .*fitting_neighbors \+ 1 = 25 distinct points",
          {"in.xyz": xyz_text(S2000[:20]).encode()}),
@@ -412,7 +435,7 @@ for name, make in [("sphere_with_outlier", lambda: sphere(5000) + [(1000.0, 0.0,
                    ("sphere_scaled_1e300", lambda: sphere(5000, 1e300)),
                    ("sphere_translated_1e9", lambda: sphere(5000, 1.0, 1e9))]:
     CASES.append(Case("coordinates_" + name, ["{d}/in.xyz", "-o", "{d}/out/out.ply", "--size", "200"], 0,
-                      r'"kept": 200,', {"in.xyz": lambda data, make=make: xyz_text(make()).encode()},
+                      r'"kept":200,', {"in.xyz": lambda data, make=make: xyz_text(make()).encode()},
                       points=200))
 
 # ------------------------------------------------------------------------------------------------
