@@ -89,9 +89,10 @@ BOOST_FIXTURE_TEST_SUITE(levels_of_detail, Shared)
 // A cut at each of 12 radii from the insertion radius of sample 3 down to the final radius
 // (geometric steps, so that most fall between two radii): the smallest prefix that covers within
 // the radius, dense enough, no denser than needed, checked for its own radius and for the radius.
-// Prefixes of 1 and 2 samples fail coverage (measured: the graph's farthest distance 1.15 times the
-// band's for one sample, half the kitten's size, where the band cuts across concavities that the
-// graph goes round); every prefix from 3 to 1000 samples passed (all 1000 checked once).
+// Prefixes of 1 and 2 samples fail coverage (the next test prints them: along the graph the farthest
+// distance is 1.15 times the band's, at half the kitten's size, where the band cuts across
+// concavities that the graph goes round); every prefix from 3 to 1000 samples passed (all 1000
+// checked once; the next test checks every 7th).
 BOOST_AUTO_TEST_CASE(cuts_at_a_radius_hold_the_density_check)
 {
   BOOST_REQUIRE(run.samples.size() == 1000u);
@@ -137,6 +138,14 @@ BOOST_AUTO_TEST_CASE(cuts_at_a_size_hold_the_density_check)
     const std::size_t back = levels.prefix_size(rho);
     BOOST_TEST(back <= k);
     BOOST_TEST(levels.coverage_radius(back) == rho);
+  }
+  // Not asserted (manual, "Levels of Detail"): the coarsest prefixes, as the checker sees them.
+  for (std::size_t k : {std::size_t(1), std::size_t(2)}) {
+    const IS::Density_report r = checker(prefix(run.samples, k), levels.coverage_radius(k));
+    BOOST_TEST_MESSAGE(k << " samples: coverage radius " << levels.coverage_radius(k) << ", along the graph "
+                         << r.coverage_radius << " (" << r.coverage_radius / levels.coverage_radius(k)
+                         << " times), tolerance " << r.coverage_tolerance << ": "
+                         << (r.ok() ? std::string("ok") : "fails " + r.failed_clauses()));
   }
   BOOST_TEST(std::isinf(levels.coverage_radius(0)));
   BOOST_TEST(std::isinf(levels.separation(0)));
