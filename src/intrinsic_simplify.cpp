@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // intrinsic_simplify [INPUT] -o OUTPUT [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S]
-//                    [--weights PROPERTY] [--report FILE] [--max-hole-radius R]
+//                    [--weights PROPERTY] [--curvature S] [--report FILE] [--max-hole-radius R]
 //                    [--resample [--fit-neighbors K] [--keep-holes]] [--quiet]
 //
 // Intrinsic simplification of a point set (PLY / XYZ / OFF, read into a Point_set_3 so that every
@@ -18,7 +18,8 @@
 // checked by the independent checker for its own coverage radius. One file each rather than one
 // file with a `level` property: any viewer or program opens a level on its own, and a coarse
 // level is read without the finer ones. --weights: a vertex property of a PLY input as
-// point_weights; the checker measures unweighted distances, so nothing is checked then.
+// point_weights; --curvature S: curvature_sensitivity(S); the checker measures unweighted
+// distances, so nothing is checked with either.
 //
 // The input is checked before the computation (see point_set_file.h: declared counts against the
 // file size, every point read that the file declares, finite coordinates, x, y and z present) and
@@ -27,7 +28,7 @@
 //
 // Exit codes (also in --help):
 //   0  the output is written and the density report holds (every level's, with --levels); with
-//      --weights the output is written, unchecked
+//      --weights or --curvature the output is written, unchecked
 //   1  error (input, output or computation); no output file is left behind
 //   2  usage error (an option or its value), with a message naming the option and its range
 //   3  the output is written but the density report fails (it says which clause, and which level)
@@ -146,13 +147,16 @@ const char* const footer =
     "      the next and checked for its own coverage radius (the report's \"levels\")\n"
     "  intrinsic_simplify scan.ply -o crowded.ply --size 10000 --weights quality\n"
     "      samples crowd where the vertex property 'quality' is large (distances integrate it)\n"
+    "  intrinsic_simplify scan.ply -o features.ply --percent 2 --curvature 3\n"
+    "      samples crowd where the surface bends, up to (1 + 3)^2 = 16 times the density of flat parts\n"
     "  intrinsic_simplify scan.xyz -o clean.ply --rho 0.05 --resample\n"
     "      every input point within 0.05 of a sample, samples projected on local jets, holes filled\n"
     "  intrinsic_simplify kitten.xyz -o kitten.ply --size 500 --seed 7 --quiet --report kitten.json\n"
     "\n"
     "Exit codes:\n"
     "  0  the output is written and the density report holds (with --levels every level's); with\n"
-    "     --weights the output is written and not checked (the checker's distances are unweighted)\n"
+    "     --weights or --curvature the output is written and not checked (the checker's distances\n"
+    "     are unweighted)\n"
     "  1  error (input, output or computation, or a --weights value out of range); no output file is\n"
     "     left behind\n"
     "  2  usage error (an option or its value, including a --weights property the input lacks); the\n"
@@ -188,6 +192,10 @@ struct Options
   double max_hole_radius = 0; // 0: the function's default
   std::vector<Level> levels;  // --levels, increasing; empty without
   std::string weights;        // --weights: the PLY vertex property; empty without
+  double curvature = 0;       // --curvature: the strength of curvature_sensitivity; 0 without
+
+  // Distances are weighted (--weights, --curvature): the checker, unweighted, cannot check them.
+  bool weighted() const { return !weights.empty() || curvature > 0; }
 };
 
 // The file of a level: OUTPUT's stem, "_level_", the percentage, OUTPUT's extension.
@@ -291,7 +299,7 @@ struct Result
   std::vector<bool> border;                            // per input point
   std::vector<std::pair<Point_set::Point_3, Point_set::Vector_3> > resampled; // per kept point, with --resample
   std::vector<std::size_t> sources;                    // per kept point, with --resample
-  IS::Density_report report;                           // without --levels and --weights
+  IS::Density_report report;                           // without --levels, --weights and --curvature
 };
 
 // The size the function computes from a percentage of n points.
@@ -352,11 +360,15 @@ Point_set::iterator simplify(Point_set& points, const Options& o, const std::vec
     return o.max_hole_radius > 0 ? with_rho(ISP::combine(ISP::max_offset_radius(o.max_hole_radius), np))
                                  : with_rho(np);
   };
-  // The speed: the weights of --weights (another speed mode joins here). The function's own report
-  // at uniform speed only (its distances are unweighted), and not with --levels (checked here).
+  // The speed: the weights of --weights, times the curvature's of --curvature. The function's own
+  // report at uniform speed only (its distances are unweighted), and not with --levels (checked here).
   const auto weight_map = boost::make_function_property_map<Point_set::Index, double>(
       [&weights](Point_set::Index i) { return weights[std::size_t(i)]; });
-  if (!o.weights.empty()) return with_hole(ISP::combine(ISP::point_weights(weight_map), common));
+  const auto with_curvature = [&](const auto& np) {
+    return with_hole(ISP::combine(ISP::curvature_sensitivity(o.curvature), np));
+  };
+  if (!o.weights.empty()) return with_curvature(ISP::combine(ISP::point_weights(weight_map), common));
+  if (o.curvature > 0) return with_curvature(common);
   if (o.levels.empty()) return with_hole(ISP::combine(ISP::density_report(std::ref(result.report)), common));
   return with_hole(common);
 }
@@ -450,7 +462,7 @@ int run(const Options& o)
       first_removed = points.begin() + std::ptrdiff_t(largest);
     }
     cuts = std::make_unique<IS::Levels_of_detail>(result.radii, final_radius);
-    if (o.weights.empty())
+    if (!o.weighted())
       checker = std::make_unique<IS::Neighbor_graph_density_checker<PSF::Kernel> >(
           points, points.point_map(), IS::Neighbor_graph_density_checker<PSF::Kernel>::default_k, Concurrency_tag());
   }
@@ -475,8 +487,9 @@ int run(const Options& o)
   json["border_points"] = std::count(border.begin(), border.end(), true);
   json["seconds"] = seconds;
   json["weights"] = o.weights.empty() ? Json() : Json(o.weights);
+  json["curvature"] = o.curvature;
   IS::Density_report report = result.report; // the whole output's; with --levels, the largest level's
-  bool ok = o.weights.empty();
+  bool ok = !o.weighted();
   std::string failures;
   if (o.levels.empty()) {
     if (!PSF::write(files.output->stream(), files.output_format, points, comments))
@@ -521,7 +534,7 @@ int run(const Options& o)
     }
     json["levels"] = levels;
   }
-  json["density"] = o.weights.empty() ? report_json(report) : Json();
+  json["density"] = !o.weighted() ? report_json(report) : Json();
   // Invalid UTF-8 in a file name is replaced, not refused: the report is still written.
   const auto dump = [&](int indent) { return json.dump(indent, ' ', false, Json::error_handler_t::replace); };
   if (files.report) files.report->stream() << dump(2) << '\n';
@@ -530,10 +543,11 @@ int run(const Options& o)
   if (files.report) files.report->commit();
   if (!o.quiet) std::cout << dump(-1) << '\n';
 
-  if (!o.weights.empty()) {
+  if (o.weighted()) {
     if (!o.quiet)
-      std::cerr << program << "--weights: no density check (the checker measures unweighted distances, the "
-                              "sampling weighted ones); exit code 0 means written, not checked\n";
+      std::cerr << program << (o.weights.empty() ? "--curvature" : "--weights")
+                << ": no density check (the checker measures unweighted distances, the "
+                   "sampling weighted ones); exit code 0 means written, not checked\n";
     return 0;
   }
   if (o.levels.empty()) {
@@ -654,6 +668,19 @@ int main(int argc, char** argv)
       ->check(validator("weights", [](std::string& s) -> std::string {
         return s.empty() ? "must name a vertex property of the PLY input, got ''" : std::string();
       }));
+  std::string curvature_text;
+  app.add_option("--curvature", curvature_text,
+                 "curvature-sensitive sampling (curvature_sensitivity): points weigh\n"
+                 "1 where flat to 1 + S where the surface bends most (its surface\n"
+                 "variation), and samples crowd as the square of the weight; S from\n"
+                 "0 to 100, default 0 (uniform). Times --weights if given. No density\n"
+                 "check then, as with --weights")
+      ->type_name("S")
+      ->check(validator("curvature", [&](std::string& s) -> std::string {
+        if (!parse_double(s, o.curvature) || !(o.curvature >= 0) || !(o.curvature <= 100))
+          return "must be a number from 0 to 100" + got(s);
+        return {};
+      }));
   app.add_option("--report", o.report_file, "also write the JSON report to this file (indented; on stdout,\n"
                                             "one line)")
       ->type_name("REPORT.json");
@@ -690,7 +717,7 @@ int main(int argc, char** argv)
   const char* const usage =
       "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
       "         [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S] [--weights PROPERTY]\n"
-      "         [--report REPORT.json] [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
+      "         [--curvature S] [--report REPORT.json] [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
       "         [--quiet]\n"
       "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
   const auto usage_error = [&](const std::string& message) {
@@ -717,6 +744,7 @@ int main(int argc, char** argv)
         {"--rho", "R, a finite number greater than 0"},
         {"--seed", "S, an integer from 0 to 2^32 - 1"},
         {"--weights", "PROPERTY, a number property of the PLY input's vertices"},
+        {"--curvature", "S, a number from 0 to 100"},
         {"--report", "REPORT.json, a file name"},
         {"--max-hole-radius", "R, a finite number greater than 0"},
         {"--fit-neighbors", "K, an integer from 6 to 1024"}};

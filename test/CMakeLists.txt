@@ -85,7 +85,7 @@ if(TARGET intrinsic_simplify)
 
   # --help: every option, examples, the exit codes.
   intrinsic_simplify_tool(help 0
-                          "--size N.*--percent P.*--levels P1,P2.*--rho R.*--seed S.*--weights PROPERTY.*Examples:.*--levels 0.25,1,5.*--weights.*Exit codes:.*0 .*1 .*2 .*3 "
+                          "--size N.*--percent P.*--levels P1,P2.*--rho R.*--seed S.*--weights PROPERTY.*--curvature S.*Examples:.*--levels 0.25,1,5.*--weights.*--curvature 3.*Exit codes:.*0 .*1 .*2 .*3 "
                           "--help")
   # Options without their value, repeated or combined wrongly: the option and its range named.
   intrinsic_simplify_tool(size_missing_value 2 "--size: .*missing.*--size takes N, an integer from 1 to 2\\^53"
@@ -105,6 +105,17 @@ if(TARGET intrinsic_simplify)
                           "${_kitten}|-o|${_out}|--levels|1|--resample")
   intrinsic_simplify_tool(weights_xyz_input 2 "--weights: needs a PLY input"
                           "${_kitten}|-o|${_out}|--weights|w")
+  set(_curvature_msg "--curvature: must be a number from 0 to 100")
+  intrinsic_simplify_tool(curvature_negative 2 "${_curvature_msg}.*got '-1'" "${_kitten}|-o|${_out}|--curvature|-1")
+  intrinsic_simplify_tool(curvature_above_100 2 "${_curvature_msg}.*got '101'" "${_kitten}|-o|${_out}|--curvature|101")
+  intrinsic_simplify_tool(curvature_nan 2 "${_curvature_msg}.*got 'nan'" "${_kitten}|-o|${_out}|--curvature|nan")
+  # --curvature: written, unchecked (the report's density null), exit code 0; 0 is the uniform run, checked.
+  intrinsic_simplify_tool(curvature_kitten 0 "\"curvature\":3\\.0.*\"density\":null.*--curvature: no density check"
+                          "${_kitten}|-o|${_tool_dir}/kitten_curved.ply|--size|200|--curvature|3"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_curved.ply")
+  intrinsic_simplify_tool(curvature_zero_is_uniform 0 "\"curvature\":0\\.0.*\"density\":\\{"
+                          "${_kitten}|-o|${_tool_dir}/kitten_flat.ply|--size|200|--curvature|0"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_flat.ply")
   # --levels: each level file a prefix of the next, each checked for its own radius (test/tool/check_levels.cmake).
   # The kitten's 5210 points: 0.5, 1, 5 and 10 % are 26, 52, 261 (260.5 rounded up) and 521.
   function(intrinsic_simplify_levels name)
