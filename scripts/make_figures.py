@@ -15,6 +15,7 @@ draw_points() on the axes of new_figure(), save with save_figure().
 """
 
 import argparse
+import itertools
 import json
 import os
 import subprocess
@@ -150,7 +151,8 @@ def run_tool(ctx, inp, out, *options, report=True):
     with open(report) as f:
         result = json.load(f)
     shown = " ".join(os.path.basename(c) if os.path.isabs(c) else c for c in command[1:])
-    verdict = "holds" if result["density"]["ok"] else "FAILS (exit code 3)"
+    holds = all(level["ok"] for level in result["levels"]) if "levels" in result else result["density"]["ok"]
+    verdict = "holds" if holds else "FAILS (exit code 3)"
     print(f"  ran: intrinsic_simplify {shown}  ({time.time() - start:.1f} s; density report {verdict})")
     return result
 
@@ -507,13 +509,15 @@ def surface_variation(points, k=16, block=512):
 @figure
 def curvature(ctx):
     """CGAL's bunny (its mesh's vertices) simplified to 2 %, uniformly and curvature-sensitively
-    (--curvature 3), as the paper's figure 8; and the input coloured by its surface variation."""
+    (--curvature 3), as the paper's figure 8; every point coloured by the input's surface variation."""
     inp = ctx.data_file("meshes/bunny00.off")
     with open(inp) as f:
         f.readline()
         n = int(f.readline().split()[0])
-        bunny = np.loadtxt(f, max_rows=n)[:, :3]
+        bunny = np.loadtxt(itertools.islice((line for line in f if line.strip()), n))[:, :3]  # blank lines skipped
     variation = surface_variation(bunny)
+    scale = np.quantile(variation, 0.95)
+    colour = lambda v: plt.get_cmap("viridis")(np.clip(np.sqrt(v / scale), 0, 1))
     runs = {}
     for label, options in (("uniform", []), ("curvature", ["--curvature", "3"])):
         out = ctx.work_file(f"bunny_{label}.ply")
@@ -523,24 +527,66 @@ def curvature(ctx):
         spacing = nearest_distances(xyz, xyz, exclude_self=True)
         bent = variation[index] >= np.quantile(variation, 0.9)
         flat = variation[index] <= np.quantile(variation, 0.5)
-        runs[label] = xyz
-        print(f"    {label}: {len(bunny)} -> {len(xyz)} points; mean distance to the nearest other sample where the "
-              f"input's surface variation (16 neighbours) is in its top 10 %: {spacing[bent].mean():.5f} "
-              f"({int(bent.sum())} samples), in its lower half: {spacing[flat].mean():.5f} ({int(flat.sum())} samples); "
-              f"ratio {spacing[flat].mean() / spacing[bent].mean():.2f}")
-    fig, axes = new_figure(1, 3, 1200, 520)
-    frame = view_frame(90, 10)
+        runs[label] = (xyz, variation[index])
+        print(f"    {label}: {len(bunny)} -> {len(xyz)} points; {int(bent.sum())} samples where the input's surface "
+              f"variation (16 neighbours) is in its top 10 %, {int(flat.sum())} in its lower half; mean distance to "
+              f"the nearest other sample there: {spacing[bent].mean():.5f} and {spacing[flat].mean():.5f} "
+              f"(ratio {spacing[flat].mean() / spacing[bent].mean():.2f})")
+    # The bunny stands on its y axis: seen from the side, y up.
+    frame, up = view_frame(90, 10), [0, 2, 1]
+    fig, axes = new_figure(1, 3, 1200, 430)
     a = axes[0]
     order = np.argsort(variation)
-    colours = plt.get_cmap("viridis")(np.clip(np.sqrt(variation / np.quantile(variation, 0.95)), 0, 1))
-    draw_points(a[0], bunny[order], frame, colours[order], size=0.6, depth_shade=0.3)
-    a[0].set_title(f"(a) input: {len(bunny):,} points, coloured by\nsurface variation (yellow: bends most)", fontsize=10)
-    draw_points(a[1], runs["uniform"], frame, OURS_BLUE, size=6, depth_shade=0.5)
-    a[1].set_title(f"(b) --percent 2: {len(runs['uniform'])} points, uniform", fontsize=10)
-    draw_points(a[2], runs["curvature"], frame, OURS_BLUE, size=6, depth_shade=0.5)
-    a[2].set_title(f"(c) --percent 2 --curvature 3: {len(runs['curvature'])}\npoints, crowded where it bends", fontsize=10)
-    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.9, wspace=0.03)
+    draw_points(a[0], bunny[order][:, up], frame, colour(variation[order]), size=0.5, depth_shade=0.4)
+    a[0].set_title(f"(a) input: {len(bunny):,} points, coloured by their\nsurface variation (yellow: bends most)",
+                   fontsize=10)
+    for ax, label, title in ((a[1], "uniform", "(b) --percent 2: {} points, uniform"),
+                             (a[2], "curvature", "(c) --percent 2 --curvature 3: {} points,\ncrowded where it bends")):
+        xyz, v = runs[label]
+        draw_points(ax, xyz[:, up], frame, colour(v), size=7, depth_shade=0.5, edgecolor="#333333", linewidth=0.2)
+        ax.set_title(title.format(len(xyz)), fontsize=10)
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.86, wspace=0.03)
     save_figure(ctx, fig, "curvature")
+
+
+def read_off_vertices(path):
+    """The vertices of an OFF file (blank lines skipped)."""
+    with open(path) as f:
+        f.readline()
+        lines = (line for line in f if line.strip())
+        n = int(next(lines).split()[0])
+        return np.loadtxt(itertools.islice(lines, n))[:, :3]
+
+
+@figure
+def levels_of_detail(ctx):
+    """Levels of detail of CGAL's armadillo (its mesh's vertices) from one run of --levels
+    0.25,0.5,1,5, as the paper's figure 10: each level a prefix of the next."""
+    inp = ctx.data_file("meshes/armadillo.off")
+    armadillo = read_off_vertices(inp)
+    out = ctx.work_file("armadillo_lod.ply")
+    percents = ["0.25", "0.5", "1", "5"]
+    report = run_tool(ctx, inp, out, "--levels", ",".join(percents))
+    levels = [read_points(ctx.work_file(f"armadillo_lod_level_{p}.ply"))[0] for p in percents]
+    for p, xyz, level in zip(percents, levels, report["levels"]):
+        print(f"    level {p} %: {len(xyz)} points, coverage radius {level['rho']:.4g}, separation "
+              f"{level['separation']:.4g}, check {'holds' if level['ok'] else 'FAILS: ' + level['failed_clauses']}")
+    for coarse, fine in zip(levels, levels[1:]):
+        assert np.array_equal(coarse, fine[:len(coarse)]), "a level is not a prefix of the next"
+    frame, up = view_frame(90, 5), [0, 2, 1]  # it stands on its y axis: seen from the front, y up
+    fig, axes = new_figure(1, 5, 1500, 430)
+    a = axes[0]
+    draw_points(a[0], armadillo[:, up], frame, "#6d6d6d", size=0.3, depth_shade=0.5)
+    a[0].set_title(f"input: {len(armadillo):,} points", fontsize=10)
+    for ax, p, xyz, level in zip(a[1:], percents, levels, report["levels"]):
+        draw_points(ax, xyz[:, up], frame, OURS_BLUE, size=max(4.0, 2600.0 / len(xyz)), depth_shade=0.5)
+        check = "" if level["ok"] else f" (check fails: {level['failed_clauses']})"
+        ax.set_title(f"{p} %: {len(xyz):,} points\nrho {level['rho']:.3g}{check}", fontsize=10)
+    for ax in a:
+        ax.set_xlim(*a[0].get_xlim())
+        ax.set_ylim(*a[0].get_ylim())
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.86, wspace=0.03)
+    save_figure(ctx, fig, "levels_of_detail")
 
 
 # ---------------------------------------------------------------------------------------------
