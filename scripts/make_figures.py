@@ -589,6 +589,38 @@ def levels_of_detail(ctx):
     save_figure(ctx, fig, "levels_of_detail")
 
 
+@figure
+def insertion_radius(ctx):
+    """The insertion radius of every sample against its rank, for CGAL's building scan and the
+    armadillo's vertices at 10 %: it falls as the square root of the count on a surface (every
+    prefix covers the surface with k discs of radius r_k)."""
+    fig, ax = plt.subplots(figsize=(7.0, 4.6), dpi=100)
+    for name, inp, colour in (("building scan, 100,000 points", ctx.data_file("building.ply"), OURS_BLUE),
+                              ("armadillo vertices, 26,002 points", ctx.data_file("meshes/armadillo.off"), HOLE_RED)):
+        out = ctx.work_file(f"radius_{os.path.splitext(os.path.basename(inp))[0]}.ply")
+        report = run_tool(ctx, inp, out, "--percent", "10")
+        _, props = read_points(out)
+        radius = props["insertion_radius"]
+        k = np.arange(1, len(radius) + 1)
+        finite = np.isfinite(radius)
+        scale = radius[finite][len(radius) // 2] * np.sqrt(k[finite][len(radius) // 2])
+        ax.loglog(k[finite], radius[finite] / scale, color=colour, linewidth=1.2, label=name)
+        increases = int(np.sum(np.diff(radius[finite]) > 0))
+        print(f"    {name}: {len(radius)} samples, {int((~finite).sum())} of infinite radius (the first of each "
+              f"part), radius {radius[finite][0]:.4g} at the 2nd to {radius[-1]:.4g} at the last (rho "
+              f"{report['density']['rho']:.4g}); {increases} increases; r_k sqrt(k) from "
+              f"{(radius[finite] * np.sqrt(k[finite]))[10:].min() / scale:.3f} to "
+              f"{(radius[finite] * np.sqrt(k[finite]))[10:].max() / scale:.3f} times its value at the middle rank")
+    kk = np.array([2.0, 10000.0])
+    ax.loglog(kk, 1 / np.sqrt(kk), "--", color="#444444", linewidth=0.9, label="k^(-1/2)")
+    ax.set_xlabel("sample rank k (progressive order)")
+    ax.set_ylabel("r_k / (r_m sqrt(m)), m the middle rank")
+    ax.set_title("--percent 10: insertion radius r_k of the k-th sample", fontsize=10)
+    ax.legend(fontsize=9)
+    fig.tight_layout()
+    save_figure(ctx, fig, "insertion_radius")
+
+
 # ---------------------------------------------------------------------------------------------
 
 def main():
