@@ -340,3 +340,18 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
                                                                       CGAL::parameters::point_map(Point_of())),
                     IS::Invalid_input);
 }
+
+// A flat scan stays uniform: on a tilted plane the surface variation is rounding noise (the
+// closed-form eigenvalues of a plane's covariance), counted as 0, and curvature_sensitivity gives
+// the uniform samples bit for bit.
+BOOST_AUTO_TEST_CASE(a_flat_scan_stays_uniform)
+{
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> pts;
+  for (int i = 0; i < 20000; ++i) {
+    const double a = u(gen), b = u(gen);
+    pts.emplace_back(a, b, 1 - a - b); // the plane x + y + z = 1
+  }
+  BOOST_TEST(simplified(pts, 500, 3.0) == simplified(pts, 500, 0.0));
+}

@@ -117,7 +117,7 @@ metric, lengths being integrals of the weight.
     \cgalParamDefault{`w = 1` everywhere}
   \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::curvature_sensitivity}
-    \cgalParamDescription{curvature-sensitive sampling (paper figure 8): every point weighs `w = 1 + S min(1, c / c95)`, `c` its surface variation (`estimate_surface_variation()`, from the enhanced neighbourhoods the call computes anyway), `c95` the value below which 95 % of the points lie (`curvature_weights()`): samples crowd where the surface bends, up to `(1 + S)^2` times the density of flat parts. Times `point_weights` when both are given; distances are weighted, as with `point_weights`. Not with `density_report` when `S > 0` (user manual, "Curvature-sensitive sampling")}
+    \cgalParamDescription{curvature-sensitive sampling (paper figure 8): every point weighs `w = 1 + S min(1, c / c95)`, `c` its surface variation (`estimate_surface_variation()`, from the enhanced neighbourhoods the call computes anyway), `c95` the value below which 95 % of the points lie (`curvature_weights()`): samples crowd where the surface bends, up to `(1 + S)^2` times the density of flat parts. Times `point_weights` when both are given; distances are weighted, as with `point_weights` (so are `density_bound` and `local_density_bound`). Uniform below 9 distinct positions (no neighbourhoods). Not with `density_report` when `S > 0` (user manual, "Curvature-sensitive sampling")}
     \cgalParamType{`double` `S` in [0, 100]}
     \cgalParamDefault{0: uniform (the result without it, bit for bit)}
   \cgalParamNEnd

@@ -49,6 +49,19 @@ inline Enhanced_neighborhood_parameters neighborhoods_from(unsigned int k, const
   return prm;
 }
 
+// The enhanced neighbourhoods of `p` grown from k neighbours; a refusal names the calling function and k.
+template <class Kernel, class ConcurrencyTag>
+Enhanced_neighborhoods<Kernel> neighborhoods_of(const std::vector<typename Kernel::Point_3>& p, unsigned int k,
+                                                const std::string& who)
+{
+  const Enhanced_neighborhood_parameters prm = neighborhoods_from(k, who);
+  try {
+    return Enhanced_neighborhoods<Kernel>(p, prm, ConcurrencyTag());
+  } catch (const Invalid_input& e) {
+    throw Invalid_input(who + e.what() + " (k is " + std::to_string(k) + ": give a smaller k, or more points)");
+  }
+}
+
 template <class PointRange, class OutputMap, class Values>
 void put_in_order(PointRange& points, OutputMap map, const Values& values)
 {
@@ -90,8 +103,8 @@ void estimate_surface_variation(PointRange& points, unsigned int k, OutputMap va
 {
   typedef typename CGAL::Point_set_processing_3_np_helper<PointRange, NamedParameters>::Geom_traits Kernel;
   const std::vector<typename Kernel::Point_3> p = internal::points_of(points, np);
-  const Enhanced_neighborhoods<Kernel> neighborhoods(
-      p, internal::neighborhoods_from(k, "estimate_surface_variation(): "), ConcurrencyTag());
+  const Enhanced_neighborhoods<Kernel> neighborhoods =
+      internal::neighborhoods_of<Kernel, ConcurrencyTag>(p, k, "estimate_surface_variation(): ");
   std::vector<double> values(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) values[i] = neighborhoods.surface_variation(i);
   internal::put_in_order(points, variation, values);
@@ -140,15 +153,15 @@ void estimate_jet_curvature(PointRange& points, unsigned int k, OutputMap curved
                         std::to_string(degree_monge) + "; curvatures need 2 <= degree_monge <= degree_fitting <= 4.");
   if (k < 6) throw Invalid_input(who + "k is " + std::to_string(k) + "; a jet of degree 2 needs k >= 6.");
   const std::vector<Point_3> p = internal::points_of(points, np);
-  const Enhanced_neighborhoods<Kernel> neighborhoods(p, internal::neighborhoods_from(k, who), ConcurrencyTag());
-  const std::size_t monomials = std::size_t((degree_fitting + 1) * (degree_fitting + 2) / 2);
+  const Enhanced_neighborhoods<Kernel> neighborhoods = internal::neighborhoods_of<Kernel, ConcurrencyTag>(p, k, who);
   std::vector<double> values(p.size());
   internal::for_each_index<ConcurrencyTag>(p.size(), [&](std::size_t i) {
     std::vector<Point_3> fitted{p[i]}; // first: the Monge origin is its projection
     for (std::size_t j : neighborhoods.neighbors(i)) fitted.push_back(p[j]);
-    // Fewer neighbours than monomials (duplicates cut the neighbourhood): the largest degree they determine.
-    const std::size_t d = fitted.size() >= monomials ? std::size_t(degree_fitting) : 2;
     if (fitted.size() < 6) return; // too few distinct neighbours for any curvature: 0
+    // Fewer neighbours than monomials (duplicates cut the neighbourhood): the largest degree they determine.
+    std::size_t d = std::size_t(degree_fitting);
+    while ((d + 1) * (d + 2) / 2 > fitted.size()) --d;
     typedef CGAL::Monge_via_jet_fitting<Kernel> Fitting;
     Fitting fitting;
     const typename Fitting::Monge_form monge =

@@ -907,8 +907,8 @@ private:
       std::vector<std::uint32_t> idx;
       std::vector<double> d2;
       int found = 0;
-      for (int k = 8;; k *= 2) {
-        const int want = int((std::min)(std::size_t(k), e.size() - 1));
+      for (std::size_t k = 8;; k *= 2) {
+        const int want = int((std::min)({k, e.size() - 1, std::size_t((std::numeric_limits<int>::max)())}));
         idx.resize(std::size_t(want));
         d2.resize(std::size_t(want));
         found = tree.nearest(pos, e[t].p, want, idx.data(), d2.data(), std::uint32_t(t));

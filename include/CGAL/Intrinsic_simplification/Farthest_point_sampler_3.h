@@ -156,7 +156,8 @@ public:
   The insertion radius of the next sample, which `insert_next()` would insert: infinity while a
   component has no sample, 0 when every input point is at distance 0 from the samples. Unlike
   `farthest_distance()` (an upper bound), the top point is evaluated again first (see the class
-  documentation), so this is the largest distance from an input point to the samples.
+  documentation), so this is the largest distance from an input point to the samples; with
+  `set_point_scales()`, the distance of the point of largest ratio (`next_insertion_ratio()`).
   */
   Time next_insertion_radius()
   {

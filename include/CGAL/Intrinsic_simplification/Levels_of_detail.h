@@ -32,7 +32,8 @@ the whole output the final farthest distance), and any two of them are at least 
 coverage_radius(k)`. A level of detail is such a prefix, the first `prefix_size(radius)` points
 for a radius, or the first `k` for a size: nothing is copied or computed again, and each level is a
 prefix of every finer one. The distances are those of the sampling (integrals of the weights with
-`point_weights`).
+`point_weights` or `curvature_sensitivity`). Not for a result of `local_density_bound`, whose
+radii may increase and whose prefixes are bounded by their local radii: cut those by size.
 
 The tool `intrinsic_simplify --levels` writes such prefixes, each checked by
 `Neighbor_graph_density_checker` for its own coverage radius.
@@ -60,7 +61,8 @@ public:
       if (k > 0 && radii_[k] > radii_[k - 1])
         throw Invalid_input(who() + "insertion radius " + std::to_string(k) + " (" + internal::number(radii_[k]) +
                             ") is above the one before it (" + internal::number(radii_[k - 1]) +
-                            "); the radii of a progressive result never increase: pass them in output order.");
+                            "); the radii of a progressive result never increase: pass them in output order "
+                            "(a result of local_density_bound may have increasing radii: cut it by size instead).");
     }
     const double last = radii_.empty() ? std::numeric_limits<double>::infinity() : radii_.back();
     if (!(final_radius_ >= 0 && final_radius_ <= last) || (radii_.empty() && final_radius_ != last))

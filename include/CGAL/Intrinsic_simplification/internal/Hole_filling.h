@@ -24,6 +24,9 @@ namespace CGAL {
 namespace Intrinsic_simplification {
 namespace internal {
 
+// The empty disc of a hole point, in standard radii of its nearest input point (see below).
+inline constexpr double empty_disc_factor = 1.25;
+
 /*
 Points on the surface across the holes the adaptive band bridges (paper section 3.3.3, its
 figures 6 and 11), which the sampler then treats as input points: a resampled output covers the
@@ -44,8 +47,6 @@ that radius (half its disc is empty), so the factor cannot grow much: on a spher
 points with a hole of radius 4 s (test_resample), 1.5 fills no hole at 10 % kept; 1.25 fills it
 and leaves no hole point in the gaps of the sampling at 10 % and 20 % (2 at 40 %, 16 at factor 1).
 */
-constexpr double empty_disc_factor = 1.25;
-
 template <class Kernel>
 struct Hole_points
 {

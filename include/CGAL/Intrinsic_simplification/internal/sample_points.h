@@ -286,16 +286,24 @@ double farthest_point_sampling(const Group_bands<Kernel>& bands, const PointAt& 
   return next().second;
 }
 
+// Below this a surface variation is the rounding of a plane's covariance (its smallest eigenvalue
+// from a closed-form solve; at most 1.1e-15 measured on 20,000 points of the plane x + y + z = 1,
+// 95 % below 1.3e-16): 0, so that a flat scan stays uniform (test a_flat_scan_stays_uniform).
+constexpr double flat_variation = 1e-9;
+
 // The speeds of a curvature-sensitive sampling: `curvature_weights()` of the surface variation of
-// the enhanced neighbourhoods, times the point weights if any; all 1 where there are no
-// neighbourhoods (fewer than 9 distinct positions).
+// the enhanced neighbourhoods (0 below `flat_variation`), times the point weights if any; all 1
+// where there are no neighbourhoods (fewer than 9 distinct positions).
 template <class Kernel>
 std::vector<float> curvature_speeds(const std::optional<Enhanced_neighborhoods<Kernel> >& neighborhoods, std::size_t n,
                                     const Sampling_settings& settings)
 {
   std::vector<double> variation(n, 0.0);
   if (neighborhoods)
-    for (std::size_t i = 0; i < n; ++i) variation[i] = neighborhoods->surface_variation(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = neighborhoods->surface_variation(i);
+      variation[i] = v < flat_variation ? 0 : v;
+    }
   const std::vector<double> w = curvature_weights(variation, settings.curvature_strength);
   std::vector<float> speeds(n);
   for (std::size_t i = 0; i < n; ++i)
