@@ -165,7 +165,15 @@ const char* const footer =
     "the jets' (oriented as the input's normals when it has some, else arbitrarily), and\n"
     "source_index is the input point each came from (4294967295 for a point filling a hole); the\n"
     "density report checks the samples before the projection. XYZ and OFF keep the points and their\n"
-    "normals only.";
+    "normals only.\n"
+    "\n"
+    "LAS (1.2 to 1.4, point data formats 0 to 10, uncompressed; LAZ is refused) is read with its\n"
+    "intensity, return numbers, classification and flags, scan angle, user data, point source id,\n"
+    "gps_time, colour and nir as properties (not its VLRs, extra bytes or waveforms), and written\n"
+    "with the input's version, format, scale and offset; from a non-LAS input as LAS 1.2 format 3\n"
+    "with a scale of 0.001 and the offset at the bounding box's minimum (coordinates more than\n"
+    "2147483 units above it are refused: write .ply). A PLY output of a LAS input keeps its header\n"
+    "in a comment, so a LAS written from that PLY gets the same scale and offset back.";
 
 // One level of --levels: a percentage of the input, its file.
 struct Level
@@ -566,10 +574,10 @@ int main(int argc, char** argv)
   CLI::App app("Intrinsic simplification of a point set: the kept points in progressive order, each with its\n"
                "insertion radius, and a density report (JSON) by an independent checker.", "intrinsic_simplify");
   app.footer(footer);
-  app.add_option("INPUT", inputs, "input point set {ply,xyz,off}; default: CGAL's points_3/building.ply")
+  app.add_option("INPUT", inputs, "input point set {ply,xyz,off,las}; default: CGAL's points_3/building.ply")
       ->type_name("");
   app.add_option("-o", o.output,
-                 "output point set {ply,xyz,off}; with --levels, the stem of the level\n"
+                 "output point set {ply,xyz,off,las}; with --levels, the stem of the level\n"
                  "files (see --levels)")
       ->required()->type_name("OUTPUT");
   auto* size_opt = app.add_option("--size", size_text, "number of points to keep, an integer from 1 to 2^53 (more\n"
@@ -688,7 +696,7 @@ int main(int argc, char** argv)
         return {};
       }));
   const char* const usage =
-      "usage: intrinsic_simplify [INPUT.{ply,xyz,off}] -o OUTPUT.{ply,xyz,off}\n"
+      "usage: intrinsic_simplify [INPUT.{ply,xyz,off,las}] -o OUTPUT.{ply,xyz,off,las}\n"
       "         [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S] [--weights PROPERTY]\n"
       "         [--report REPORT.json] [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
       "         [--quiet]\n"
@@ -710,7 +718,7 @@ int main(int argc, char** argv)
   } catch (const CLI::ParseError& e) {
     // CLI11's own messages (a value missing, or too many) name the option: add its range.
     const std::pair<const char*, const char*> ranges[] = {
-        {"-o", "OUTPUT, a file name ending in .ply, .xyz or .off"},
+        {"-o", "OUTPUT, a file name ending in .ply, .xyz, .off or .las"},
         {"--size", "N, an integer from 1 to 2^53"},
         {"--percent", "P, a number greater than 0 and at most 100"},
         {"--levels", "P1,P2,..., percentages greater than 0 and at most 100 separated by commas"},

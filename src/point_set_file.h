@@ -3,7 +3,8 @@
 //
 // The command-line tool's point set files: PLY / XYZ / OFF read into a Point_set_3 (every
 // property kept) and written back, through CGAL's own readers and writers, with the checks that
-// CGAL 5.5 does not make. Measured on CGAL 5.5.1:
+// CGAL 5.5 does not make; LAS through las_file.h (CGAL's LAS reader needs LASlib, which Debian
+// does not package). Measured on CGAL 5.5.1:
 //  - its PLY filler assigns x, y, z (and nx, ny, nz) through a dynamic_cast to float or double
 //    whose result it does not check: integer coordinates, or float and double mixed, crash it;
 //    here those six properties are renamed in the header handed to CGAL, read as the plain
@@ -24,6 +25,8 @@
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/IO/write_xyz_points.h>
+
+#include "las_file.h"
 
 #include <algorithm>
 #include <charconv>
@@ -55,7 +58,7 @@ struct Error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
-enum class Format { ply, xyz, off };
+enum class Format { ply, xyz, off, las };
 
 inline std::string in_quotes(std::string_view s) { return "'" + std::string(s) + "'"; }
 
@@ -69,9 +72,13 @@ inline Format format_of(const std::string& path, const std::string& role)
   if (ext == ".ply") return Format::ply;
   if (ext == ".xyz") return Format::xyz;
   if (ext == ".off") return Format::off;
+  if (ext == ".las") return Format::las;
+  if (ext == ".laz")
+    throw Error(role + " " + in_quotes(path) + ": " + las_file::laz_message() +
+                (role == "input" ? " (laszip -i in.laz -o in.las)" : "; write .las"));
   throw Error(role + " " + in_quotes(path) + ": " +
               (ext.empty() ? std::string("no file extension") : "unknown format " + in_quotes(ext)) +
-              "; the name must end in .ply, .xyz or .off");
+              "; the name must end in .ply, .xyz, .off or .las");
 }
 
 // Both paths name the same file (an existing file through any link, or the same path to be).
@@ -94,9 +101,9 @@ inline std::uintmax_t check_input_file(const std::string& path)
   if (ec || !fs::exists(st))
     throw Error("cannot open input " + in_quotes(path) + ": " + (ec ? ec.message() : "No such file or directory"));
   if (fs::is_directory(st))
-    throw Error("input " + in_quotes(path) + " is a directory; give a point set file (.ply, .xyz or .off)");
+    throw Error("input " + in_quotes(path) + " is a directory; give a point set file (.ply, .xyz, .off or .las)");
   if (!fs::is_regular_file(st))
-    throw Error("input " + in_quotes(path) + " is not a regular file; give a point set file (.ply, .xyz or .off)");
+    throw Error("input " + in_quotes(path) + " is not a regular file; give a point set file (.ply, .xyz, .off or .las)");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw Error("cannot open input " + in_quotes(path) + ": " + ec.message());
   if (size == 0) throw Error("input " + in_quotes(path) + " is empty (0 bytes): it holds no points");
@@ -600,6 +607,13 @@ inline void read(const std::string& path, Point_set& points, std::string& commen
   if (format == Format::ply) {
     internal::read_ply(path, in, size, points, comments);
     declared = points.size();
+  } else if (format == Format::las) {
+    try {
+      // The header travels in the comments, for a LAS output (and as a comment of a PLY one).
+      comments = las_file::to_comment(las_file::read(file, in, size, points)) + '\n';
+    } catch (const las_file::Error& e) {
+      throw Error(e.what());
+    }
   } else {
     declared = format == Format::xyz ? internal::scan_xyz(path, in) : internal::scan_off(path, in);
     if (declared == 0) throw Error(file + " holds no points (only blank or comment lines)");
@@ -627,21 +641,39 @@ inline void remove_property(Point_set& points, const std::string& name)
   }
 }
 
-// The properties that a format cannot hold (XYZ and OFF keep the points and their normals).
+// The properties that a format cannot hold (XYZ and OFF keep the points and their normals; LAS
+// the points and the fields of its point formats, not the normals).
 inline std::vector<std::string> properties_lost(const Point_set& points, Format format)
 {
+  static const std::set<std::string> las_fields = {
+      "point", "intensity", "return_number", "number_of_returns", "scan_direction_flag", "edge_of_flight_line",
+      "classification", "synthetic_flag", "key_point_flag", "withheld_flag", "overlap_flag", "scanner_channel",
+      "user_data", "point_source_id", "scan_angle_rank", "scan_angle", "gps_time", "red", "green", "blue", "nir"};
   std::vector<std::string> lost;
   if (format == Format::ply) return lost;
   for (const std::string& name : points.properties())
-    if (name != "point" && name != "normal") lost.push_back(name);
+    if (format == Format::las ? las_fields.count(name) == 0 : name != "point" && name != "normal")
+      lost.push_back(name);
   return lost;
 }
 
 // Writes `points` in `format` to `os` (opened in binary mode), coordinates to 17 digits in text.
+// LAS: with the LAS header found in `comments` (a LAS input's version, format, scale and offset),
+// else LAS 1.2 format 3, a scale of 0.001 and the offset at the bounding box's minimum; a
+// coordinate or value that does not fit its LAS field is an Error.
 inline bool write(std::ostream& os, Format format, const Point_set& points, const std::string& comments)
 {
   const auto precision = CGAL::parameters::stream_precision(17);
   switch (format) {
+    case Format::las: {
+      las_file::Header h;
+      if (!las_file::from_comments(comments, h)) h = las_file::default_header(points);
+      try {
+        return las_file::write("LAS output", os, points, h);
+      } catch (const las_file::Error& e) {
+        throw Error(e.what());
+      }
+    }
     case Format::ply:
       CGAL::IO::set_mode(os, CGAL::IO::BINARY);
       return CGAL::IO::write_PLY(os, points, comments, precision);
