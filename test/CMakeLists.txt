@@ -17,6 +17,32 @@ intrinsic_simplification_test(test_weights)
 intrinsic_simplification_test(test_curvature)
 intrinsic_simplification_test(test_local_density)
 intrinsic_simplification_test(test_levels_of_detail)
+intrinsic_simplification_test(test_las)
+
+# CGAL's LAS files, for test_las: the data set has none, its examples and demo tarballs three
+# (Debian: libcgal-demo), extracted here at configure time.
+set(_las_data "${CMAKE_CURRENT_BINARY_DIR}/cgal_las")
+set(_las_files examples/Point_set_processing_3/data/urban.las examples/Point_set_processing_3/data/pig_points.las
+               demo/Polyhedron/testing/data/oni.las)
+get_filename_component(_cgal_doc "${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}" DIRECTORY)
+foreach(_las IN LISTS _las_files)
+  string(REGEX MATCH "^[a-z]+" _tarball "${_las}")
+  if(EXISTS "${_cgal_doc}/${_tarball}.tar.gz" AND NOT EXISTS "${_las_data}/${_las}")
+    file(ARCHIVE_EXTRACT INPUT "${_cgal_doc}/${_tarball}.tar.gz" DESTINATION "${_las_data}" PATTERNS "${_las}")
+  endif()
+endforeach()
+set(_las_found ON)
+foreach(_las IN LISTS _las_files)
+  if(NOT EXISTS "${_las_data}/${_las}")
+    set(_las_found OFF)
+  endif()
+endforeach()
+if(_las_found)
+  target_compile_definitions(test_las PRIVATE INTRINSIC_SIMPLIFICATION_LAS_DATA="${_las_data}")
+else()
+  message(STATUS "test_las: CGAL's examples or demo tarball not found next to ${INTRINSIC_SIMPLIFICATION_CGAL_DATA_ARCHIVE}; "
+                 "their LAS files are not read")
+endif()
 
 # The installed package works from a user's project (find_package + target_link_libraries).
 add_test(NAME install_and_use_package
@@ -82,6 +108,22 @@ if(TARGET intrinsic_simplify)
   intrinsic_simplify_tool(kitten_percent_rho 0 "\"kept\":[0-9]+,"
                           "${_kitten}|-o|${_tool_dir}/kitten_rho.ply|--percent|5|--rho|0.05"
                           "-DEXPECT_FILE=${_tool_dir}/kitten_rho.ply")
+
+  # LAS (src/las_file.h): a non-LAS input written as LAS, a LAZ output refused before the
+  # computation, LAS in --help, and CGAL's urban scan simplified as LAS (test/bad_input/bad_input.py
+  # checks the fields and header of LAS outputs, test_las the reader and writer).
+  intrinsic_simplify_tool(las_from_xyz 0 "\"kept\":100,"
+                          "${_kitten}|-o|${_tool_dir}/kitten_100.las|--size|100"
+                          "-DEXPECT_FILE=${_tool_dir}/kitten_100.las")
+  intrinsic_simplify_tool(las_output_laz 1 "^[^{]*output '.*out\\.laz': LAZ \\(compressed LAS\\) is not supported"
+                          "${_kitten}|-o|${_tool_dir}/out.laz|--size|100")
+  intrinsic_simplify_tool(help_las 0 "LAS \\(1.2 to 1.4, point data formats 0 to 10, uncompressed; LAZ is refused\\).*scale of 0.001"
+                          "--help")
+  if(_las_found)
+    intrinsic_simplify_tool(las_urban 0 "\"kept\":1000,.*urban.las, 13511 points"
+                            "${_las_data}/examples/Point_set_processing_3/data/urban.las|-o|${_tool_dir}/urban_1000.las|--size|1000"
+                            "-DEXPECT_FILE=${_tool_dir}/urban_1000.las")
+  endif()
 
   # --help: every option, examples, the exit codes.
   intrinsic_simplify_tool(help 0

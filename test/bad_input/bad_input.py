@@ -98,11 +98,128 @@ def read_ply(path):
     return props, rows
 
 
+# LAS (ASPRS LAS 1.2 and 1.4; formats 3 and 6 here), written and read independently of the
+# tool's src/las_file.h.
+LAS_FIELDS = ("intensity", "return_number", "number_of_returns", "classification", "user_data",
+              "point_source_id", "gps_time", "red", "green", "blue")
+
+
+def las_bytes(rows, fmt=3, minor=2, scale=(0.001, 0.001, 0.001), offset=None, count=None,
+              record_length=None, extra=b"", patch=None):
+    """A LAS file of rows (x, y, z, then LAS_FIELDS' values), format 3 (LAS 1.2) or 6 (1.4);
+    count, record_length (padded with zeros), trailing `extra` bytes and patch {offset: bytes}
+    make it wrong on purpose."""
+    if offset is None:
+        offset = tuple(min(r[k] for r in rows) for k in range(3))
+    size = {3: 34, 6: 30}[fmt]
+    length = size if record_length is None else record_length
+    header_size = 227 if minor == 2 else 375
+    body, by_return = [], [0] * 15
+    low, high = [math.inf] * 3, [-math.inf] * 3
+    for r in rows:
+        q = [int(round((r[k] - offset[k]) / scale[k])) for k in range(3)]
+        for k in range(3):
+            low[k], high[k] = min(low[k], q[k] * scale[k] + offset[k]), max(high[k], q[k] * scale[k] + offset[k])
+        f = dict(zip(LAS_FIELDS, r[3:]))
+        by_return[f["return_number"] - 1] += 1
+        if fmt == 3:
+            rec = struct.pack("<iiiHBBbBHdHHH", q[0], q[1], q[2], f["intensity"],
+                              f["return_number"] | f["number_of_returns"] << 3, f["classification"], 0,
+                              f["user_data"], f["point_source_id"], f["gps_time"], f["red"], f["green"], f["blue"])
+        else:
+            rec = struct.pack("<iiiHBBBBhHd", q[0], q[1], q[2], f["intensity"],
+                              f["return_number"] | f["number_of_returns"] << 4, 0, f["classification"],
+                              f["user_data"], 0, f["point_source_id"], f["gps_time"])
+        body.append(rec[:length] + b"\0" * max(0, length - size))
+    n = len(rows) if count is None else count
+    h = bytearray(header_size)
+    h[0:4] = b"LASF"
+    h[24], h[25] = 1, minor
+    struct.pack_into("<HIIBHI", h, 94, header_size, header_size, 0, fmt, length, n if fmt < 6 else 0)
+    if fmt < 6:
+        struct.pack_into("<5I", h, 111, *by_return[:5])
+    struct.pack_into("<3d3d6d", h, 131, *scale, *offset, high[0], low[0], high[1], low[1], high[2], low[2])
+    if minor == 4:
+        struct.pack_into("<Q15Q", h, 247, n, *by_return)
+    for at, b in (patch or {}).items():
+        h[at:at + len(b)] = b
+    return bytes(h) + b"".join(body) + extra
+
+
+def read_las(path):
+    """(header dict, rows) of a LAS 1.2-1.4 file of format 3 or 6; raises ValueError when the file
+    does not match its header."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:4] != b"LASF":
+        raise ValueError("%s: no LASF signature" % path)
+    minor, header_size, offset_to_points, _, fmt, length, legacy = (data[25],) + struct.unpack_from("<HIIBHI", data, 94)
+    count = struct.unpack_from("<Q", data, 247)[0] if minor == 4 else legacy
+    if len(data) != offset_to_points + count * length:
+        raise ValueError("%s: %d bytes, the header declares %d" % (path, len(data), offset_to_points + count * length))
+    scale, offset = struct.unpack_from("<3d", data, 131), struct.unpack_from("<3d", data, 155)
+    bounds = struct.unpack_from("<6d", data, 179)
+    if fmt not in (3, 6):
+        raise ValueError("%s: format %d, not 3 or 6" % (path, fmt))
+    layout = struct.Struct("<iiiHBBbBHdHHH" if fmt == 3 else "<iiiHBBBBhHd")
+    rows = []
+    for i in range(count):
+        if fmt == 3:
+            X, Y, Z, it, rb, cl, _, ud, ps, gps, red, green, blue = layout.unpack_from(data, offset_to_points + i * length)
+            rn, nr, cl = rb & 7, rb >> 3 & 7, cl & 31
+        else:
+            X, Y, Z, it, rb, _, cl, ud, _, ps, gps = layout.unpack_from(data, offset_to_points + i * length)
+            rn, nr, red, green, blue = rb & 15, rb >> 4, 0, 0, 0
+        rows.append((X * scale[0] + offset[0], Y * scale[1] + offset[1], Z * scale[2] + offset[2],
+                     it, rn, nr, cl, ud, ps, gps, red, green, blue))
+    header = {"minor": minor, "format": fmt, "scale": scale, "offset": offset, "count": count,
+              "record_length": length, "bounds": bounds}
+    return header, rows
+
+
+def building_rows(data):
+    """CGAL's building scan with LAS fields made from its segment index and position."""
+    rows = []
+    with open(os.path.join(data, "points_3", "building.ply")) as f:
+        lines = f.read().split("end_header\n", 1)[1].splitlines()
+    for i, line in enumerate(lines):
+        v = line.split()
+        x, y, z, seg = float(v[0]), float(v[1]), float(v[2]), int(v[6])
+        rows.append((x, y, z, (i * 37) % 65536, 1 + i % 3, 3, seg % 32, i % 256, seg % 65536, 1000.0 + i * 0.001,
+                     (i * 97) % 65536, (i * 89) % 65536, (i * 83) % 65536))
+    return rows
+
+
+def las_output_matches_input(case_dir, out, input_name="in.las"):
+    """The output LAS has the input's version, format, scale and offset, its bounds are its points',
+    and every output point is an input point (by position) with the same fields."""
+    hi, rows_in = read_las(os.path.join(case_dir, input_name))
+    ho, rows_out = read_las(out)
+    for key in ("minor", "format", "scale", "offset"):
+        if hi[key] != ho[key]:
+            return "output LAS %s %r, the input's %r" % (key, ho[key], hi[key])
+    if ho["record_length"] != {3: 34, 6: 30}[ho["format"]]:
+        return "output record length %d" % ho["record_length"]
+    for k in range(3):
+        got = (max(r[k] for r in rows_out), min(r[k] for r in rows_out))
+        if got != ho["bounds"][2 * k:2 * k + 2]:
+            return "axis %d: the header's bounds %r, the points' %r" % (k, ho["bounds"][2 * k:2 * k + 2], got)
+    by_position = {}
+    for r in rows_in:
+        by_position.setdefault(r[:3], []).append(r)
+    for r in rows_out:
+        if r not in by_position.get(r[:3], []):
+            return "output point %r is not an input point with its fields (%r)" % (r, by_position.get(r[:3]))
+    return None
+
+
 def count_points(path):
     """The number of points in an output file, counted from its contents."""
     ext = os.path.splitext(path)[1].lower()
     if ext == ".ply":
         return len(read_ply(path)[1])
+    if ext == ".las":
+        return len(read_las(path)[1])
     with open(path) as f:
         lines = [l for l in f.read().splitlines() if l.strip() and not l.lstrip().startswith("#")]
     if ext == ".xyz":
@@ -424,6 +541,79 @@ CASES = [
     Case("resample_too_few_points", ["{d}/in.xyz", "--resample", "-o", "{d}/out/out.ply", "--size", "5"], 1,
          r"intrinsic_resample_point_set\(\): .*fitting_neighbors \+ 1 = 25 distinct points",
          {"in.xyz": xyz_text(S2000[:20]).encode()}),
+]
+
+# --- LAS (src/las_file.h) -------------------------------------------------------------------------
+S2000_LAS = [p + ((i * 37) % 65536, 1 + i % 2, 2, i % 32, i % 256, i % 7, 5.0 + i / 8.0, i, 2 * i, 3 * i)
+             for i, p in enumerate(S2000)]
+LAS = las_bytes(S2000_LAS)
+LAS_IN = ["{d}/in.las"] + OUT_PLY
+
+
+def las_patched(**patch):
+    """The 2000-point LAS with header fields replaced: name=(offset, struct format, value)."""
+    return las_bytes(S2000_LAS, patch={at: struct.pack(f, v) for at, f, v in patch.values()})
+
+
+CASES += [
+    # The building scan as LAS 1.2 format 3 with every field set, simplified to the size asked:
+    # the output of the input's scale and offset, each point an input point with its fields.
+    # (Exit code 3: the building's density report fails at 1000 points too, a known limit, README.)
+    Case("las_building_size", ["{d}/in.las", "-o", "{d}/out/out.las", "--size", "1000"], 3,
+         r'"kept":1000,.*in\.las, 100000 points.*density check failed', {"in.las": lambda data: las_bytes(building_rows(data))},
+         points=1000, check=las_output_matches_input),
+    Case("las_1_4_format_6", ["{d}/in.las", "-o", "{d}/out/out.las", "--size", "100"], 0, r'"kept":100,',
+         {"in.las": las_bytes(S2000_LAS, fmt=6, minor=4, scale=(0.0001, 0.0002, 0.0005), offset=(-3, -2, -1))},
+         points=100, check=las_output_matches_input),
+    Case("las_extra_bytes_skipped", ["{d}/in.las", "-o", "{d}/out/out.las", "--size", "100"], 0, r'"kept":100,',
+         {"in.las": las_bytes(S2000_LAS, record_length=40)}, points=100,
+         check=lambda d, o: las_output_matches_input(d, o)),
+    Case("las_to_ply", LAS_IN, 0, r'"kept":100,', {"in.las": LAS}, points=100,
+         check=output_properties("intensity", "return_number", "classification", "gps_time", "red", "green",
+                                 "blue", "point_source_id", "insertion_radius", "border")),
+    Case("las_output_of_xyz_too_large", ["{d}/in.xyz", "-o", "{d}/out/out.las", "--size", "100"], 1,
+         r"LAS output: point \d+ \(counting from 1\) has . = .*LAS's 32-bit integers cannot hold at scale 0\.001",
+         {"in.xyz": xyz_text(sphere(2000, 2e6)).encode()}),
+    Case("las_output_laz", ["{d}/in.las", "-o", "{d}/out/out.laz", "--size", "100"], 1,
+         r"output '.*out\.laz': LAZ \(compressed LAS\) is not supported.*write \.las", {"in.las": LAS}),
+    Case("las_input_laz_extension", ["{d}/in.laz"] + OUT_PLY, 1,
+         r"input '.*in\.laz': LAZ \(compressed LAS\) is not supported: decompress it with laszip first",
+         {"in.laz": LAS}),
+    Case("las_laz_compression_bits", LAS_IN, 1,
+         r"in\.las': LAZ \(compressed LAS\) is not supported: decompress it with laszip first \(the point data "
+         r"format has the compression bits set\)", {"in.las": las_patched(fmt=(104, "<B", 0x83))}),
+    Case("las_wrong_signature", LAS_IN, 1, r"in\.las': not a LAS file \(it does not start with the signature 'LASF'\)",
+         {"in.las": b"LASX" + LAS[4:]}),
+    Case("las_truncated_header", LAS_IN, 1, r"in\.las': truncated: 100 bytes, fewer than a LAS header's 227",
+         {"in.las": LAS[:100]}),
+    Case("las_truncated_points", LAS_IN, 1,
+         r"declares 2000 points of 34 bytes each, but the 67983 bytes after the point data offset can hold at most 1999",
+         {"in.las": LAS[:-17]}),
+    Case("las_count_beyond_file", LAS_IN, 1, r"declares 4000000000 points of 34 bytes each, .* can hold at most 2000",
+         {"in.las": las_patched(count=(107, "<I", 4000000000))}),
+    Case("las_zero_points", LAS_IN, 1, r"in\.las': the LAS header declares 0 points",
+         {"in.las": las_patched(count=(107, "<I", 0))}),
+    Case("las_extra_data", LAS_IN, 1, r"in\.las': 34 bytes after the 1999 declared points",
+         {"in.las": las_patched(count=(107, "<I", 1999))}),
+    Case("las_record_length_too_short", LAS_IN, 1,
+         r"the point record length is 20 bytes, but format 3 needs at least 34",
+         {"in.las": las_patched(length=(105, "<H", 20))}),
+    Case("las_header_size_too_small", LAS_IN, 1, r"the header size is 100 bytes; LAS 1\.2 needs at least 227",
+         {"in.las": las_patched(size=(94, "<H", 100))}),
+    Case("las_point_offset_beyond_file", LAS_IN, 1, r"the point data offset 99999999 lies beyond the file",
+         {"in.las": las_patched(offset=(96, "<I", 99999999))}),
+    Case("las_vlr_past_points", LAS_IN, 1, r"variable length record 1 of 3 would run past the point data offset 227",
+         {"in.las": las_patched(vlrs=(100, "<I", 3))}),
+    Case("las_version_1_0", LAS_IN, 1, r"LAS version 1\.0 is not supported \(LAS 1\.2, 1\.3 and 1\.4 are\)",
+         {"in.las": las_patched(minor=(25, "<B", 0))}),
+    Case("las_unknown_format", LAS_IN, 1, r"unknown point data format 11; LAS formats are 0 to 10",
+         {"in.las": las_patched(fmt=(104, "<B", 11))}),
+    Case("las_format_6_in_1_2", LAS_IN, 1, r"point data format 6 needs LAS 1\.4, the header says 1\.2",
+         {"in.las": las_patched(fmt=(104, "<B", 6))}),
+    Case("las_nan_scale", LAS_IN, 1, r"the y scale factor is nan; it must be a finite number other than 0",
+         {"in.las": las_patched(scale=(139, "<d", float("nan")))}),
+    Case("las_infinite_offset", LAS_IN, 1, r"the z offset is not finite",
+         {"in.las": las_patched(offset=(171, "<d", float("inf")))}),
 ]
 
 # Coordinates far from the unit scale, and an outlier: the library computes in a frame scaled by a
