@@ -307,6 +307,32 @@ BOOST_AUTO_TEST_CASE(cgal_las_files)
 #endif
 }
 
+// A LAS written as PLY (the tool's --help: its header kept in a comment) and that PLY written as
+// LAS: the same version, format, scale and offset, so the same coordinates and fields.
+BOOST_AUTO_TEST_CASE(las_through_ply_keeps_its_header)
+{
+  las_file::Header h;
+  h.minor = 4;
+  h.format = 8;
+  h.scale[0] = 0.003, h.scale[1] = 0.007, h.scale[2] = 0.011;
+  h.offset[0] = 5e5, h.offset[1] = 4e6, h.offset[2] = 100;
+  const std::string las = write_file("through_ply.las", make_points(200, 8, h), h);
+  Point_set points;
+  std::string comments;
+  PSF::read(las, points, comments);
+  std::ostringstream ply_bytes;
+  BOOST_REQUIRE(PSF::write(ply_bytes, PSF::Format::ply, points, comments));
+  const std::string ply = path_of("through_ply.ply");
+  std::ofstream(ply, std::ios::binary) << ply_bytes.str();
+  Point_set from_ply;
+  std::string ply_comments;
+  PSF::read(ply, from_ply, ply_comments);
+  std::ostringstream las_bytes;
+  BOOST_REQUIRE(PSF::write(las_bytes, PSF::Format::las, from_ply, ply_comments));
+  const std::vector<unsigned char> original = bytes_of(las);
+  BOOST_TEST(las_bytes.str() == std::string(original.begin(), original.end()));
+}
+
 // CGAL's building scan (PLY, no LAS header): LAS 1.2 format 3 at scale 0.001 from the bounding
 // box's minimum; every point back within half the scale, its colourless fields at their defaults.
 BOOST_AUTO_TEST_CASE(building_scan_converted)
