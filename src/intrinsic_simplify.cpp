@@ -471,7 +471,9 @@ int run(const Options& o)
     std::string list;
     for (const auto& name : lost) list += (list.empty() ? "" : ", ") + name;
     std::cerr << program << "note: " << std::filesystem::path(o.output).extension().string()
-              << " keeps the points and normals only; not written: " << list << " (write .ply to keep them)\n";
+              << (files.output_format == PSF::Format::las ? " keeps the points and the LAS fields only"
+                                                          : " keeps the points and normals only")
+              << "; not written: " << list << " (write .ply to keep them)\n";
   }
 
   Json json;
