@@ -213,6 +213,23 @@ def las_output_matches_input(case_dir, out, input_name="in.las"):
     return None
 
 
+def ply_fields_match_las_input(case_dir, out):
+    """A PLY output of a LAS input: every vertex an input point (by position) with the same LAS
+    fields, read by the tool as properties of those names (independent of its LAS writer)."""
+    props, rows = read_ply(out)
+    names = [n for _, n in props]
+    missing = [n for n in ("x", "y", "z") + LAS_FIELDS if n not in names]
+    if missing:
+        return "output properties %r: missing %r" % (names, missing)
+    at = [names.index(n) for n in ("x", "y", "z") + LAS_FIELDS]
+    inputs = set(read_las(os.path.join(case_dir, "in.las"))[1])
+    for r in rows:
+        got = tuple(r[i] for i in at)
+        if got not in inputs:
+            return "output vertex %r is not an input point with its fields" % (got,)
+    return None
+
+
 def count_points(path):
     """The number of points in an output file, counted from its contents."""
     ext = os.path.splitext(path)[1].lower()
@@ -570,8 +587,7 @@ CASES += [
          {"in.las": las_bytes(S2000_LAS, record_length=40)}, points=100,
          check=lambda d, o: las_output_matches_input(d, o)),
     Case("las_to_ply", LAS_IN, 0, r'"kept":100,', {"in.las": LAS}, points=100,
-         check=output_properties("intensity", "return_number", "classification", "gps_time", "red", "green",
-                                 "blue", "point_source_id", "insertion_radius", "border")),
+         check=lambda d, o: output_properties("insertion_radius", "border")(d, o) or ply_fields_match_las_input(d, o)),
     Case("las_output_of_xyz_too_large", ["{d}/in.xyz", "-o", "{d}/out/out.las", "--size", "100"], 1,
          r"LAS output: point \d+ \(counting from 1\) has . = .*LAS's 32-bit integers cannot hold at scale 0\.001",
          {"in.xyz": xyz_text(sphere(2000, 2e6)).encode()}),
