@@ -14,9 +14,10 @@
 // coordinate reference system among them; the point data offset is honoured), the extra bytes
 // past a format's record (skipped, whatever an extra bytes VLR says of them), the waveform
 // packets (formats 4, 5, 9, 10: written as descriptor 0, "no waveform").
-// Written: the version, format, global encoding, scale and offset of the LAS header given (the
-// input's), the fields from the properties of those names (absent: 0; return_number and
-// number_of_returns 1), every coordinate and value checked to fit its field. LAZ is refused.
+// Written: the version, format, global encoding (without its waveform bits), scale and offset of
+// the LAS header given (the input's), the fields from the properties of those names in any number
+// type (absent: 0; return_number and number_of_returns 1; an 8-bit colour, as PLY has, scaled by
+// 257 to LAS's 16 bits), every coordinate and value checked to fit its field. LAZ is refused.
 // Every refusal is an Error whose message says what is wrong and what to do.
 #ifndef INTRINSIC_SIMPLIFY_LAS_FILE_H
 #define INTRINSIC_SIMPLIFY_LAS_FILE_H
