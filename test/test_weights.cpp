@@ -3,7 +3,8 @@
 //
 // Per-point weights (the named parameter point_weights): samples crowd where weights are large
 // as the weighted metric predicts, weights all one change nothing, bad weights are refused with
-// the input untouched.
+// the input untouched; the weighted density report holds where the guarantee does and fails where
+// it does not.
 
 #define BOOST_TEST_MODULE weights
 #include <boost/test/included/unit_test.hpp>
@@ -16,21 +17,26 @@
 #include <CGAL/intrinsic_simplify_point_set.h>
 #include <CGAL/property_map.h>
 
+#include <boost/property_map/function_property_map.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+namespace IS = CGAL::Intrinsic_simplification;
+namespace ISP = CGAL::Intrinsic_simplification::parameters;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef K::Vector_3 Vector;
 typedef CGAL::Point_set_3<Point> Point_set;
+typedef IS::Neighbor_graph_density_checker<K> Checker;
 typedef std::pair<Point, double> Weighted_point;
-namespace IS = CGAL::Intrinsic_simplification;
-namespace ISP = CGAL::Intrinsic_simplification::parameters;
 
 namespace {
 
@@ -264,7 +270,7 @@ BOOST_AUTO_TEST_CASE(weights_all_one_change_nothing)
 }
 
 // A weight 0, -1, NaN or inf: refused with the point's index and its value, the input untouched;
-// and the density report, which checks unweighted distances, is refused with weights.
+// a density report with weights and a local bound is refused, and so are the checker's bad weights.
 BOOST_AUTO_TEST_CASE(bad_weights_are_refused_and_the_input_left_intact)
 {
   const CGAL::First_of_pair_property_map<Weighted_point> point_map;
@@ -304,19 +310,204 @@ BOOST_AUTO_TEST_CASE(bad_weights_are_refused_and_the_input_left_intact)
     BOOST_TEST(same());
   }
 
+  // A density report with weights and a local bound: the weighted check has no local mode.
   std::vector<Weighted_point> points = weighted(analytic::plane<Point>(3000, 1.0), half_weight);
   const std::vector<Weighted_point> copy = points;
   IS::Density_report report;
+  const auto rho_map = boost::make_function_property_map<Weighted_point, double>(
+      [](const Weighted_point&) { return 0.05; });
   try {
     CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
         points, ISP::combine(ISP::point_weights(weight_map), ISP::density_report(std::ref(report)),
-                             CGAL::parameters::point_map(point_map).number_of_output_points(100)));
-    BOOST_ERROR("a density report with weights was not refused");
+                             ISP::local_density_bound(rho_map), CGAL::parameters::point_map(point_map)));
+    BOOST_ERROR("a density report with weights and a local bound was not refused");
   } catch (const IS::Invalid_input& e) {
     const std::string what = e.what();
     BOOST_TEST_MESSAGE("refused: " << what);
     BOOST_TEST(what.find("density_report") != std::string::npos);
+    BOOST_TEST(what.find("local_density_bound") != std::string::npos);
     BOOST_TEST(what.find("point_weights") != std::string::npos);
   }
   BOOST_TEST((points == copy));
+
+  // The checker's own: a weight per point, each in [1e-30, 1e30]; no local bound once weighted.
+  std::vector<Point> in;
+  for (const Weighted_point& p : copy) in.push_back(p.first);
+  Checker checker(in);
+  BOOST_CHECK_THROW(checker.set_point_weights(std::vector<double>(in.size() - 1, 1.0)), std::invalid_argument);
+  std::vector<double> w(in.size(), 1.0);
+  w[5] = 0;
+  BOOST_CHECK_THROW(checker.set_point_weights(w), std::invalid_argument);
+  w[5] = 1;
+  BOOST_CHECK_THROW(checker.set_point_weights(w, -1.0), std::invalid_argument);
+  BOOST_TEST(!checker.weighted());
+  checker.set_point_weights(w);
+  BOOST_TEST(checker.weighted());
+  const std::vector<Point> samples(in.begin(), in.begin() + 10);
+  BOOST_CHECK_THROW(checker(samples, std::vector<double>(in.size(), 0.1), std::vector<double>(10, 0.1)),
+                    std::invalid_argument);
+}
+
+namespace {
+
+std::vector<Point> first_points(const std::vector<Weighted_point>& points, std::size_t m)
+{
+  std::vector<Point> out;
+  for (std::size_t i = 0; i < m; ++i) out.push_back(points[i].first);
+  return out;
+}
+
+} // namespace
+
+// The weighted report of the two-half plane holds. The unweighted check of the same samples fails
+// separation (weight 2 samples are rho / 2 apart in Euclidean distance) and passes coverage, as the
+// manual says. Samples moved closer than rho in the weighted metric fail separation, a region
+// left uncovered in the weighted metric fails coverage (where the unweighted check passes).
+BOOST_AUTO_TEST_CASE(weighted_report_holds_and_fails_where_it_should)
+{
+  std::vector<Weighted_point> points = weighted(analytic::plane<Point>(60000, 1.0, 0, 7), half_weight);
+  const std::vector<Weighted_point> input = points;
+  IS::Density_report report;
+  auto first_removed = CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      points, ISP::combine(ISP::point_weights(CGAL::Second_of_pair_property_map<Weighted_point>()),
+                           ISP::density_report(std::ref(report)),
+                           CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Weighted_point>())
+                               .number_of_output_points(500)));
+  const std::size_t m = std::size_t(first_removed - points.begin());
+  const double rho = report.rho, l = report.mean_edge_length;
+  BOOST_TEST_MESSAGE("weighted report: " << report.to_json());
+  BOOST_TEST_MESSAGE("rho " << rho / l << " l; coverage " << report.coverage_radius / rho << " rho, "
+                     << (report.coverage_radius - rho) / (l * report.max_weight) << " w_max l over rho; neighbours "
+                     << report.max_neighbor_distance / rho << " rho, "
+                     << (report.max_neighbor_distance - 2 * rho) / (l * report.max_weight) << " w_max l over 2 rho");
+  BOOST_TEST(report.weighted);
+  BOOST_TEST(report.min_weight == 1.0);
+  BOOST_TEST(report.max_weight == 2.0);
+  BOOST_TEST(report.ok(), "failed: " << report.failed_clauses());
+
+  // The checker alone, on the input: unweighted, then weighted.
+  std::vector<Point> in;
+  std::vector<double> w;
+  for (const Weighted_point& p : input) {
+    in.push_back(p.first);
+    w.push_back(p.second);
+  }
+  Checker checker(in);
+  std::vector<Point> samples = first_points(points, m);
+  const IS::Density_report plain = checker(samples, rho);
+  BOOST_TEST_MESSAGE("unweighted: min separation " << plain.min_separation / rho << " rho, close pairs "
+                     << plain.number_of_close_pairs << ", coverage " << plain.coverage_radius / rho << " rho");
+  BOOST_TEST(!plain.separation_ok);
+  BOOST_TEST(plain.coverage_ok);
+  checker.set_point_weights(w);
+  const IS::Density_report again = checker(samples, rho);
+  BOOST_TEST(again.ok(), "failed: " << again.failed_clauses());
+
+  // A sample of the weight 2 side, away from the line and the border, gets a partner 0.3 rho away
+  // in Euclidean distance: 0.6 rho in the weighted metric, which the bound tells exactly (every
+  // weight within reach is 2) and the graph finds below rho.
+  std::size_t a = m;
+  for (std::size_t i = 0; i < m && a == m; ++i)
+    if (samples[i].x() > 0.7 && samples[i].x() < 0.8 && samples[i].y() > 0.4 && samples[i].y() < 0.6) a = i;
+  BOOST_REQUIRE(a < m);
+  std::size_t partner = 0;
+  for (std::size_t k = 1; k < in.size(); ++k)
+    if (std::abs(std::sqrt(CGAL::squared_distance(in[k], samples[a])) - 0.3 * rho) <
+        std::abs(std::sqrt(CGAL::squared_distance(in[partner], samples[a])) - 0.3 * rho))
+      partner = k;
+  const double e = std::sqrt(CGAL::squared_distance(in[partner], samples[a]));
+  std::vector<Point> crowded = samples;
+  crowded.push_back(in[partner]);
+  const IS::Density_report close = checker(crowded, rho);
+  BOOST_TEST_MESSAGE("a partner " << e / rho << " rho away (Euclidean): lower bound " << close.min_separation_lower_bound / rho
+                     << " rho, along the graph " << close.min_close_pair_graph_distance / rho << " rho, "
+                     << close.number_of_close_pairs << " close pairs");
+  BOOST_TEST(!close.separation_proven);
+  BOOST_TEST(!close.separation_ok);
+  BOOST_TEST(close.number_of_close_pairs >= 1u);
+  BOOST_TEST(close.number_of_close_pairs > again.number_of_close_pairs);
+  BOOST_TEST(close.min_separation_lower_bound <= 2 * e * (1 + 1e-12)); // a lower bound of the pair's 2 e
+  BOOST_TEST(close.min_close_pair_graph_distance >= 2 * e * (1 - 1e-6)); // the graph is never below the plane's metric
+  BOOST_TEST(close.min_close_pair_graph_distance < rho - close.tolerance);
+
+  // The samples within 0.8 rho (Euclidean) of that sample removed: 1.6 rho in the weighted metric,
+  // beyond rho and the coverage tolerance; within rho in Euclidean distance.
+  std::vector<Point> holed;
+  for (const Point& q : samples)
+    if (CGAL::squared_distance(q, samples[a]) >= 0.64 * rho * rho) holed.push_back(q);
+  const IS::Density_report uncovered = checker(holed, rho);
+  BOOST_TEST_MESSAGE("a hole: coverage " << uncovered.coverage_radius / rho << " rho, tolerance "
+                     << uncovered.coverage_tolerance / rho << " rho");
+  BOOST_TEST(!uncovered.coverage_ok);
+  BOOST_TEST(uncovered.coverage_radius >= 1.6 * rho * (1 - 1e-6));
+  checker.set_point_weights({});
+  BOOST_TEST(checker(holed, rho).coverage_ok);
+}
+
+// A curvature-sensitive sampling of a spheroid: the report is checked with the weights the
+// sampling used (1 to 1 + S) and holds. At S = 1 the estimate's noise from point to point leaves
+// the closest pair 1.009 rho apart along the graph (0.88 rho at S = 3: manual, "Weights").
+BOOST_AUTO_TEST_CASE(weighted_report_holds_on_a_curvature_sensitive_spheroid)
+{
+  std::vector<Point> points;
+  for (const Point& p : analytic::sphere<Point>(30000, 1.0, 9)) points.emplace_back(p.x(), p.y(), 2 * p.z());
+  IS::Density_report report;
+  std::vector<Point> out;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      points, std::back_inserter(out),
+      ISP::combine(ISP::curvature_sensitivity(1.0), ISP::density_report(std::ref(report)),
+                   CGAL::parameters::number_of_output_points(1000)));
+  const double rho = report.rho, l = report.mean_edge_length;
+  BOOST_TEST_MESSAGE("curvature-sensitive spheroid: " << report.to_json());
+  BOOST_TEST_MESSAGE("rho " << rho / l << " l; coverage " << report.coverage_radius / rho << " rho, "
+                     << (report.coverage_radius - rho) / (l * report.max_weight) << " w_max l over rho; neighbours "
+                     << (report.max_neighbor_distance - 2 * rho) / (l * report.max_weight) << " w_max l over 2 rho");
+  BOOST_TEST(report.weighted);
+  BOOST_TEST(report.min_weight >= 1.0);
+  BOOST_TEST(report.max_weight == 2.0, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(report.ok(), "failed: " << report.failed_clauses());
+}
+
+// Weights all one: the weighted report's values are the unweighted report's, bit for bit.
+BOOST_AUTO_TEST_CASE(weighted_report_with_weights_all_one_is_the_unweighted_one)
+{
+  const std::vector<Weighted_point> points = weighted(analytic::sphere<Point>(20000, 1.0), one);
+  const CGAL::First_of_pair_property_map<Weighted_point> point_map;
+  const CGAL::Second_of_pair_property_map<Weighted_point> weight_map;
+  IS::Density_report with, without;
+  std::vector<Weighted_point> a = points, b = points;
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      a, ISP::combine(ISP::point_weights(weight_map), ISP::density_report(std::ref(with)),
+                      CGAL::parameters::point_map(point_map).number_of_output_points(500)));
+  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+      b, ISP::combine(ISP::density_report(std::ref(without)),
+                      CGAL::parameters::point_map(point_map).number_of_output_points(500)));
+  BOOST_TEST(with.weighted);
+  BOOST_TEST(!without.weighted);
+  BOOST_TEST(with.min_weight == 1.0);
+  BOOST_TEST(with.max_weight == 1.0);
+  BOOST_TEST(with.rho == without.rho);
+  BOOST_TEST(with.tolerance == without.tolerance);
+  BOOST_TEST(with.coverage_tolerance == without.coverage_tolerance);
+  BOOST_TEST(with.neighbor_tolerance == without.neighbor_tolerance);
+  BOOST_TEST(with.min_separation == without.min_separation);
+  BOOST_TEST(with.number_of_close_pairs == without.number_of_close_pairs);
+  BOOST_TEST((with.min_close_pair_graph_distance == without.min_close_pair_graph_distance ||
+              (std::isnan(with.min_close_pair_graph_distance) && std::isnan(without.min_close_pair_graph_distance))));
+  BOOST_TEST(with.number_of_separation_visits == without.number_of_separation_visits);
+  BOOST_TEST(with.coverage_radius == without.coverage_radius);
+  BOOST_TEST(with.farthest_point == without.farthest_point);
+  BOOST_TEST(with.number_of_neighbor_pairs == without.number_of_neighbor_pairs);
+  BOOST_TEST(with.max_neighbor_distance == without.max_neighbor_distance);
+  BOOST_TEST(with.min_neighbor_distance == without.min_neighbor_distance);
+  BOOST_TEST(with.separation_proven == without.separation_proven);
+  BOOST_TEST(with.ok() == without.ok());
+  BOOST_TEST(with.ok());
+  // The bound is the Euclidean distance itself with weights one.
+  BOOST_TEST(with.min_separation_lower_bound >= with.min_separation);
+  // The JSON tells the weighted one: the unweighted one's fields, then its own.
+  const std::string json = with.to_json(), plain = without.to_json();
+  BOOST_TEST(json.find("\"weighted\": true") != std::string::npos);
+  BOOST_TEST(plain.find("weighted") == std::string::npos);
+  BOOST_TEST(json.compare(0, plain.size() - 1, plain, 0, plain.size() - 1) == 0);
 }

@@ -25,6 +25,7 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -90,6 +91,20 @@ struct Density_report
   double max_neighbor_allowance_ratio = 0; ///< largest over neighbouring samples of the smallest over their shared edges `(i, j)` of `d(i) + |ij| + d(j)` over its allowance `rho(i) + rho(j)` plus the neighbour tolerance at their mean: at most 1 where the clause holds
   /// @}
 
+  /// \name Weights
+  /// With a weight per input point (`Neighbor_graph_density_checker::set_point_weights()`,
+  /// `point_weights`, `curvature_sensitivity`), `rho`, the tolerances and every graph distance are
+  /// weighted lengths (an edge `(i, j)` costs `|ij| (w_i + w_j) / 2`); `min_separation` and
+  /// `mean_edge_length` stay Euclidean, and `number_of_close_pairs` counts the pairs whose
+  /// weighted lower bound (below) is under `rho - tolerance`.
+  /// @{
+  bool weighted = false;              ///< the clauses were checked in the weighted metric
+  double min_weight = 0;              ///< the smallest weight of an input point
+  double max_weight = 0;              ///< the largest (the tolerances' edge term is `mean_edge_length` times it)
+  double weight_margin = 0;           ///< how far from a path's points their weights' input points may lie (Euclidean)
+  double min_separation_lower_bound = 0; ///< smallest over the pairs of samples closer than `(rho - tolerance) / min_weight` of `|ab|` times the smallest weight within `|ab| + weight_margin` of either end (+inf without such pairs): a proven lower bound of their weighted distance
+  /// @}
+
   bool ok() const { return separation_ok && coverage_ok && neighbors_ok; }
   /// The clauses that failed, empty when `ok()`.
   std::string failed_clauses() const
@@ -148,6 +163,13 @@ struct Density_report
       num("coverage_ratio", coverage_ratio);
       count("number_of_uncovered_points", number_of_uncovered_points);
       num("max_neighbor_allowance_ratio", max_neighbor_allowance_ratio);
+    }
+    if (weighted) { // likewise
+      flag("weighted", weighted);
+      num("min_weight", min_weight);
+      num("max_weight", max_weight);
+      num("weight_margin", weight_margin);
+      num("min_separation_lower_bound", min_separation_lower_bound);
     }
     o << "}";
     return o.str();
@@ -407,10 +429,103 @@ public:
     const Stretch_bound b = stretch_bound(k_);
     Density_tolerances t;
     t.separation = separation_relative_tolerance * rho;
-    t.coverage = b.relative * rho + b.coverage_edges * mean_edge_length_;
-    t.neighbor = 2 * b.relative * rho + b.neighbor_edges * mean_edge_length_;
+    t.coverage = b.relative * rho + b.coverage_edges * edge_scale();
+    t.neighbor = 2 * b.relative * rho + b.neighbor_edges * edge_scale();
     return t;
   }
+
+  /*!
+  The weighted mode (see the class documentation): `weights[i]` is the weight of input point `i`
+  (input order), a node taking the smallest of its points'; every check from now on measures
+  graph paths with the edge `(i, j)` costing `|ij| (w_i + w_j) / 2`, and separation with the
+  weights within `|ab| + margin` of a sample `a` (default: `neighbor_edge_limit()`; give how far
+  from a point of a path the input point whose weight it has may lie). Empty `weights` return to
+  the unweighted checks.
+  \throws std::invalid_argument if there is not one weight per input point, a weight is not in
+  [1e-30, 1e30] (weighted lengths are floats), or the margin is negative or not finite
+  */
+  void set_point_weights(const std::vector<double>& weights, std::optional<double> margin = std::nullopt)
+  {
+    if (weights.empty()) {
+      weighted_ = false;
+      Uninit_vector<float>().swap(node_weight_);
+      Uninit_vector<float>().swap(knn_cost_);
+      Uninit_vector<float>().swap(extra_cost_);
+      min_weight_ = max_weight_ = 1;
+      weight_margin_ = mean_edge_cost_ = 0;
+      return;
+    }
+    if (weights.size() != number_of_input_points())
+      throw std::invalid_argument("Neighbor_graph_density_checker::set_point_weights(): " + std::to_string(weights.size()) +
+                                  " weights for " + std::to_string(number_of_input_points()) +
+                                  " input points; give one per point (input order).");
+    if (margin && !(*margin >= 0 && std::isfinite(*margin))) {
+      std::ostringstream o;
+      o << "Neighbor_graph_density_checker::set_point_weights(): the margin is " << *margin
+        << "; it must be a finite length >= 0.";
+      throw std::invalid_argument(o.str());
+    }
+    Uninit_vector<float> w(nodes_.size(), std::numeric_limits<float>::infinity());
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      const double x = weights[i];
+      if (!(x >= 1e-30 && x <= 1e30)) {
+        std::ostringstream o;
+        o << "Neighbor_graph_density_checker::set_point_weights(): the weight of point " << i << " is " << x
+          << "; weights must be finite, from 1e-30 to 1e30: give that point such a weight, or scale all the weights.";
+        throw std::invalid_argument(o.str());
+      }
+      if (node_of_point_[i] == none) continue; // not in the graph
+      lo = (std::min)(lo, x);
+      hi = (std::max)(hi, x);
+      float& wt = w[node_of_point_[i]];
+      wt = (std::min)(wt, float(x));
+    }
+    node_weight_.swap(w);
+    weighted_ = true;
+    // Every edge's cost, from both ends' rows (an edge has the same cost in both).
+    knn_cost_.resize(knn_length_.size());
+    extra_cost_.resize(extra_length_.size());
+    for_each(nodes_.size(), [&](std::size_t t) {
+      std::vector<std::uint32_t> c;
+      const auto edge = [&](std::uint32_t j, float len) {
+        const std::uint32_t a = (std::min)(std::uint32_t(t), j), b = (std::max)(std::uint32_t(t), j); // one order
+        edge_candidates(a, b, c);
+        return segment_cost(nodes_[a], nodes_[b], len, [&](const auto& f) { for (std::uint32_t x : c) f(x); });
+      };
+      for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) knn_cost_[e] = edge(knn_[e], knn_length_[e]);
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) extra_cost_[e] = edge(extra_[e], extra_length_[e]);
+    });
+    min_weight_ = nodes_.empty() ? 1 : lo;
+    max_weight_ = nodes_.empty() ? 1 : hi;
+    weight_margin_ = margin ? *margin : neighbor_edge_limit();
+    // The mean edge cost, over the edges of the mean edge length and in its order (the same
+    // value with weights all one): the width of the propagation's buckets.
+    double sum = 0;
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < knn_length_.size(); ++e)
+      if (knn_length_[e] <= outlier_edge_limit_) {
+        sum += knn_cost_[e];
+        ++kept;
+      }
+    for (std::size_t t = 0; t < nodes_.size(); ++t)
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e)
+        if (extra_length_[e] <= outlier_edge_limit_) {
+          sum += extra_cost_[e];
+          ++kept;
+        }
+    mean_edge_cost_ = kept > 0 ? sum / double(kept) : 0;
+  }
+
+  /// Whether the checks are weighted (`set_point_weights()`).
+  bool weighted() const { return weighted_; }
+  /// The smallest and largest weight of an input point in the graph (1 unweighted).
+  double min_weight() const { return min_weight_; }
+  double max_weight() const { return max_weight_; }
+  /// The separation's margin (0 unweighted).
+  double weight_margin() const { return weight_margin_; }
+  /// The length of the tolerances' edge terms: the mean edge length, times the largest weight when weighted.
+  double edge_scale() const { return weighted_ ? mean_edge_length_ * max_weight_ : mean_edge_length_; }
 
   /// Shared edges longer than this (`gap_edges` mean edge lengths) are gaps of the data: they do not make neighbours.
   double neighbor_edge_limit() const { return gap_edges * mean_edge_length_; }
@@ -437,9 +552,17 @@ public:
 
     const std::vector<Sample> s = to_samples(samples);
     const double threshold = rho - tol.separation; // what separation must reach, in any metric
-    const Euclidean_separation euclidean = euclidean_separation(s, threshold);
+    const Euclidean_separation euclidean =
+        weighted_ ? weighted_euclidean_separation(s, threshold) : euclidean_separation(s, threshold);
     r.min_separation = euclidean.min;
     r.number_of_close_pairs = euclidean.pairs;
+    if (weighted_) {
+      r.weighted = true;
+      r.min_weight = min_weight_;
+      r.max_weight = max_weight_;
+      r.weight_margin = weight_margin_;
+      r.min_separation_lower_bound = euclidean.lower_bound;
+    }
 
     Attachments att;
     const States state = propagate(s, att);
@@ -471,11 +594,11 @@ public:
     r.farthest_point = unreached > 0 ? first_unreached : farthest;
 
     neighbor_pairs(s, state, att, r);
-    graph_separation(s, att, euclidean.close, threshold, rho, r);
+    graph_separation(s, att, euclidean.close, threshold, rho, r, nullptr, weighted_ ? &euclidean.close_pairs : nullptr);
 
     const bool valid_rho = rho >= 0; // false for NaN
     const bool fewer_than_two = samples.size() < 2 && !std::isnan(r.min_separation);
-    r.separation_proven = valid_rho && (fewer_than_two || r.min_separation >= threshold);
+    r.separation_proven = valid_rho && (fewer_than_two || (weighted_ ? r.min_separation_lower_bound : r.min_separation) >= threshold);
     r.separation_ok = r.separation_proven || (valid_rho && !std::isnan(r.min_separation) &&
                                               r.min_close_pair_graph_distance >= threshold);
     r.coverage_ok = valid_rho && unreached == 0 && r.coverage_radius <= rho + tol.coverage;
@@ -497,6 +620,9 @@ public:
                                   " point bounds and " + std::to_string(sample_rho.size()) + " sample bounds for " +
                                   std::to_string(number_of_input_points()) + " input points and " +
                                   std::to_string(samples.size()) + " samples; give one per point and per sample.");
+    if (weighted_)
+      throw std::invalid_argument("Neighbor_graph_density_checker: a local bound with point weights is not supported; "
+                                  "check against a constant rho, or call set_point_weights({}) first.");
     const double inf = std::numeric_limits<double>::infinity();
     Density_report r;
     r.local = true;
@@ -780,6 +906,7 @@ private:
       row_mean[t] /= double(kk_);
     }
     const double limit = internal::outlier_limit(std::move(row_mean));
+    outlier_edge_limit_ = limit;
     double sum = 0;
     std::size_t kept = 0;
     for (const auto* lengths : {&knn_length_, &extra_length_})
@@ -817,6 +944,8 @@ private:
     double min = 0;                   // the smallest distance between two samples (+inf below two, NaN if one is not finite)
     std::vector<std::uint32_t> close; // the samples closer than the threshold to another one, ascending
     std::size_t pairs = 0;            // the pairs closer than the threshold
+    double lower_bound = std::numeric_limits<double>::infinity(); // weighted: the smallest bound of a pair within reach
+    std::vector<std::uint64_t> close_pairs; // weighted: the pairs the bound does not certify, sorted keys
   };
 
   // A tree of the samples, one nearest-neighbour query each, and a count of the neighbours
@@ -864,6 +993,146 @@ private:
       }
     out.pairs = ends / 2;
     std::sort(out.close.begin(), out.close.end());
+    return out;
+  }
+
+  // The weighted cost of the segment from `a` to `b`, of Euclidean length `len`: `len` times the
+  // mean of the weights at 1/8, 3/8, 5/8 and 7/8 of it, each the weight of the nearest of the
+  // nodes `candidates` (the band's rule: a node weighs as its nearest input point). Exactly `len`
+  // with weights all one.
+  template <class Candidates>
+  float segment_cost(const Point& a, const Point& b, float len, const Candidates& candidates) const
+  {
+    double sum = 0;
+    for (const double f : {0.125, 0.375, 0.625, 0.875}) {
+      const Point x{a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
+      double best = std::numeric_limits<double>::infinity();
+      float w = 0;
+      candidates([&](std::uint32_t c) {
+        const double d2 = squared_distance(x, nodes_[c]);
+        if (d2 < best || (d2 == best && node_weight_[c] > w)) best = d2, w = node_weight_[c]; // ties: the dearer
+      });
+      sum += double(w);
+    }
+    return len * float(sum / 4);
+  }
+  // The candidates of an edge (t, j): its ends and their k nearest nodes.
+  void edge_candidates(std::uint32_t t, std::uint32_t j, std::vector<std::uint32_t>& out) const
+  {
+    out.clear();
+    out.push_back(t);
+    out.push_back(j);
+    out.insert(out.end(), knn_.begin() + std::ptrdiff_t(std::size_t(t) * kk_), knn_.begin() + std::ptrdiff_t(std::size_t(t + 1) * kk_));
+    out.insert(out.end(), knn_.begin() + std::ptrdiff_t(std::size_t(j) * kk_), knn_.begin() + std::ptrdiff_t(std::size_t(j + 1) * kk_));
+  }
+  float knn_cost(std::size_t e) const { return weighted_ ? knn_cost_[e] : knn_length_[e]; }
+  float extra_cost(std::size_t e) const { return weighted_ ? extra_cost_[e] : extra_length_[e]; }
+  static std::uint64_t pair_key(std::uint32_t a, std::uint32_t b)
+  {
+    if (a > b) std::swap(a, b);
+    return (std::uint64_t(a) << 32) | b;
+  }
+
+  // The weighted separation's lower bounds: a path from sample a to sample b has Euclidean length
+  // at least e = |ab| inside the ball B(a, e), every point x of it weighing as an input point
+  // within the margin of x, so within e + margin of a: its weighted length is at least e times the
+  // smallest weight of the input points within e + margin of a (of b, the same; the larger bound
+  // is kept). Only pairs with e below threshold / min_weight can fall below the threshold: per
+  // sample those partners (k nearest, k doubled until the k-th is farther), then its nodes within
+  // the farthest partner's e + margin, by distance, whose running minimum of weight gives each
+  // partner's bound. The pairs left below the threshold are the close ones.
+  Euclidean_separation weighted_euclidean_separation(const std::vector<Sample>& s, double threshold) const
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    Euclidean_separation out;
+    for (const Sample& x : s)
+      if (!x.finite) {
+        out.min = std::numeric_limits<double>::quiet_NaN();
+        return out;
+      }
+    if (s.size() < 2) {
+      out.min = inf;
+      return out;
+    }
+    std::vector<Entry> e;
+    e.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
+    Tree tree;
+    if (parallel_) {
+#ifdef CGAL_LINKED_WITH_TBB
+      tree.build<CGAL::Parallel_tag>(e);
+#endif
+    } else
+      tree.build<CGAL::Sequential_tag>(e);
+    struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
+    const Positions pos{e};
+    const double reach = threshold > 0 ? threshold / min_weight_ : 0; // false for NaN
+    const double reach2 = reach * reach;
+    std::vector<double> nearest(e.size());
+    std::vector<std::vector<std::pair<std::uint64_t, double> > > bounds(e.size());
+    for_each(e.size(), [&](std::size_t t) {
+      std::vector<std::uint32_t> idx;
+      std::vector<double> d2;
+      int found = 0;
+      for (int k = 8;; k *= 2) { // the partners within reach
+        const int want = int((std::min)(std::size_t(k), e.size() - 1));
+        idx.resize(std::size_t(want));
+        d2.resize(std::size_t(want));
+        found = tree.nearest(pos, e[t].p, want, idx.data(), d2.data(), std::uint32_t(t));
+        if (found < want || std::size_t(want) == e.size() - 1 || !(d2[std::size_t(found) - 1] < reach2)) break;
+      }
+      nearest[t] = found > 0 ? d2[0] : inf;
+      int partners = 0;
+      while (partners < found && d2[std::size_t(partners)] < reach2) ++partners;
+      if (partners == 0 || nodes_.empty()) return;
+      const double far = std::sqrt(d2[std::size_t(partners) - 1]) + weight_margin_, far2 = far * far;
+      std::vector<std::uint32_t> node;
+      std::vector<double> nd2;
+      int nodes_found = 0;
+      for (std::size_t k = 32;; k *= 2) { // the nodes within the farthest partner's e + margin
+        const int want = int((std::min)(k, nodes_.size()));
+        node.resize(std::size_t(want));
+        nd2.resize(std::size_t(want));
+        nodes_found = tree_.nearest(nodes_, e[t].p, want, node.data(), nd2.data());
+        if (nodes_found < want || std::size_t(want) == nodes_.size() || !(nd2[std::size_t(nodes_found) - 1] <= far2)) break;
+      }
+      std::vector<double> running(static_cast<std::size_t>(nodes_found)); // smallest weight of the nearest nodes
+      for (int j = 0; j < nodes_found; ++j)
+        running[std::size_t(j)] = (std::min)(j > 0 ? running[std::size_t(j) - 1] : inf, double(node_weight_[node[std::size_t(j)]]));
+      for (int j = 0; j < partners; ++j) {
+        const double d = std::sqrt(d2[std::size_t(j)]), r = d + weight_margin_;
+        const std::size_t within = std::size_t(std::upper_bound(nd2.begin(), nd2.begin() + nodes_found, r * r) - nd2.begin());
+        // No input point within the margin: the assumption fails there; the smallest weight of all holds.
+        const double w = within > 0 ? running[within - 1] : min_weight_;
+        bounds[t].emplace_back(pair_key(e[t].i, e[idx[std::size_t(j)]].i), d * (std::max)(w, min_weight_));
+      }
+    });
+    out.min = std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
+    std::vector<std::pair<std::uint64_t, double> > all;
+    for (auto& b : bounds) {
+      all.insert(all.end(), b.begin(), b.end());
+      std::vector<std::pair<std::uint64_t, double> >().swap(b);
+    }
+    sort(all.begin(), all.end(), [](const std::pair<std::uint64_t, double>& x, const std::pair<std::uint64_t, double>& y) {
+      return x.first < y.first;
+    });
+    std::vector<std::uint32_t> close;
+    for (std::size_t i = 0; i < all.size();) {
+      double bound = all[i].second; // the larger of the two ends' bounds
+      std::size_t j = i + 1;
+      for (; j < all.size() && all[j].first == all[i].first; ++j) bound = (std::max)(bound, all[j].second);
+      out.lower_bound = (std::min)(out.lower_bound, bound);
+      if (!(bound >= threshold)) {
+        out.close_pairs.push_back(all[i].first);
+        close.push_back(std::uint32_t(all[i].first >> 32));
+        close.push_back(std::uint32_t(all[i].first));
+      }
+      i = j;
+    }
+    out.pairs = out.close_pairs.size();
+    std::sort(close.begin(), close.end());
+    close.erase(std::unique(close.begin(), close.end()), close.end());
+    out.close = std::move(close);
     return out;
   }
 
@@ -960,6 +1229,7 @@ private:
     double threshold2;                    // squared Euclidean distance below which two samples are a close pair
     double bound;                         // no node farther than this along the graph is settled
     const std::vector<double>* rho;       // local: per sample its bound (its search's bound, its pairs' thresholds); else null
+    const std::vector<std::uint64_t>* pairs; // weighted: the close pairs (keys a << 32 | b, a < b, sorted); else null
   };
   struct Search_buffers // a thread's, reused from search to search
   {
@@ -973,7 +1243,8 @@ private:
   // the thresholds and bounds are the samples' own, and the smallest is a ratio (see below).
   void graph_separation(const std::vector<Sample>& s, const Attachments& att, const std::vector<std::uint32_t>& close,
                         double threshold, double bound, Density_report& r,
-                        const std::vector<double>* rho = nullptr) const
+                        const std::vector<double>* rho = nullptr,
+                        const std::vector<std::uint64_t>* pairs = nullptr) const
   {
     r.min_close_pair_graph_distance = std::numeric_limits<double>::infinity();
     r.number_of_separation_visits = 0;
@@ -993,7 +1264,7 @@ private:
     });
     std::vector<std::uint64_t> is_target((nodes_.size() + 63) / 64, 0); // a bit per node: most settled nodes are not
     for (const Target& x : targets) is_target[x.node / 64] |= std::uint64_t(1) << (x.node % 64);
-    const Close_pair_search search{s, att, targets, is_target, per, threshold > 0 ? threshold * threshold : 0, bound, rho};
+    const Close_pair_search search{s, att, targets, is_target, per, threshold > 0 ? threshold * threshold : 0, bound, rho, pairs};
 
     internal::Per_thread<Search_buffers> buffers;
     std::vector<double> nearest(close.size());
@@ -1053,15 +1324,17 @@ private:
           if (x->sample == i) continue;
           const double d2 = squared_distance(q.samples[i].p, q.samples[x->sample].p);
           if (!local) {
-            if (d2 < q.threshold2) nearest = (std::min)(nearest, d + double(x->length));
+            const bool close = q.pairs ? std::binary_search(q.pairs->begin(), q.pairs->end(), pair_key(i, x->sample))
+                                       : d2 < q.threshold2;
+            if (close) nearest = (std::min)(nearest, d + double(x->length));
           } else {
             const double m = (std::min)(unit, (*q.rho)[x->sample]), g = d + double(x->length);
             if (d2 < keep * keep * m * m && g <= bound) nearest = (std::min)(nearest, g / m);
           }
         }
       }
-      for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) reach(knn_[e], d + double(knn_length_[e]));
-      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) reach(extra_[e], d + double(extra_length_[e]));
+      for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) reach(knn_[e], d + double(knn_cost(e)));
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) reach(extra_[e], d + double(extra_cost(e)));
     }
     if (local) return nearest;
     return nearest <= q.bound ? nearest : std::numeric_limits<double>::infinity();
@@ -1109,10 +1382,19 @@ private:
       std::vector<double> d2(per);
       const int found = tree_.nearest(nodes_, s[i].p, int(per), &att.node[i * per], d2.data());
       for (int e = 0; e < found; ++e) att.length[i * per + std::size_t(e)] = float(std::sqrt(d2[std::size_t(e)]));
+      // Weighted: an attachment costs the weights along it, from the sample's nearest nodes.
+      if (weighted_) {
+        const std::uint32_t* near = &att.node[i * per];
+        for (int e = 0; e < found; ++e) {
+          float& len = att.length[i * per + std::size_t(e)];
+          len = segment_cost(s[i].p, nodes_[near[e]], len, [&](const auto& f) { for (int x = 0; x < found; ++x) f(near[x]); });
+        }
+      }
     });
 
     // Buckets: a window of `window` buckets from the current one, farther ones in `overflow`.
-    const double inv_width = mean_edge_length_ > 0 ? 2 / mean_edge_length_ : 1;
+    const double mean_cost = weighted_ ? mean_edge_cost_ : mean_edge_length_;
+    const double inv_width = mean_cost > 0 ? 2 / mean_cost : 1;
     auto bucket_of = [inv_width](float d) -> std::uint64_t {
       const double b = double(d) * inv_width;
       return b < 9e18 ? std::uint64_t(b) : std::uint64_t(9e18);
@@ -1170,8 +1452,8 @@ private:
             break;
           }
       };
-      for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) relax(knn_[e], knn_length_[e]);
-      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) relax(extra_[e], extra_length_[e]);
+      for (std::size_t e = std::size_t(t) * kk_, end = e + kk_; e < end; ++e) relax(knn_[e], knn_cost(e));
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) relax(extra_[e], extra_cost(e));
     };
     while (in_window > 0 || !overflow.empty()) {
       if (in_window == 0 && overflow_min > current) current = overflow_min; // jump the empty stretch
@@ -1235,15 +1517,15 @@ private:
           const double dt = distance(state, t);
           if (dt == inf) continue;
           const std::uint32_t lt = sample(state, t);
-          auto visit = [&](std::uint32_t j, float l) {
+          auto visit = [&](std::uint32_t j, float l, float c) {
             if (j <= t || double(l) > gap) return;
             const std::uint32_t lj = sample(state, j);
             if (lj == lt || lj == none) return;
-            const double est = dt + double(l) + distance(state, j);
+            const double est = dt + double(c) + distance(state, j);
             offer(pairs, lt, lj, allow ? est / (*allow)(allow->node[t], allow->node[j]) : est);
           };
-          for (std::size_t e = 0; e < kk_; ++e) visit(knn_[t * kk_ + e], knn_length_[t * kk_ + e]);
-          for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) visit(extra_[e], extra_length_[e]);
+          for (std::size_t e = 0; e < kk_; ++e) visit(knn_[t * kk_ + e], knn_length_[t * kk_ + e], knn_cost(t * kk_ + e));
+          for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) visit(extra_[e], extra_length_[e], extra_cost(e));
         }
       });
       for (std::size_t w = 0; w < count; ++w) {
@@ -1255,7 +1537,8 @@ private:
     for (std::size_t i = 0; i < s.size(); ++i)
       for (std::size_t e = 0; e < per && att.node[i * per + e] != none; ++e) {
         const std::uint32_t t = att.node[i * per + e], lt = sample(state, t);
-        if (lt != std::uint32_t(i) && double(att.length[i * per + e]) <= gap) {
+        const double euclidean = weighted_ ? std::sqrt(squared_distance(s[i].p, nodes_[t])) : double(att.length[i * per + e]);
+        if (lt != std::uint32_t(i) && euclidean <= gap) {
           const std::uint64_t a = (std::min)(std::uint32_t(i), lt), b = (std::max)(std::uint32_t(i), lt);
           const double est = double(att.length[i * per + e]) + distance(state, t);
           list.emplace_back((a << 32) | b, allow ? est / (*allow)(allow->sample[i], allow->node[t]) : est);
@@ -1295,6 +1578,12 @@ private:
   std::size_t kk_ = 0;                       // neighbours per node: min(k, nodes - 1)
   std::size_t number_of_edges_ = 0, number_of_components_ = 0;
   double mean_edge_length_ = 0;
+  double outlier_edge_limit_ = 0;             // edges longer than this are left out of the mean
+  // Weighted mode (set_point_weights()): per node the smallest weight of its points; empty without.
+  bool weighted_ = false;
+  Uninit_vector<float> node_weight_;
+  Uninit_vector<float> knn_cost_, extra_cost_; // per edge of knn_ and extra_, its weighted cost
+  double min_weight_ = 1, max_weight_ = 1, weight_margin_ = 0, mean_edge_cost_ = 0;
   Large_vector<std::uint32_t> node_of_point_; // per input point its node, `none` if not finite
   Large_vector<Point> nodes_;                 // the distinct positions, in tree order
   Tree tree_;

@@ -144,15 +144,13 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
                           "; it must be in [0, 100] (0: uniform; the most curved points weigh 1 + it).");
     s.curvature_strength = strength;
   }
-  // The checker measures Euclidean and k-NN-graph lengths, the weighted sampling guarantees
-  // weighted ones: a report would check something else than the result claims (manual, "Weights").
+  // The weighted check (Neighbor_graph_density_checker::set_point_weights()) has no local mode.
   const bool weighted = !is_default_parameter<NamedParameters, ip::point_weights_t>::value;
-  if (s.wants_report && (weighted || s.curvature_strength > 0))
-    throw Invalid_input(who + "density_report is not available with " +
+  if (s.wants_report && s.local_bound && (weighted || s.curvature_strength > 0))
+    throw Invalid_input(who + "density_report is not available with local_density_bound and " +
                         (weighted ? "point_weights" : "curvature_sensitivity > 0") +
-                        ": the report checks Euclidean and graph distances, and the weighted sampling's are "
-                        "integrals of the weights; leave out one of the two (insertion_radii gives the weighted "
-                        "distances).");
+                        " together: the weighted check measures against a constant rho; leave out one of the "
+                        "three (insertion_radii gives the weighted distances over the local bounds).");
   return s;
 }
 

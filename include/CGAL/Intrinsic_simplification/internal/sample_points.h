@@ -311,6 +311,8 @@ inline void to_user_units(Density_report& r, const Scaled_frame& frame)
                     &r.coverage_radius_of_reached_points, &r.max_neighbor_distance, &r.min_neighbor_distance})
     *v = frame.to_user(*v);
   r.min_local_rho = frame.to_user(r.min_local_rho);
+  r.weight_margin = frame.to_user(r.weight_margin);
+  r.min_separation_lower_bound = frame.to_user(r.min_separation_lower_bound);
   r.max_local_rho = frame.to_user(r.max_local_rho);
 }
 
@@ -396,7 +398,19 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
     std::vector<Point_3> samples;
     for (std::size_t i : result.indices) samples.push_back(point_at(i));
     typedef Neighbor_graph_density_checker<Kernel> Checker;
-    const Checker checker(boost::irange<std::size_t>(0, n), scaled_map, Checker::default_k, ConcurrencyTag());
+    Checker checker(boost::irange<std::size_t>(0, n), scaled_map, Checker::default_k, ConcurrencyTag());
+    if (!speeds.empty()) { // the weights the sampling used, curvature included
+      // The separation's margin: a point of a band path is within sqrt(3) h of a node (h the
+      // grid spacing), a node within the largest ball radius of its nearest point, and a hole's
+      // point weighs as an input point at most `hole_reach` from it.
+      double hole_reach = 0;
+      if (holes != nullptr)
+        for (std::size_t k = 0; k < holes->position.size(); ++k)
+          hole_reach = (std::max)(hole_reach, std::sqrt(CGAL::to_double(
+                                                  CGAL::squared_distance(holes->position[k], point_at(holes->nearest[k])))));
+      const double margin = plan.prm.radius + std::sqrt(3.0) * plan.prm.spacing + hole_reach;
+      checker.set_point_weights(std::vector<double>(speeds.begin(), speeds.begin() + std::ptrdiff_t(n)), margin);
+    }
     if (local_rho.empty())
       result.report = checker(samples, farthest_distance);
     else { // the claim: every local rho times the largest ratio left (as the farthest distance left)
