@@ -320,8 +320,10 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
     BOOST_CHECK_THROW(IS::curvature_weights(std::vector<double>{0.1, 0.2}, s), IS::Invalid_input);
   }
   IS::Density_report report;
+  // The weighted report has no local mode (test_weights checks the weighted report).
   BOOST_CHECK_EXCEPTION(CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-                            pts, ISP::combine(ISP::curvature_sensitivity(1.0), ISP::density_report(std::ref(report)))),
+                            pts, ISP::combine(ISP::curvature_sensitivity(1.0), ISP::density_report(std::ref(report)),
+                                              ISP::local_density_bound(CGAL::Constant_property_map<Point, double>(0.1)))),
                         IS::Invalid_input, [](const IS::Invalid_input& e) {
                           return std::string(e.what()).find("curvature_sensitivity > 0") != std::string::npos;
                         });

@@ -89,7 +89,7 @@ the next sample is the farthest input point. With `rho` the final farthest dista
 are at least `rho` apart, every input point is within `rho` of a kept point, and neighbouring kept
 points are at most `2 rho` apart; `density_report` checks this in metrics that share nothing with
 the band (`Neighbor_graph_density_checker`). With `point_weights` all of this holds in the weighted
-metric, lengths being integrals of the weight.
+metric, lengths being integrals of the weight, and `density_report` checks it there.
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag` (the enhanced neighbourhoods, the
         band construction and the density report on all cores; the same result either way)
@@ -112,12 +112,12 @@ metric, lengths being integrals of the weight.
     \cgalParamDefault{none: the bound, if any, is `density_bound`}
   \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::point_weights}
-    \cgalParamDescription{the weight `w` of every point: the speed of the front (`Offset_band_grid_3::set_point_speeds()`), each band node taking the weight of its nearest input point. Distances are then integrals of `w` along the path, and so are rho, `density_bound` and `insertion_radii`: samples crowd where `w` is large, a region of weight 2 getting about 4 times the samples per area of a region of weight 1. Weights all equal to one give the unweighted result bit for bit. Not with `density_report`, whose distances are unweighted (user manual, "Weights")}
+    \cgalParamDescription{the weight `w` of every point: the speed of the front (`Offset_band_grid_3::set_point_speeds()`), each band node taking the weight of its nearest input point. Distances are then integrals of `w` along the path, and so are rho, `density_bound` and `insertion_radii`: samples crowd where `w` is large, a region of weight 2 getting about 4 times the samples per area of a region of weight 1. Weights all equal to one give the unweighted result bit for bit. `density_report` then checks the weighted guarantee (`Neighbor_graph_density_checker::set_point_weights()`); not with `local_density_bound` too (user manual, "Weights")}
     \cgalParamType{a readable property map from the range's value type to a number, finite and > 0, from 1e-30 to 1e30 (arrival times are floats), for instance a `Point_set_3` property map}
     \cgalParamDefault{`w = 1` everywhere}
   \cgalParamNEnd
   \cgalParamNBegin{Intrinsic_simplification::parameters::curvature_sensitivity}
-    \cgalParamDescription{curvature-sensitive sampling (paper figure 8): every point weighs `w = 1 + S min(1, c / c95)`, `c` its surface variation (`estimate_surface_variation()`, from the enhanced neighbourhoods the call computes anyway), `c95` the value below which 95 % of the points lie (`curvature_weights()`): samples crowd where the surface bends, up to `(1 + S)^2` times the density of flat parts. Times `point_weights` when both are given; distances are weighted, as with `point_weights`. Not with `density_report` when `S > 0` (user manual, "Curvature-sensitive sampling")}
+    \cgalParamDescription{curvature-sensitive sampling (paper figure 8): every point weighs `w = 1 + S min(1, c / c95)`, `c` its surface variation (`estimate_surface_variation()`, from the enhanced neighbourhoods the call computes anyway), `c95` the value below which 95 % of the points lie (`curvature_weights()`): samples crowd where the surface bends, up to `(1 + S)^2` times the density of flat parts. Times `point_weights` when both are given; distances are weighted, as with `point_weights`, and so is `density_report`'s check (not with `local_density_bound` too; user manual, "Curvature-sensitive sampling")}
     \cgalParamType{`double` `S` in [0, 100]}
     \cgalParamDefault{0: uniform (the result without it, bit for bit)}
   \cgalParamNEnd
@@ -127,7 +127,8 @@ metric, lengths being integrals of the weight.
 
 \throws Intrinsic_simplification::Invalid_input on an empty range, non-finite coordinates or bad parameters
         (a weight or a local bound out of range names the point's index and its value; `density_report` with
-        `point_weights` or with `curvature_sensitivity` > 0; `density_bound` with `local_density_bound`).
+        `local_density_bound` and `point_weights` or `curvature_sensitivity` > 0; `density_bound` with
+        `local_density_bound`).
 \throws Intrinsic_simplification::Band_size_exceeded when the offset band would be too large.
 */
 template <class ConcurrencyTag, class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters,

@@ -43,7 +43,7 @@ What a density-guarantee check measured (paper section 3.4). Separation is Eucli
 bound of every surface distance), and along the graph for the pairs that the Euclidean bound
 cannot certify; coverage and neighbour distances are distances along the k-nearest-neighbour
 graph of the input points (upper bounds of the geodesic distances, up to chord against arc); see
-`Neighbor_graph_density_checker`. Infinite and NaN values are written `null` by `to_json()`.
+`Neighbor_graph_density_checker`, also for its weighted mode (the Weights fields). Infinite and NaN values are written `null` by `to_json()`.
 */
 struct Density_report
 {
@@ -364,6 +364,38 @@ rho(j)) / 2)` apart along it (a node's bound is the smallest of its points', a s
 into another cell uses the sample's bound). The tolerances are the default ones at each local
 bound. With a constant bound every clause is the constant one, and the verdicts the same.
 
+<b>Weighted mode</b> (`set_point_weights()`: a weight `w > 0` per input point, a node taking
+the smallest of its points', for a sampling whose distances are integrals of `w`, each position
+weighing as its nearest input point). An edge `(i, j)` costs `|ij|` times the mean of the weights
+at 1/8, 3/8, 5/8 and 7/8 of it, each the weight of the nearest node among `i`, `j` and the nearer
+end's `k` nearest nodes (the candidates' common weight when they share one); a sample's
+attachments likewise, among its own nearest nodes. With weights smooth at the edges' scale this
+is the mean weight of the ends; where they change from point to point, the ends' mean let graph
+paths hop through light points across heavier cells (the closest pair of a curvature-sensitive
+sampling measured 0.77 rho along the graph with it, 0.88 rho with this rule; user manual,
+"Weights").
+Separation: a path from `a` to `b` has Euclidean length at least `e = |ab|` inside the ball
+`B(a, e)`, each of its points weighing as an input point within the margin of it, so its weighted
+length is at least `e` times the smallest weight within `e + margin` of `a` (of `b`: the larger
+bound is kept, `min_separation_lower_bound`); the pairs closer than `(rho - tol_s) / min_weight`
+get this bound (their partners by one k-nearest query per sample, k doubled until beyond, then the
+nodes within the farthest partner's `e + margin` by distance), and those it leaves below `rho -
+tol_s` are measured along the weighted graph, as close pairs are. The default margin is the gap
+limit `3 l` (an input point farther than that from a surface point leaves a gap no sampling
+covers); `intrinsic_simplify_point_set()` gives the band's: its largest ball radius plus
+`sqrt(3)` grid spacings plus the farthest a hole's point lies from the input point whose weight it
+has. Tolerances: `tol_s = 0.02 rho` (relative, as chord against arc), the edge terms of `tol_c`
+and `tol_n` times the largest weight (`edge_scale()`: an edge costs up to `w_max` times its
+length); measured excess on a plane of weights 1 and 2 (rho = 9.8 l): coverage 0.43 w_max l,
+neighbours 1.54 w_max l, within the unweighted 1.5 l and 3.1 l. Weights all one give the
+unweighted values bit for bit. Weighted costs are floats: lengths times weights must stay below
+about 1e38 (`intrinsic_simplify_point_set()` scales the points to a unit box). No local bound in
+this mode. Cost of `set_point_weights()`: one pass over the edges, four nearest-of-14 queries
+each (none where the candidates share one weight), 8 bytes per edge more; on 1M random points of
+a unit sphere (one core of a 2-core machine at load 4.5, construction 6.1-6.7 s there) 1.4 s with
+weights 1 and 2 by hemisphere and 9.6 s with weights random from point to point; a check of 10k
+samples 2.5-3.0 s weighted against 1.6-2.1 s unweighted (more pairs left to the graph).
+
 <b>Bad input</b>: without samples coverage fails (every point unreached, `coverage_radius`
 infinite) and the other clauses pass; one sample passes separation (`min_separation` infinite);
 a NaN or negative `rho` fails all three; a sample with a non-finite coordinate is not attached
@@ -487,11 +519,17 @@ public:
     knn_cost_.resize(knn_length_.size());
     extra_cost_.resize(extra_length_.size());
     for_each(nodes_.size(), [&](std::size_t t) {
-      std::vector<std::uint32_t> c;
       const auto edge = [&](std::uint32_t j, float len) {
         const std::uint32_t a = (std::min)(std::uint32_t(t), j), b = (std::max)(std::uint32_t(t), j); // one order
-        edge_candidates(a, b, c);
-        return segment_cost(nodes_[a], nodes_[b], len, [&](const auto& f) { for (std::uint32_t x : c) f(x); });
+        // Each half's candidates: both ends and the nearer end's k nearest nodes.
+        const auto near = [&](std::uint32_t end) {
+          return [&, end](const auto& f) {
+            f(a);
+            f(b);
+            for (std::size_t e = std::size_t(end) * kk_; e < std::size_t(end + 1) * kk_; ++e) f(knn_[e]);
+          };
+        };
+        return segment_cost(nodes_[a], nodes_[b], len, near(a), near(b));
       };
       for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) knn_cost_[e] = edge(knn_[e], knn_length_[e]);
       for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) extra_cost_[e] = edge(extra_[e], extra_length_[e]);
@@ -997,33 +1035,34 @@ private:
   }
 
   // The weighted cost of the segment from `a` to `b`, of Euclidean length `len`: `len` times the
-  // mean of the weights at 1/8, 3/8, 5/8 and 7/8 of it, each the weight of the nearest of the
-  // nodes `candidates` (the band's rule: a node weighs as its nearest input point). Exactly `len`
-  // with weights all one.
-  template <class Candidates>
-  float segment_cost(const Point& a, const Point& b, float len, const Candidates& candidates) const
+  // mean of the weights at 1/8, 3/8, 5/8 and 7/8 of it, each the weight of the nearest node among
+  // `near_a(f)` for the first half, `near_b(f)` for the second (each calls `f` on its candidate
+  // nodes): the band's rule, a node weighing as its nearest input point. The candidates' common
+  // weight when they have one (exactly `len` with weights all one).
+  template <class Near_a, class Near_b>
+  float segment_cost(const Point& a, const Point& b, float len, const Near_a& near_a, const Near_b& near_b) const
   {
+    float lo = std::numeric_limits<float>::infinity(), hi = 0;
+    const auto range = [&](std::uint32_t c) {
+      lo = (std::min)(lo, node_weight_[c]);
+      hi = (std::max)(hi, node_weight_[c]);
+    };
+    near_a(range);
+    near_b(range);
+    if (lo == hi) return len * lo;
     double sum = 0;
     for (const double f : {0.125, 0.375, 0.625, 0.875}) {
       const Point x{a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])};
       double best = std::numeric_limits<double>::infinity();
       float w = 0;
-      candidates([&](std::uint32_t c) {
+      const auto nearest = [&](std::uint32_t c) {
         const double d2 = squared_distance(x, nodes_[c]);
         if (d2 < best || (d2 == best && node_weight_[c] > w)) best = d2, w = node_weight_[c]; // ties: the dearer
-      });
+      };
+      if (f < 0.5) near_a(nearest); else near_b(nearest);
       sum += double(w);
     }
     return len * float(sum / 4);
-  }
-  // The candidates of an edge (t, j): its ends and their k nearest nodes.
-  void edge_candidates(std::uint32_t t, std::uint32_t j, std::vector<std::uint32_t>& out) const
-  {
-    out.clear();
-    out.push_back(t);
-    out.push_back(j);
-    out.insert(out.end(), knn_.begin() + std::ptrdiff_t(std::size_t(t) * kk_), knn_.begin() + std::ptrdiff_t(std::size_t(t + 1) * kk_));
-    out.insert(out.end(), knn_.begin() + std::ptrdiff_t(std::size_t(j) * kk_), knn_.begin() + std::ptrdiff_t(std::size_t(j + 1) * kk_));
   }
   float knn_cost(std::size_t e) const { return weighted_ ? knn_cost_[e] : knn_length_[e]; }
   float extra_cost(std::size_t e) const { return weighted_ ? extra_cost_[e] : extra_length_[e]; }
@@ -1387,7 +1426,8 @@ private:
         const std::uint32_t* near = &att.node[i * per];
         for (int e = 0; e < found; ++e) {
           float& len = att.length[i * per + std::size_t(e)];
-          len = segment_cost(s[i].p, nodes_[near[e]], len, [&](const auto& f) { for (int x = 0; x < found; ++x) f(near[x]); });
+          const auto candidates = [&](const auto& f) { for (int x = 0; x < found; ++x) f(near[x]); };
+          len = segment_cost(s[i].p, nodes_[near[e]], len, candidates, candidates);
         }
       }
     });
