@@ -18,8 +18,8 @@
 // checked by the independent checker for its own coverage radius. One file each rather than one
 // file with a `level` property: any viewer or program opens a level on its own, and a coarse
 // level is read without the finer ones. --weights: a vertex property of a PLY input as
-// point_weights; --curvature S: curvature_sensitivity(S); the checker measures unweighted
-// distances, so nothing is checked with either.
+// point_weights; --curvature S: curvature_sensitivity(S); the tool does not check weighted
+// results yet (the library's density_report does), so nothing is checked with either.
 //
 // The input is checked before the computation (see point_set_file.h: declared counts against the
 // file size, every point read that the file declares, finite coordinates, x, y and z present) and
@@ -155,8 +155,8 @@ const char* const footer =
     "\n"
     "Exit codes:\n"
     "  0  the output is written and the density report holds (with --levels every level's); with\n"
-    "     --weights or --curvature the output is written and not checked (the checker's distances\n"
-    "     are unweighted)\n"
+    "     --weights or --curvature the output is written and not checked (the tool does not check\n"
+    "     weighted distances yet)\n"
     "  1  error (input, output or computation, or a --weights value out of range); no output file is\n"
     "     left behind\n"
     "  2  usage error (an option or its value, including a --weights property the input lacks); the\n"
@@ -202,7 +202,8 @@ struct Options
   std::string weights;        // --weights: the PLY vertex property; empty without
   double curvature = 0;       // --curvature: the strength of curvature_sensitivity; 0 without
 
-  // Distances are weighted (--weights, --curvature): the checker, unweighted, cannot check them.
+  // Distances are weighted (--weights, --curvature): the tool does not check them yet (its levels'
+  // checks would need the curvature weights the library computes inside the call).
   bool weighted() const { return !weights.empty() || curvature > 0; }
 };
 
@@ -556,8 +557,8 @@ int run(const Options& o)
   if (o.weighted()) {
     if (!o.quiet)
       std::cerr << program << (o.weights.empty() ? "--curvature" : "--weights")
-                << ": no density check (the checker measures unweighted distances, the "
-                   "sampling weighted ones); exit code 0 means written, not checked\n";
+                << ": no density check (the tool does not check weighted distances yet); exit code 0 "
+                   "means written, not checked\n";
     return 0;
   }
   if (o.levels.empty()) {
@@ -672,7 +673,7 @@ int main(int argc, char** argv)
                  "a number property of the PLY input's vertices (char to double),\n"
                  "each value from 1e-30 to 1e30: distances integrate it, so that\n"
                  "samples crowd where it is large (point_weights). No density check\n"
-                 "then (the checker's distances are unweighted): exit code 0 means\n"
+                 "then (the tool does not check weighted distances yet): exit code 0 means\n"
                  "written, unchecked, and the report's density is null")
       ->type_name("PROPERTY")
       ->check(validator("weights", [](std::string& s) -> std::string {
