@@ -486,8 +486,8 @@ int run(const Options& o)
   json["hole_points"] = std::count(result.sources.begin(), result.sources.end(), IS::no_source);
   json["border_points"] = std::count(border.begin(), border.end(), true);
   json["seconds"] = seconds;
+  json["curvature"] = o.curvature; // before "weights", which "density" follows (as the tests read it)
   json["weights"] = o.weights.empty() ? Json() : Json(o.weights);
-  json["curvature"] = o.curvature;
   IS::Density_report report = result.report; // the whole output's; with --levels, the largest level's
   bool ok = !o.weighted();
   std::string failures;
