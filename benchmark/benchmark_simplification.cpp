@@ -4,6 +4,8 @@
 // intrinsic_simplify_point_set() against the usual simplifications, at the same output size.
 //
 //   benchmark_simplification [--cases LIST|none] [--large] [--repeats R] [--skip-bruteforce] [--scaling]
+//                            [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]
+//                            [--write-outputs DIR]
 //
 // Cases: building (CGAL's points_3/building.ply, 100k points -> 1000 and -> 10000), armadillo1m
 // (CGAL's meshes/armadillo.off sampled to 1M points -> 10k), armadillo1m-100k (the same 1M -> 100k,
@@ -28,11 +30,20 @@
 // --scaling adds ours at 1 % of armadillo samplings of 100k, 300k and 1M points, and ours on the 1M
 // sampling to 1k, 10k and 100k points. --cases none runs only that.
 //
+// --time-vs-output N:M1,M2,... runs ours, grid and hierarchy (tuned as above, no quality) on the
+// armadillo sampled to N points, to each M; --time-vs-input N1,N2,... the same on the armadillo
+// sampled to each N, to 1 % (the paper's figure 7). --csv FILE writes one line per method and
+// output of the cases and these sweeps: case,input,target,method,output,seconds,other_cores
+// (seconds: the median of the R runs). --write-outputs DIR writes every case's input and outputs
+// as binary PLY files, DIR/CASE_input.ply and DIR/CASE_METHOD.ply (CASE e.g. building-1k,
+// METHOD ours, grid, hierarchy, fps).
+//
 // A benchmark, not a test: build in Release. It prints markdown tables.
 
 #include "measure.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/write_ply_points.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/grid_simplify_point_set.h>
@@ -357,11 +368,15 @@ struct Options
   std::vector<std::string> cases = {"building", "armadillo1m", "armadillo1m-100k"};
   int repeats = 1;
   bool skip_bruteforce = false, bruteforce_4m = false, scaling = false;
+  std::size_t vs_output_N = 0;                          // --time-vs-output N:...
+  std::vector<std::size_t> vs_output_M, vs_input_N;     // --time-vs-output ...:M1,M2; --time-vs-input
+  std::string write_dir;                                // --write-outputs
+  std::FILE* csv = nullptr;                             // --csv
 };
 
 struct Method
 {
-  std::string name;
+  std::string name, slug; // slug: in file names and the CSV
   std::function<std::vector<Point>(Measure&)> run;
   std::vector<double> times, others;
   double peak = 0;
@@ -370,13 +385,11 @@ struct Method
   std::string nodes = "-";
 };
 
-void run_case(const std::string& title, const std::vector<Point>& points, std::size_t M, const Options& opt)
+// The methods at the same output size M, in turn, R times (--repeats); the tunings untimed.
+// `ours_nodes` receives the number_of_band_nodes of every timed call of ours.
+std::vector<Method> run_methods(const std::vector<Point>& points, std::size_t M, const Options& opt, bool bruteforce,
+                                std::vector<std::size_t>& ours_nodes)
 {
-  const std::size_t N = points.size();
-  std::printf("\n## %s: %s -> %s points\n\n", title.c_str(), count(N).c_str(), count(M).c_str());
-  const Cpu case_cpu = cpu_now();
-  const auto t_case = Clock::now();
-
   // Untimed: the average input spacing (the scale of grid's tuning), the tunings.
   const double spacing = average_input_spacing(points);
   std::printf("average input spacing %.5g (default_offset_band_parameters(): robust mean of the 6-NN spacings;"
@@ -389,20 +402,19 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
               tg.seconds, th.what.c_str(), th.runs, th.seconds);
 
   std::vector<Method> methods;
-  auto add = [&](const char* name, std::function<std::vector<Point>(Measure&)> run) {
+  auto add = [&](const char* name, const char* slug, std::function<std::vector<Point>(Measure&)> run) {
     methods.emplace_back();
     methods.back().name = name;
+    methods.back().slug = slug;
     methods.back().run = std::move(run);
   };
-  std::vector<std::size_t> ours_nodes; // number_of_band_nodes of every timed call of ours
-  add("ours", [&](Measure& m) {
+  add("ours", "ours", [&](Measure& m) {
     ours_nodes.push_back(0);
     return run_ours(points, M, m, ours_nodes.back());
   });
-  add("grid_simplify", [&](Measure& m) { return run_grid(points, eps, m); });
-  add("hierarchy_simplify", [&](Measure& m) { return run_hierarchy(points, hprm, m); });
-  const bool bruteforce = !opt.skip_bruteforce && (N < 2000000 || opt.bruteforce_4m);
-  if (bruteforce) add("Euclidean FPS", [&](Measure& m) { return run_bruteforce(points, M, m); });
+  add("grid_simplify", "grid", [&](Measure& m) { return run_grid(points, eps, m); });
+  add("hierarchy_simplify", "hierarchy", [&](Measure& m) { return run_hierarchy(points, hprm, m); });
+  if (bruteforce) add("Euclidean FPS", "fps", [&](Measure& m) { return run_bruteforce(points, M, m); });
 
   for (int rep = 0; rep < opt.repeats; ++rep)
     for (Method& me : methods) {
@@ -418,6 +430,46 @@ void run_case(const std::string& title, const std::vector<Point>& points, std::s
     if (ours_nodes[run] != ours_nodes[0])
       std::printf("WARNING: ours built another band in run %zu (%s nodes, not %s)\n", run + 1,
                   count(ours_nodes[run]).c_str(), count(ours_nodes[0]).c_str());
+  for (Method& me : methods) me.run = nullptr; // it refers to this frame's tunings
+  return methods;
+}
+
+// One line per method to --csv: case,input,target,method,output,seconds,other_cores.
+void write_csv(const Options& opt, const std::string& name, std::size_t N, std::size_t M,
+               const std::vector<Method>& methods)
+{
+  if (!opt.csv) return;
+  for (const Method& me : methods)
+    std::fprintf(opt.csv, "%s,%zu,%zu,%s,%zu,%.6f,%.3f\n", name.c_str(), N, M, me.slug.c_str(), me.out.size(),
+                 median(me.times), median(me.others));
+  std::fflush(opt.csv);
+}
+
+void write_ply(const std::string& file, const std::vector<Point>& points)
+{
+  if (!CGAL::IO::write_PLY(file, points, CGAL::parameters::use_binary_mode(true)))
+    throw std::runtime_error("cannot write '" + file + "'");
+}
+
+// `slug`: the case's name in --csv and --write-outputs, e.g. building-1k.
+void run_case(const std::string& title, const std::string& slug, const std::vector<Point>& points, std::size_t M,
+              const Options& opt)
+{
+  const std::size_t N = points.size();
+  std::printf("\n## %s: %s -> %s points\n\n", title.c_str(), count(N).c_str(), count(M).c_str());
+  const Cpu case_cpu = cpu_now();
+  const auto t_case = Clock::now();
+
+  const bool bruteforce = !opt.skip_bruteforce && (N < 2000000 || opt.bruteforce_4m);
+  std::vector<std::size_t> ours_nodes;
+  std::vector<Method> methods = run_methods(points, M, opt, bruteforce, ours_nodes);
+  write_csv(opt, slug, N, M, methods);
+  if (!opt.write_dir.empty()) {
+    write_ply(opt.write_dir + "/" + slug + "_input.ply", points);
+    for (const Method& me : methods) write_ply(opt.write_dir + "/" + slug + "_" + me.slug + ".ply", me.out);
+    std::printf("wrote %s/%s_{input,%s}.ply\n", opt.write_dir.c_str(), slug.c_str(),
+                bruteforce ? "ours,grid,hierarchy,fps" : "ours,grid,hierarchy");
+  }
   const Band_shape shape = ours_band_shape(N, M);
   std::printf("ours' default band, from the timed call: %s nodes (%.2f per input point, its number_of_band_nodes);"
               " h = %.2f s, ball radii from %.2f s to at most %.2f s, s the call's own spacing estimate"
@@ -523,6 +575,47 @@ void scaling(const Options& opt)
               " h / s: the grid spacing over the call's own spacing estimate, set by N / M alone)\n");
 }
 
+// ---------------------------------------------------------------------------------------------
+// Sweeps: time of ours, grid and hierarchy against output size, and against input size at 1 %
+// ---------------------------------------------------------------------------------------------
+
+void sweeps(const Options& opt)
+{
+  std::vector<std::vector<std::string> > rows;
+  auto point = [&](const char* name, const std::vector<Point>& points, std::size_t M) {
+    std::printf("\n### %s: %s -> %s\n", name, count(points.size()).c_str(), count(M).c_str());
+    std::vector<std::size_t> nodes;
+    const std::vector<Method> methods = run_methods(points, M, opt, false, nodes);
+    write_csv(opt, name, points.size(), M, methods);
+    for (const Method& me : methods)
+      rows.push_back({name, count(points.size()), count(M), me.name, count(me.out.size()), times_cell(me.times),
+                      median(me.times) < 0.2 ? "-" : num("%.2f", median(me.others))});
+  };
+  if (!opt.vs_output_M.empty()) {
+    const std::vector<Point> points = sample_armadillo(opt.vs_output_N);
+    for (std::size_t M : opt.vs_output_M) point("vs-output", points, M);
+  }
+  for (std::size_t N : opt.vs_input_N) point("vs-input", sample_armadillo(N), (std::max)(std::size_t(1), N / 100));
+  std::printf("\n## Time against output size and input size (%s for ours, median of %d run%s)\n\n", fast_tag_name,
+              opt.repeats, opt.repeats > 1 ? "s" : "");
+  print_table({"sweep", "N", "M", "method", "output", "time s", "load"}, rows);
+}
+
+// "1000,20000" -> {1000, 20000}; every size positive.
+std::vector<std::size_t> sizes(const std::string& list, const std::string& option)
+{
+  std::vector<std::size_t> v;
+  std::stringstream ss(list);
+  for (std::string c; std::getline(ss, c, ',');) {
+    char* end = nullptr;
+    const unsigned long long x = std::strtoull(c.c_str(), &end, 10);
+    if (c.empty() || *end != '\0' || x == 0) throw std::invalid_argument(option + ": '" + c + "' is not a positive size");
+    v.push_back(std::size_t(x));
+  }
+  if (v.empty()) throw std::invalid_argument(option + " needs sizes");
+  return v;
+}
+
 Options parse(int argc, char** argv)
 {
   Options o;
@@ -549,9 +642,24 @@ Options parse(int argc, char** argv)
     else if (a == "--skip-bruteforce") o.skip_bruteforce = true;
     else if (a == "--bruteforce-4m") o.bruteforce_4m = true;
     else if (a == "--scaling") o.scaling = true;
+    else if (a == "--time-vs-output") {
+      const std::string v = value();
+      const std::size_t colon = v.find(':');
+      if (colon == std::string::npos) throw std::invalid_argument("--time-vs-output needs N:M1,M2,...");
+      o.vs_output_N = sizes(v.substr(0, colon), a).at(0);
+      o.vs_output_M = sizes(v.substr(colon + 1), a);
+    } else if (a == "--time-vs-input") o.vs_input_N = sizes(value(), a);
+    else if (a == "--csv") {
+      const std::string file = value();
+      o.csv = std::fopen(file.c_str(), "w");
+      if (!o.csv) throw std::invalid_argument("cannot write '" + file + "'");
+      std::fprintf(o.csv, "case,input,target,method,output,seconds,other_cores\n");
+    } else if (a == "--write-outputs") o.write_dir = value();
     else if (a == "--help" || a == "-h") {
       std::printf("usage: %s [--cases building,armadillo1m,armadillo1m-100k,armadillo4m|none] [--large]\n"
                   "          [--repeats R] [--skip-bruteforce] [--bruteforce-4m] [--scaling]\n"
+                  "          [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]\n"
+                  "          [--write-outputs DIR]\n"
                   "(see the comment at the top of benchmark/benchmark_simplification.cpp)\n",
                   argv[0]);
       std::exit(0);
@@ -593,19 +701,21 @@ int main(int argc, char** argv)
     for (const std::string& c : opt.cases) {
       if (c == "building") {
         const std::vector<Point> pts = read_building();
-        run_case("building 100k -> 1k", pts, 1000, opt);
-        run_case("building 100k -> 10k", pts, 10000, opt);
+        run_case("building 100k -> 1k", "building-1k", pts, 1000, opt);
+        run_case("building 100k -> 10k", "building-10k", pts, 10000, opt);
       } else if (c == "armadillo1m" || c == "armadillo1m-100k") {
         if (armadillo1m.empty()) armadillo1m = sample_armadillo(1000000);
-        if (c == "armadillo1m") run_case("armadillo 1M -> 10k", armadillo1m, 10000, opt);
-        else run_case("armadillo 1M -> 100k (10 %)", armadillo1m, 100000, opt);
+        if (c == "armadillo1m") run_case("armadillo 1M -> 10k", "armadillo1m-10k", armadillo1m, 10000, opt);
+        else run_case("armadillo 1M -> 100k (10 %)", "armadillo1m-100k", armadillo1m, 100000, opt);
       } else if (c == "armadillo4m") {
         std::vector<Point>().swap(armadillo1m);
-        run_case("armadillo 4M -> 40k", sample_armadillo(4000000), 40000, opt);
+        run_case("armadillo 4M -> 40k", "armadillo4m-40k", sample_armadillo(4000000), 40000, opt);
       }
     }
     std::vector<Point>().swap(armadillo1m);
     if (opt.scaling) scaling(opt);
+    if (!opt.vs_output_M.empty() || !opt.vs_input_N.empty()) sweeps(opt);
+    if (opt.csv) std::fclose(opt.csv);
     std::printf("\ntotal %.1f s; other processes used %.2f cores on average\n", seconds_since(t0), other_cores_since(cpu0));
     return EXIT_SUCCESS;
   } catch (const std::exception& e) {

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The figures of the user manual, from real runs of the command-line tool.
+"""The figures of the user manual, from real runs of the command-line tool and the benchmark.
 
 Each figure is one function registered with @figure: it makes its inputs (synthetic ones with a
 fixed seed, or CGAL's data set in BUILD/cgal_data/data/points_3/), runs
-BUILD/src/intrinsic_simplify on them, reads the outputs back, renders a PNG into
+BUILD/src/intrinsic_simplify on them (or BUILD/benchmark/benchmark_simplification, which runs CGAL's
+grid and hierarchy simplifications beside ours), reads the outputs back, renders a PNG into
 doc/Intrinsic_simplification/fig/ and prints the numbers the figure shows (quoted by the manual's
 captions). Run through scripts/make_figures.sh, which installs matplotlib and builds the tool:
 
@@ -26,6 +27,7 @@ import numpy as np
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -46,6 +48,7 @@ class Context:
     def __init__(self, build, out, work):
         self.build, self.out, self.work = build, out, work
         self.tool = os.path.join(build, "src", "intrinsic_simplify")
+        self.benchmark = os.path.join(build, "benchmark", "benchmark_simplification")
         self.data = os.path.join(build, "cgal_data", "data", "points_3")
 
     def work_file(self, name):
@@ -157,6 +160,31 @@ def run_tool(ctx, inp, out, *options, report=True):
     return result
 
 
+def run_benchmark(ctx, name, *options):
+    """Runs benchmark_simplification OPTIONS --csv; returns its CSV lines as dicts (case, input,
+    target, method, output, seconds, other_cores) and keeps its printout in WORK/NAME.txt."""
+    if not os.access(ctx.benchmark, os.X_OK):
+        sys.exit(f"missing {ctx.benchmark}: build it (bash scripts/make_figures.sh does)")
+    csv, log = ctx.work_file(name + ".csv"), ctx.work_file(name + ".txt")
+    command = [ctx.benchmark, *options, "--csv", csv]
+    start = time.time()
+    with open(log, "w") as f:
+        done = subprocess.run(command, stdout=f, stderr=subprocess.STDOUT)
+    if done.returncode != 0:
+        sys.exit(f"{' '.join(command)} failed ({done.returncode}); see {log}")
+    shown = " ".join(os.path.relpath(c, ctx.work) if os.path.isabs(c) else c for c in command[1:])
+    print(f"  ran: benchmark_simplification {shown}  ({time.time() - start:.1f} s; printout {log})")
+    with open(csv) as f:
+        head = f.readline().strip().split(",")
+        rows = [dict(zip(head, line.strip().split(","))) for line in f if line.strip()]
+    for r in rows:
+        for key in ("input", "target", "output"):
+            r[key] = int(r[key])
+        for key in ("seconds", "other_cores"):
+            r[key] = float(r[key])
+    return rows
+
+
 # ---------------------------------------------------------------------------------------------
 # Geometry helpers (brute force in blocks: the figures' point sets are small)
 
@@ -200,8 +228,14 @@ def direction(azimuth, elevation):
 
 
 def evenness(subset, points):
-    """(minimum separation, coverage radius) of a subset of points, in Euclidean distance."""
-    return nearest_distances(subset, subset, exclude_self=True).min(), nearest_distances(points, subset).max()
+    """(minimum separation, coverage radius) of a subset of points, in Euclidean distance (with
+    SciPy's k-d tree when it is there: the same distances, fast for a million points)."""
+    try:
+        from scipy.spatial import cKDTree
+    except ImportError:
+        return nearest_distances(subset, subset, exclude_self=True).min(), nearest_distances(points, subset).max()
+    tree = cKDTree(subset)
+    return tree.query(subset, k=2)[0][:, 1].min(), tree.query(points, k=1)[0].max()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -244,9 +278,10 @@ def draw_points(ax, xyz, frame, color, size=1.0, normals=None, shade=0.6, cull=F
     return u, v
 
 
-def new_figure(rows, cols, width_px=1200, height_px=None, dpi=100):
+def new_figure(rows, cols, width_px=1200, height_px=None, dpi=100, height_ratios=None):
     height_px = height_px or int(width_px / cols * rows)
-    fig, axes = plt.subplots(rows, cols, figsize=(width_px / dpi, height_px / dpi), dpi=dpi, squeeze=False)
+    fig, axes = plt.subplots(rows, cols, figsize=(width_px / dpi, height_px / dpi), dpi=dpi, squeeze=False,
+                             gridspec_kw=None if height_ratios is None else {"height_ratios": height_ratios})
     for ax in axes.flat:
         ax.set_aspect("equal")
         ax.set_xticks([])
@@ -619,6 +654,104 @@ def insertion_radius(ctx):
     ax.legend(fontsize=9)
     fig.tight_layout()
     save_figure(ctx, fig, "insertion_radius")
+
+
+METHODS = (("ours", "ours", OURS_BLUE), ("grid", "grid_simplify_point_set", "#2e8b3a"),
+           ("hierarchy", "hierarchy_simplify_point_set", "#c0392b"))
+
+
+def in_box(xyz, frame, centre, half_size, depth_range):
+    """The points within half_size = (du, dv) of centre = (u, v) on the screen of the camera frame
+    (see view_frame) and at a depth towards the viewer within depth_range: a close-up box that
+    keeps one layer of the surface."""
+    right, up, towards = frame
+    depth = xyz @ towards
+    return ((np.abs(xyz @ right - centre[0]) < half_size[0]) & (np.abs(xyz @ up - centre[1]) < half_size[1])
+            & (depth > depth_range[0]) & (depth < depth_range[1]))
+
+
+@figure
+def comparison(ctx):
+    """CGAL's building scan (100k -> 10k) and the armadillo sampled to 1M points (-> 10k) simplified
+    by ours and by CGAL's grid and hierarchy simplifications tuned to the same size, from one run of
+    benchmark_simplification; under each view a close-up of the points in the grey box; each
+    panel's evenness (Euclidean minimum separation over coverage radius of the input) computed here."""
+    # case, label, camera, coordinate order (the armadillo stands on its y axis), and the close-up:
+    # its camera, centre and half-size on its screen, depth range (towards its viewer)
+    cases = (("building-10k", "building scan", view_frame(135, 30), [0, 1, 2],
+              (view_frame(180, 0), (5.0, 1.0), (6.6, 3.3), (6.0, 9.0))),  # the portico's ground floor, x < -6
+             ("armadillo1m-10k", "armadillo, 1M samples", view_frame(90, 5), [0, 2, 1],
+              (view_frame(90, 5), (0.0, 20.0), (22.0, 11.0), (18.0, 60.0))))  # the front of its belly
+    rows = run_benchmark(ctx, "comparison", "--cases", "building,armadillo1m", "--skip-bruteforce",
+                         "--write-outputs", ctx.work)
+    fig, axes = new_figure(4, 3, 1500, 1700, height_ratios=[1.0, 0.55, 1.15, 0.55])
+    for a, close, (case, label, frame, axis_order, (close_frame, centre, half, depths)) in zip(
+            axes[0::2], axes[1::2], cases):
+        inp, _ = read_points(ctx.work_file(f"{case}_input.ply"))
+        box = inp[:, axis_order][in_box(inp[:, axis_order], close_frame, centre, half, depths)]
+        outline = np.column_stack([box @ frame[0], box @ frame[1]])  # the close-up's box on the main view
+        print(f"  {case}: {label}, {len(inp):,} points ({len(box):,} in the close-up's box); Euclidean minimum "
+              f"separation, coverage radius of the input, their ratio (1: perfectly even), the call's time "
+              f"(one run, the benchmark's):")
+        for ax, ax_close, (slug, name, colour) in zip(a, close, METHODS):
+            out, _ = read_points(ctx.work_file(f"{case}_{slug}.ply"))
+            row = next(r for r in rows if r["case"] == case and r["method"] == slug)
+            assert row["output"] == len(out), f"{case}_{slug}.ply: {len(out)} points, the benchmark says {row['output']}"
+            separation, coverage = evenness(out, inp)
+            view = out[:, axis_order]
+            inside = in_box(view, close_frame, centre, half, depths)
+            print(f"    {slug}: {len(out):,} points ({int(inside.sum())} in the close-up), separation {separation:.4g}, "
+                  f"coverage {coverage:.4g} (ratio {separation / coverage:.3f}), {row['seconds']:.3f} s "
+                  f"(other processes: {row['other_cores']:.2f} cores)")
+            draw_points(ax, view, frame, colour, size=1.2, depth_shade=0.55)
+            ax.set_title(f"{label}: {name}\n{len(out):,} points, separation / coverage {separation / coverage:.3f}",
+                         fontsize=10)
+            lo, hi = outline.min(axis=0), outline.max(axis=0)
+            ax.add_patch(matplotlib.patches.Rectangle(lo, *(hi - lo), fill=False, edgecolor="#555555",
+                                                      linewidth=0.9, zorder=5))
+            draw_points(ax_close, view[inside], close_frame, colour, size=10, edgecolor="#222222", linewidth=0.3)
+            ax_close.set_xlim(centre[0] - half[0], centre[0] + half[0])
+            ax_close.set_ylim(centre[1] - half[1], centre[1] + half[1])
+            ax_close.set_title(f"close-up of the grey box: {int(inside.sum())} points", fontsize=9)
+            for side in ax_close.spines.values():
+                side.set_visible(True)
+                side.set_color("#555555")
+        for ax in a[1:]:  # the same view in every panel of a row
+            ax.set_xlim(*a[0].get_xlim())
+            ax.set_ylim(*a[0].get_ylim())
+    fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.96, wspace=0.04, hspace=0.16)
+    save_figure(ctx, fig, "comparison")
+
+
+@figure
+def scaling(ctx):
+    """Time against output size for a fixed input and against input size at 1 % kept, as the
+    paper's figure 7: ours, grid and hierarchy on samplings of the armadillo, from one run of
+    benchmark_simplification (one run per point)."""
+    fixed, outputs, inputs = 200000, [500, 1000, 2000, 5000, 10000, 20000], [25000, 50000, 100000, 200000, 400000, 800000]
+    rows = run_benchmark(ctx, "scaling", "--cases", "none", "--time-vs-output",
+                         f"{fixed}:{','.join(map(str, outputs))}", "--time-vs-input", ",".join(map(str, inputs)))
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.4), dpi=100)
+    for ax, sweep, x_key, xlabel, title in (
+            (axes[0], "vs-output", "output", "output size (points)",
+             f"(a) armadillo sampled to {fixed:,} points, to M points"),
+            (axes[1], "vs-input", "input", "input size N (points)", "(b) armadillo sampled to N points, to 1 % of N")):
+        print(f"  {sweep}: seconds per call (one run each; other processes' cores in brackets):")
+        for slug, name, colour in METHODS:
+            points = sorted((r for r in rows if r["case"] == sweep and r["method"] == slug), key=lambda r: r[x_key])
+            x, t = [r[x_key] for r in points], [r["seconds"] for r in points]
+            ax.loglog(x, t, "o-", color=colour, linewidth=1.3, markersize=4, label=name)
+            print(f"    {slug}: " + ", ".join(f"{r['input']:,} -> {r['output']:,}: {r['seconds']:.3f} "
+                                              f"({r['other_cores']:.2f})" for r in points))
+        loads = [r["other_cores"] for r in rows if r["case"] == sweep and r["seconds"] >= 0.2]
+        print(f"    other processes used {min(loads):.2f} to {max(loads):.2f} cores during the calls of 0.2 s or more")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("time of the call (s)")
+        ax.set_title(title, fontsize=10)
+        ax.grid(True, which="both", color="#e4e4e4", linewidth=0.6)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=9, frameon=False)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    save_figure(ctx, fig, "scaling")
 
 
 # ---------------------------------------------------------------------------------------------
