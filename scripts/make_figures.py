@@ -731,6 +731,9 @@ def scaling(ctx):
     fixed, outputs, inputs = 200000, [500, 1000, 2000, 5000, 10000, 20000], [25000, 50000, 100000, 200000, 400000, 800000]
     rows = run_benchmark(ctx, "scaling", "--cases", "none", "--time-vs-output",
                          f"{fixed}:{','.join(map(str, outputs))}", "--time-vs-input", ",".join(map(str, inputs)))
+    with open(ctx.work_file("scaling.txt")) as f:  # "ours with Parallel_tag (TBB 2021.8, 2 threads)"
+        build_line = next(line for line in f if line.startswith("build:"))
+    ours_tag = build_line.split("ours with ")[1].split(";")[0].strip().replace(" (", ", ").replace(")", "")
     fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.4), dpi=100)
     for ax, sweep, x_key, xlabel, title in (
             (axes[0], "vs-output", "output", "output size (points)",
@@ -740,17 +743,20 @@ def scaling(ctx):
         for slug, name, colour in METHODS:
             points = sorted((r for r in rows if r["case"] == sweep and r["method"] == slug), key=lambda r: r[x_key])
             x, t = [r[x_key] for r in points], [r["seconds"] for r in points]
-            ax.loglog(x, t, "o-", color=colour, linewidth=1.3, markersize=4, label=name)
+            threads = f" ({ours_tag})" if slug == "ours" else " (1 thread)"
+            ax.loglog(x, t, "o-", color=colour, linewidth=1.3, markersize=4, label=name + threads)
             print(f"    {slug}: " + ", ".join(f"{r['input']:,} -> {r['output']:,}: {r['seconds']:.3f} "
                                               f"({r['other_cores']:.2f})" for r in points))
-        loads = [r["other_cores"] for r in rows if r["case"] == sweep and r["seconds"] >= 0.2]
-        print(f"    other processes used {min(loads):.2f} to {max(loads):.2f} cores during the calls of 0.2 s or more")
         ax.set_xlabel(xlabel)
         ax.set_ylabel("time of the call (s)")
         ax.set_title(title, fontsize=10)
         ax.grid(True, which="both", color="#e4e4e4", linewidth=0.6)
+    loads = [r["other_cores"] for r in rows if r["seconds"] >= 0.2]
+    print(f"  other processes used {min(loads):.2f} to {max(loads):.2f} cores during the calls of 0.2 s or more")
+    fig.suptitle(f"one run per point on a shared 2-core machine (other processes: {min(loads):.1f} to "
+                 f"{max(loads):.1f} cores during the calls of 0.2 s or more)", fontsize=9, y=0.995)
     fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=9, frameon=False)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    fig.tight_layout(rect=(0, 0.06, 1, 0.97))
     save_figure(ctx, fig, "scaling")
 
 
