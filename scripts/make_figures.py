@@ -6,13 +6,14 @@ fixed seed, or CGAL's data set in BUILD/cgal_data/data/points_3/), runs
 BUILD/src/intrinsic_simplify on them (or BUILD/benchmark/benchmark_simplification, which runs CGAL's
 grid and hierarchy simplifications beside ours), reads the outputs back, renders a PNG into
 doc/Intrinsic_simplification/fig/ and prints the numbers the figure shows (quoted by the manual's
-captions). Run through scripts/make_figures.sh, which installs matplotlib and builds the tool:
+captions). Run through scripts/make_figures.sh, which installs matplotlib and SciPy and builds the tool
+and the benchmark:
 
     bash scripts/make_figures.sh                      # every figure
     bash scripts/make_figures.sh build hole_filling   # one figure (BUILD_DIR first)
 
-A new figure is one more function: make its inputs, call run_tool(), read_points(), render with
-draw_points() on the axes of new_figure(), save with save_figure().
+A new figure is one more function: make its inputs, call run_tool() (or run_benchmark()),
+read_points(), render with draw_points() on the axes of new_figure(), save with save_figure().
 """
 
 import argparse
