@@ -160,19 +160,295 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
 
 \param points the input points (unchanged)
 \param out where the resampled points go
-\param np the named parameters of `intrinsic_simplify_point_set()`, and:
+\param np an optional sequence of named parameters among the ones listed below: those of
+       `intrinsic_simplify_point_set()`, the same for the samples before their projection, and the fit's; the
+       package's own, in `Intrinsic_simplification::parameters`, start a chain or are joined to CGAL's with
+       `Intrinsic_simplification::parameters::combine()`
 \cgalNamedParamsBegin
-  \cgalParamNBegin{normal_map} a readable property map to `Vector_3` (default: a `Point_set_3`'s own normal map, if it has one): every output normal is oriented as the input normal of its sample (of the input point nearest to a point filling a hole); without normals the orientation is arbitrary \cgalParamNEnd
-  \cgalParamNBegin{degree_fitting} the degree of the fitted polynomial, 1 to 4; default 2 \cgalParamNEnd
-  \cgalParamNBegin{degree_monge} the degree of CGAL's Monge form, with `Jet_weighting::unweighted`; default 2 \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::jet_weighting} a `Jet_weighting`; default `unweighted` \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors} how many nearest neighbours a fit starts from, 6 to 1024; default 24 (`jet_smooth_point_set()`'s advice for real scans; more removes more noise and more detail) \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::fill_holes} whether the holes the band bridges are filled (`bool`; default true): see below \cgalParamNEnd
-  \cgalParamNBegin{Intrinsic_simplification::parameters::source_indices} output (`std::ref(v)`, a `std::vector<std::size_t>`): per output point, the index of the input point it was projected from, or `no_source` for a point filling a hole \cgalParamNEnd
+  \cgalParamNBegin{point_map}
+    \cgalParamDescription{a property map associating points to the elements of the point range `points`}
+    \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
+                   `PointRange` and whose value type is `geom_traits::Point_3`}
+    \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`; for a `CGAL::Point_set_3`, its point map}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{number_of_output_points}
+    \cgalParamDescription{how many points to write}
+    \cgalParamType{an integral value, at least 1}
+    \cgalParamDefault{unused: `select_percentage` sets the size}
+    \cgalParamExtra{At most the number of input points, points filling holes included. Points at one position
+                    are at distance 0 of each other: at most one sample per distinct position.}
+    \cgalParamExtra{Replaces `select_percentage`. With `density_bound` or `local_density_bound`, the sampling
+                    stops at whichever is reached first.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{select_percentage}
+    \cgalParamDescription{the number of points to write, as a percentage of the input points: `n p / 100` rounded to the nearest integer,
+                          at least 1, for `n` input points}
+    \cgalParamType{floating scalar value in (0, 100]}
+    \cgalParamDefault{`10` when neither `number_of_output_points` nor a density bound (`density_bound`,
+                      `local_density_bound`) is given; otherwise unused}
+    \cgalParamExtra{Ignored when `number_of_output_points` is given. With a density bound, the sampling stops at
+                    whichever is reached first.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::density_bound}
+    \cgalParamDescription{the density bound `rho`: the sampling stops once every input point is closer than `rho`
+                          to a sample, so that samples are at least `rho` apart and every input point is
+                          within `rho` of one (\ref ISGuarantee)}
+    \cgalParamType{floating scalar value, finite and > 0, in the points' unit}
+    \cgalParamDefault{unused: the size alone stops the sampling}
+    \cgalParamExtra{With a size (`number_of_output_points` or `select_percentage`), whichever is reached first;
+                    without one, the size is not limited. The default grid spacing follows `rho` when it is
+                    finer than the size's (`grid_spacing`).}
+    \cgalParamExtra{With `point_weights` or `curvature_sensitivity`, `rho` is a weighted length. Not with
+                    `local_density_bound` (`Invalid_input`: a constant `local_density_bound` is `density_bound`).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::local_density_bound}
+    \cgalParamDescription{a density bound `rho(p)` per point: points are taken by largest ratio `d(p) / rho(p)` of
+                          their distance to the samples over their bound, and the sampling stops once every
+                          ratio is below 1. With `R` the largest ratio left, a sample `b` is at least
+                          `R rho(b)` from every earlier one (so every pair at least `R min(rho(a), rho(b))` apart),
+                          every input point `p` within `R rho(p)` of a sample, and two samples whose cells
+                          share a boundary point `x` at most `2 R rho(x)` apart (\ref ISLocalBound)}
+    \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
+                   `PointRange` and whose value type is a number, finite and > 0, in the points' unit (for
+                   instance a `Point_set_3` property map)}
+    \cgalParamDefault{unused: the bound, if any, is `density_bound`}
+    \cgalParamExtra{A constant map gives the result of `density_bound` with that value, bit for bit. The default
+                    grid spacing follows the smallest bound. With a size, whichever is reached first.}
+    \cgalParamExtra{`insertion_radii` stay distances, and may then increase from one sample to the next.
+                    `density_report` checks the local clauses. Not with `density_bound`; with `point_weights`
+                    or `curvature_sensitivity`, the lengths are weighted, and `density_report` is then refused
+                    (`Invalid_input`).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::point_weights}
+    \cgalParamDescription{the weight `w` of every point, the speed of the front
+                          (`Offset_band_grid_3::set_point_speeds()`), each band node taking the weight of its
+                          nearest input point: lengths are integrals of `w` along the path, and so are `rho`,
+                          `density_bound` and `insertion_radii`; samples crowd where `w` is large, about as
+                          `w^2` per area (\ref ISWeights)}
+    \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
+                   `PointRange` and whose value type is a number in [1e-30, 1e30] (for instance a `Point_set_3`
+                   property map)}
+    \cgalParamDefault{`w = 1` for every point}
+    \cgalParamExtra{The weights are stored in single precision (arrival times are floats). Weights all equal to
+                    one give the unweighted result bit for bit. A weight out of range is refused
+                    (`Invalid_input`, naming the point and its weight).}
+    \cgalParamExtra{`density_report` checks the weighted guarantee
+                    (`Neighbor_graph_density_checker::set_point_weights()`). Multiplied by the weights of
+                    `curvature_sensitivity` when both are given.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::curvature_sensitivity}
+    \cgalParamDescription{the strength `S` of a curvature-sensitive sampling (paper figure 8): every point weighs
+                          `w = 1 + S min(1, c / c95)`, `c` its surface variation (`estimate_surface_variation()`,
+                          from the enhanced neighbourhoods of the call), `c95` the value below which 95 % of the
+                          points lie (`curvature_weights()`): samples crowd where the surface bends, up to
+                          `(1 + S)^2` times the density of flat parts (\ref ISCurvature)}
+    \cgalParamType{floating scalar value in [0, 100]}
+    \cgalParamDefault{`0`: uniform (the result without it, bit for bit)}
+    \cgalParamExtra{Lengths are then weighted, as with `point_weights` (so are `density_bound`,
+                    `local_density_bound` and `density_report`'s check), the weights multiplying those of
+                    `point_weights` when both are given. A surface variation below `1e-9` counts as 0 (flat).
+                    Uniform below 9 distinct positions (no neighbourhoods).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{random_seed}
+    \cgalParamDescription{the seed of the first sample of every connected component of the band (a random
+                          point of the largest component without one); every later one is the farthest point}
+    \cgalParamType{unsigned int}
+    \cgalParamDefault{`42`}
+    \cgalParamExtra{The same input and named parameters give the same result bit for bit, with
+                    `CGAL::Sequential_tag` and `CGAL::Parallel_tag`.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{callback}
+    \cgalParamDescription{a mechanism to get feedback on the advancement of the algorithm while it is running and
+                          to interrupt it if needed}
+    \cgalParamType{an instance of `std::function<bool(double)>`}
+    \cgalParamDefault{unused}
+    \cgalParamExtra{It is called on the calling thread before every insertion, with the number of samples so far
+                    over the size asked for (the number of input points when only a density bound stops
+                    the sampling), and once with `1.0` at the end. If it returns `false`, the sampling stops and
+                    the samples so far are projected and written: a valid progressive prefix. The neighbourhoods
+                    and the band are built before its first call, the projection after its last.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::grid_spacing}
+    \cgalParamDescription{the spacing `h` of the offset band's grid (`Offset_band_grid_3`)}
+    \cgalParamType{floating scalar value, finite and > 0, in the points' unit}
+    \cgalParamDefault{half the expected output spacing, but no finer than `0.9 s` and no coarser than `1.5 s`,
+                      `s` the average spacing of the points (outliers left out); the expected output spacing is
+                      `s sqrt(n / m)` for `m` samples of `n` points, or `rho` (the smallest `local_density_bound`)
+                      when that is smaller or when no size is given (\ref ISSimplificationBand)}
+    \cgalParamExtra{Straight distances do not depend on it: the grid serves the band's shape (connected where the
+                    scan is, apart where the surface is) and the Voronoi cells.}
+    \cgalParamExtra{The ball radius must be 1 to 64 grid spacings (`Invalid_input`): the default radius being
+                    at least `2.5 s`, a spacing below `2.5 s / 64` needs an `offset_radius` too. A coarser grid
+                    makes a smaller band; a connected part of the points wider than `2^21 - 2` grid cells along
+                    an axis is refused (`Invalid_input`).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::offset_radius}
+    \cgalParamDescription{the radius of every ball of the offset band (a uniform band)}
+    \cgalParamType{floating scalar value, finite and > 0, in the points' unit}
+    \cgalParamDefault{unused: adaptive balls (`adaptive_offset_radii()`, paper section 3.3.3), each at least the
+                      uniform radius `r0 = max(2.5 s, 2.5 h / 1.5)` and grown to reach the point's enhanced
+                      neighbourhood (`Enhanced_neighborhoods`), up to `max_offset_radius`}
+    \cgalParamExtra{1 to 64 grid spacings (`Invalid_input`). Given, no enhanced neighbourhood is computed (unless
+                    `border_points`, `curvature_sensitivity` or `fill_holes` needs them); given with `grid_spacing`, no spacing
+                    is estimated either, and any number of points is accepted (else at least 7 distinct
+                    positions are needed).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::max_offset_radius}
+    \cgalParamDescription{the largest radius of an adaptive ball}
+    \cgalParamType{floating scalar value, finite and > 0, in the points' unit}
+    \cgalParamDefault{`2 r0`, twice the uniform radius (see `offset_radius`)}
+    \cgalParamExtra{Never below `r0`: a smaller value gives uniform balls of radius `r0`. Ignored with
+                    `offset_radius`. A larger value lets the band bridge larger holes (\ref ISHoles) and grows
+                    it where the points are sparse.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::max_band_nodes}
+    \cgalParamDescription{the largest number of nodes of the offset band, all its groups together, also once
+                          built again with the points filling holes: a larger band is refused with
+                          `Band_size_exceeded` before its arrays are allocated (\ref ISBandLimit)}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{`max(10^8, 16 n)`, `n` the number of input points}
+    \cgalParamExtra{The default follows the input, so that the band of the default parameters is not refused
+                    (\ref ISSimplificationBand gives its size).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::insertion_radii}
+    \cgalParamDescription{an output: the insertion radius of every sample, in output order: its distance to the
+                          earlier samples when it was chosen (before the projection), infinite for the first of
+                          every connected component of the band}
+    \cgalParamType{`std::reference_wrapper<std::vector<double> >` (pass `std::ref(v)`)}
+    \cgalParamDefault{unused}
+    \cgalParamExtra{In the points' unit; weighted lengths with `point_weights` or `curvature_sensitivity`. The
+                    radii never increase, except with `local_density_bound`; `Levels_of_detail` cuts the result
+                    at a size or a radius with them.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::voronoi_cells}
+    \cgalParamDescription{an output: per input point, in input order, the output rank of the sample whose
+                          geodesic Voronoi cell holds it (possibly a point filling a hole), or `no_cell` when its
+                          component of the band has no sample (the sampling was interrupted, or the components
+                          outnumber the points asked for)}
+    \cgalParamType{`std::reference_wrapper<std::vector<std::size_t> >` (pass `std::ref(v)`)}
+    \cgalParamDefault{unused (not computed)}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::border_points}
+    \cgalParamDescription{an output: per input point, in input order, whether it is a border point
+                          (`Enhanced_neighborhoods::is_border()`: the rim of a boundary or of a hole too large to
+                          bridge, whose ball does not grow across it)}
+    \cgalParamType{`std::reference_wrapper<std::vector<bool> >` (pass `std::ref(v)`)}
+    \cgalParamDefault{unused (not computed)}
+    \cgalParamExtra{All false for a set of fewer than 9 distinct positions, where no neighbourhood is
+                    computed.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::number_of_band_nodes}
+    \cgalParamDescription{an output: the number of nodes of the offset band, all its groups together (with
+                          filled holes, the band built again with the points filling them)}
+    \cgalParamType{`std::reference_wrapper<std::size_t>` (pass `std::ref(x)`)}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::density_report}
+    \cgalParamDescription{an output: the independent check of the density guarantee of the samples before the
+                          projection (`Neighbor_graph_density_checker` over the input points, with its default
+                          `k`, against the final farthest distance `Density_report::rho`), in metrics that share
+                          nothing with the band (\ref ISGuarantee)}
+    \cgalParamType{`std::reference_wrapper<Density_report>` (pass `std::ref(report)`)}
+    \cgalParamDefault{unused (not computed: it builds a k-NN graph of the input)}
+    \cgalParamExtra{The weighted guarantee with `point_weights` or `curvature_sensitivity`; the local clauses
+                    with `local_density_bound`. Not with `local_density_bound` together with
+                    `point_weights` or `curvature_sensitivity` > 0 (`Invalid_input`).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{normal_map}
+    \cgalParamDescription{a property map associating normals to the elements of the point range `points`: every
+                          output normal is oriented as the input normal of its sample (of the input point nearest
+                          to a point filling a hole)}
+    \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
+                   `PointRange` and whose value type is `geom_traits::Vector_3`}
+    \cgalParamDefault{for a `CGAL::Point_set_3` with normals, its normal map; otherwise unused}
+    \cgalParamExtra{Without normals, each output normal is the unit normal of its fit, with either orientation.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors}
+    \cgalParamDescription{how many nearest neighbours the neighbourhood of a fit starts from: the enhanced
+                          neighbourhood (`Enhanced_neighborhoods`) grows from them where they do not surround the
+                          sample, up to `max(64, 4 k)` neighbours}
+    \cgalParamType{an integral value from 6 to 1024}
+    \cgalParamDefault{`24` (`jet_smooth_point_set()`'s advice for real scans)}
+    \cgalParamExtra{More neighbours remove more noise and more detail. The input needs `fitting_neighbors + 1`
+                    distinct positions (`Invalid_input`). The fits across holes take 24 neighbours, whatever
+                    its value.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::jet_weighting}
+    \cgalParamDescription{the weights of the neighbours in a fit}
+    \cgalParamType{`Jet_weighting`}
+    \cgalParamDefault{`Jet_weighting::unweighted`: CGAL's `Monge_via_jet_fitting`, as in `jet_smooth_point_set()`}
+    \cgalParamExtra{`Jet_weighting::b_spline` is the paper's quadratic B-spline of the neighbourhood's radius,
+                    `Jet_weighting::gaussian` its Gaussian of one global scale, half the robust mean of the
+                    samples' neighbourhood radii. The weights lower the fit's effective number of points: on
+                    noisy scans the unweighted fit removes the most noise at equal `fitting_neighbors`
+                    (\ref ISResampling).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{degree_fitting}
+    \cgalParamDescription{the degree of the fitted polynomial}
+    \cgalParamType{int, from 1 to 4}
+    \cgalParamDefault{`2`}
+    \cgalParamExtra{Where the neighbours do not determine the polynomial (too few, or all on a curve), the degree
+                    is lowered, down to the plane. With `Jet_weighting::unweighted`, at least `degree_monge`
+                    (degree 1 needs `degree_monge` 1).}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{degree_monge}
+    \cgalParamDescription{the degree of the Monge form of CGAL's `Monge_via_jet_fitting`}
+    \cgalParamType{int, from 1 to `degree_fitting`}
+    \cgalParamDefault{`2`}
+    \cgalParamExtra{Used with `Jet_weighting::unweighted` only; the weighted fits take the normal of their
+                    polynomial.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::fill_holes}
+    \cgalParamDescription{whether the holes the band bridges are filled: the band's nodes there are moved onto jets
+                          fitted across the hole and sampled as input points are (\ref ISHoles)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+    \cgalParamExtra{With `false`, the samples are those of `intrinsic_simplify_point_set()` with the same named
+                    parameters.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{Intrinsic_simplification::parameters::source_indices}
+    \cgalParamDescription{an output: per output point, the index of the input point it was projected from, or
+                          `no_source` for a point filling a hole}
+    \cgalParamType{`std::reference_wrapper<std::vector<std::size_t> >` (pass `std::ref(v)`)}
+    \cgalParamDefault{unused}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a model of `Kernel`}
+    \cgalParamDefault{a CGAL kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  \cgalParamNEnd
 \cgalNamedParamsEnd
+
+\returns the output iterator past the last pair written.
 
 \throws Intrinsic_simplification::Invalid_input as `intrinsic_simplify_point_set()` does, and on
         fit parameters out of range or fewer distinct points than a fit needs.
+\throws Intrinsic_simplification::Band_size_exceeded when the offset band would be too large.
 */
 template <class ConcurrencyTag, class PointRange, class OutputIterator,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
