@@ -93,7 +93,21 @@ polynomial. It costs a fraction of the jets (no fit: a 3x3 eigen-decomposition p
 \param k the number of nearest neighbours a neighbourhood starts from, 3 to 1024 (the paper: 8
        to 18); more neighbours smooth the estimate over a larger area
 \param variation receives the estimate of every point
-\param np optional named parameters: `point_map`, `geom_traits`
+\param np an optional sequence of named parameters among the ones listed below
+\cgalNamedParamsBegin
+  \cgalParamNBegin{point_map}
+    \cgalParamDescription{a property map associating points to the elements of the point range `points`}
+    \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
+                   `PointRange` and whose value type is `geom_traits::Point_3`}
+    \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`; for a `CGAL::Point_set_3`, its point map}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a model of `Kernel`}
+    \cgalParamDefault{a CGAL kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
 \throws Invalid_input on non-finite coordinates, fewer than `k + 1` distinct positions or `k` out of range
 */
 template <class ConcurrencyTag, class PointRange, class OutputMap,
@@ -131,8 +145,37 @@ the surface variation (benchmarks.md, "Curvature estimates").
 \param k the number of nearest neighbours a neighbourhood starts from, 6 to 1024 (24 is CGAL's
        advice for jets on real scans)
 \param curvedness receives the estimate of every point
-\param np optional named parameters: `point_map`, `geom_traits`, `degree_fitting` (2 to 4,
-       default 2) and `degree_monge` (2 to `degree_fitting`, default 2), as `jet_estimate_normals()`
+\param np an optional sequence of named parameters among the ones listed below
+\cgalNamedParamsBegin
+  \cgalParamNBegin{point_map}
+    \cgalParamDescription{a property map associating points to the elements of the point range `points`}
+    \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
+                   `PointRange` and whose value type is `geom_traits::Point_3`}
+    \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`; for a `CGAL::Point_set_3`, its point map}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{degree_fitting}
+    \cgalParamDescription{the degree of the fitted polynomial (as in `jet_estimate_normals()`)}
+    \cgalParamType{int, from 2 to 4}
+    \cgalParamDefault{`2`}
+    \cgalParamExtra{see `CGAL::Monge_via_jet_fitting`. Where duplicate positions leave fewer neighbours than the
+                    polynomial has coefficients, the largest degree they determine is fitted; with fewer than 5
+                    neighbours the estimate is 0.}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{degree_monge}
+    \cgalParamDescription{the degree of the Monge form, whose coefficients give the principal curvatures}
+    \cgalParamType{int, from 2 to `degree_fitting`}
+    \cgalParamDefault{`2`}
+    \cgalParamExtra{see `CGAL::Monge_via_jet_fitting`}
+  \cgalParamNEnd
+
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a model of `Kernel`}
+    \cgalParamDefault{a CGAL kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
 \throws Invalid_input on non-finite coordinates, fewer than `k + 1` distinct positions, or
         parameters out of range
 */
