@@ -58,40 +58,40 @@ namespace parameters {
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                              \
   }
 
-/// Density bound rho > 0: sampling stops once the farthest distance is below it.
+/// A density bound `rho > 0`: the sampling stops once every input point is closer than `rho` to a sample (default: unused; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_bound)
-/// A readable property map from the range's value type to a length rho(p) > 0, a density bound per point: sampling stops once every point is within its rho of a sample (`intrinsic_simplify_point_set()`).
+/// A density bound `rho(p) > 0` per point, a readable property map: the sampling stops once every point `p` is within its `rho(p)` of a sample (default: unused; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(local_density_bound)
-/// Grid spacing h of the offset band.
+/// The grid spacing `h` of the offset band (default: from the points' average spacing and the output asked for; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(grid_spacing)
-/// Radius r of the offset balls.
+/// One radius for every ball of the offset band (default: adaptive balls; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(offset_radius)
-/// Largest radius of the adaptive balls (default: twice the uniform radius; never below it); ignored with `offset_radius`.
+/// The largest radius of the adaptive balls (default: twice the uniform radius; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_offset_radius)
-/// Refuse bands of more nodes (default 10^8).
+/// The largest number of nodes of the offset band (default: `max(10^8, 16 n)` for `n` input points; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(max_band_nodes)
-/// Output: `std::vector<double>&` receiving the insertion radius of every sample, in output order.
+/// Output, `std::ref(v)` of a `std::vector<double>`: the insertion radius of every sample, in output order (`intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(insertion_radii)
-/// Output: `std::vector<std::size_t>&` receiving, per input point (input order), the output rank of the sample whose Voronoi cell holds it (`no_cell` when its component has no sample: the sampling was interrupted, or the components outnumber the points asked).
+/// Output, `std::ref(v)` of a `std::vector<std::size_t>`: per input point, the output rank of the sample whose Voronoi cell holds it, or `no_cell` (`intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(voronoi_cells)
-/// Output: `Density_report&` receiving the independent check of the result.
+/// Output, `std::ref(r)` of a `Density_report`: the independent check of the result (`intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(density_report)
-/// Output: `std::size_t&` receiving the number of nodes of the offset band (of all its groups).
+/// Output, `std::ref(x)` of a `std::size_t`: the number of nodes of the offset band, all its groups together (`intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(number_of_band_nodes)
-/// Output: `std::vector<bool>&` receiving, per input point (input order), whether it is a border point (`Enhanced_neighborhoods::is_border()`: the rim of a boundary or of a hole too large to bridge; its ball does not grow across it).
+/// Output, `std::ref(v)` of a `std::vector<bool>`: per input point, whether it is a border point (`Enhanced_neighborhoods::is_border()`; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(border_points)
-/// A readable property map from the range's value type to a number, the weight `w > 0` of every point (a `Point_set_3` property map works): distances are integrals of `w` along the path, and samples crowd where it is large (`intrinsic_simplify_point_set()`).
+/// The weight `w` of every point, a readable property map to numbers in [1e-30, 1e30]: lengths are integrals of `w`, and samples crowd where it is large (default: 1; `intrinsic_simplify_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(point_weights)
-/// Curvature-sensitive sampling: a strength `S` in [0, 100] (default 0: uniform); the points weigh `1` where flat to `1 + S` where most curved, from their surface variation (`curvature_weights()`, `estimate_surface_variation()`).
+/// Curvature-sensitive sampling: a strength `S` in [0, 100], the points weighing from 1 where flat to `1 + S` where most curved (default: 0, uniform; `intrinsic_simplify_point_set()`, `curvature_weights()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(curvature_sensitivity)
 
-/// Resampling: the weights of the local fit, a `Jet_weighting` (`intrinsic_resample_point_set()`).
+/// Resampling: the weights of the fits, a `Jet_weighting` (default: `Jet_weighting::unweighted`; `intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(jet_weighting)
-/// Resampling: how many nearest neighbours each local fit starts from (`intrinsic_resample_point_set()`).
+/// Resampling: how many nearest neighbours each fit starts from, 6 to 1024 (default: 24; `intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fitting_neighbors)
-/// Output of resampling: `std::vector<std::size_t>&` receiving, per output point, the input point it was projected from, or `no_source` for a point filling a hole.
+/// Output of resampling, `std::ref(v)` of a `std::vector<std::size_t>`: per output point, the input point it was projected from, or `no_source` (`intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(source_indices)
-/// Resampling: whether the holes the band bridges are filled (`bool`, default true; `intrinsic_resample_point_set()`).
+/// Resampling: whether the holes the band bridges are filled, a `bool` (default: true; `intrinsic_resample_point_set()`).
 CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER(fill_holes)
 
 #undef CGAL_INTRINSIC_SIMPLIFICATION_PARAMETER
