@@ -6,7 +6,9 @@
 solves the Eikonal equation `|grad T| = F`: nodes of a Cartesian grid of spacing `h`, each with
 at most six axis neighbours, a speed `F` per node, and a query for the nodes around a point.
 
-The required members below are exactly those that `Fast_marching_3` uses; nothing else is called.
+The members below are exactly those that `Fast_marching_3` calls; nothing else is called.
+`Farthest_point_sampler_3` needs input points in the domain as well: `FarthestPointSamplingDomain`
+refines this concept with them.
 
 <b>Geometry the solver assumes.</b> `Fast_marching_3` treats `neighbor(n, d)` as the grid node at
 distance `spacing()` from `n` along the axis `d / 2`, on the negative side for even `d` and the
@@ -38,6 +40,8 @@ A model written by a user, with the required members only: \ref custom_domain.cp
 (a one-layer grid over a rectangle, the times compared with exact distances).
 
 \cgalHasModel `CGAL::Intrinsic_simplification::Offset_band_grid_3`
+
+\sa `FarthestPointSamplingDomain`
 */
 class FastMarchingDomain
 {
@@ -113,39 +117,12 @@ public:
   Writes, for every node `n` within distance `radius` of `p`, a value convertible to
   `std::pair<Node, FT>`: the node and its Euclidean distance to `p`. The order is free.
   `Fast_marching_3::add_source()` collects them with a `std::back_inserter` into a
-  `std::vector<std::pair<Node, FT> >`, seeds each node with time `distance * speed(node)`, and
+  `std::vector<std::pair<Node, FT> >`, seeds each node with its distance times the speed (where the
+  speed varies, the mean of the node's speed and of the speed of the nearest node written), and
   throws `Invalid_input` when nothing was written. The returned iterator is not used.
   */
   template <class OutputIterator>
   OutputIterator nodes_around(const Point_3& p, FT radius, OutputIterator out) const;
-
-  /// @}
-
-  /*!
-  \name Optional members
-
-  Not required: `Fast_marching_3` never calls them. `Offset_band_grid_3` provides them, and a
-  class of the package that needs one of them says so in the documentation of its `Domain`
-  parameter. A new model that offers them should keep these names and meanings.
-  */
-  /// @{
-
-  /// Whether some axis neighbour of `n` is `null_node()`. Derivable from `neighbor()`; on the
-  /// band boundary two fronts already make a Voronoi vertex (paper section 3.1).
-  bool is_on_boundary(Node n) const;
-
-  /// The index, in input order, of the input point nearest to `n` among those whose ball
-  /// contains `n`: how a node is mapped back to an input point.
-  std::size_t nearest_point(Node n) const;
-
-  /// The number of input points the domain was built from.
-  std::size_t number_of_input_points() const;
-
-  /// The node nearest to input point `i`.
-  Node home_node(std::size_t i) const;
-
-  /// The ball radius of input point `i`.
-  FT radius(std::size_t i) const;
 
   /// @}
 };

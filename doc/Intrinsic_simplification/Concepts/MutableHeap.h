@@ -2,8 +2,8 @@
 \ingroup PkgIntrinsicSimplificationConcepts
 \cgalConcept
 
-\brief A priority queue whose elements are reached through handles: the mutable interface of
-Boost.Heap, restricted to the members listed here.
+\brief A priority queue whose elements are reached through handles: the part of the mutable
+interface of Boost.Heap that `Fast_marching_3` calls.
 
 A model is a class template instance `Heap` with a value type `Value` and a comparator `Compare`,
 obtained from a <b>heap selector</b>: a class `Selector` with a member alias template
@@ -11,8 +11,10 @@ obtained from a <b>heap selector</b>: a class `Selector` with a member alias tem
 template <class Value, class Compare> using heap = ...;   // a model of MutableHeap
 \endcode
 used as `typename Selector::template heap<Value, Compare>`. `Fast_marching_3` takes the selector
-as its `HeapSelector` parameter. The package provides `D_ary_heap_selector<Arity>`,
-`Pairing_heap_selector` and `Fibonacci_heap_selector`; `Default_heap_selector` names the default.
+as its `HeapSelector` parameter, and `Farthest_point_sampler_3` passes its own `HeapSelector` on to
+its solver. The package provides `D_ary_heap_selector<Arity>`, `Pairing_heap_selector` and
+`Fibonacci_heap_selector`; `Default_heap_selector` names the default. (The sampler's heap of tiles
+is a 4-ary Boost.Heap of its own, whatever the selector.)
 
 <b>Order.</b> `Compare` is a strict weak ordering, default-constructed by the heap;
 `Compare(a, b)` is true when `a` is below `b` (served after `b`). `top()` is an element `t` for
@@ -23,25 +25,21 @@ same rule as for `<CGAL/Modifiable_priority_queue.h>`.) The narrow band of `Fast
 its entries by time, then node index, a total order: every model pops the nodes in the same order,
 and all give identical times (tested in `test/test_fast_marching.cpp`).
 
-<b>Handles.</b> `Fast_marching_3` keeps one `handle_type` per node in a `std::vector`, a
-default-constructed handle meaning "not in the heap", and resets the entry to `handle_type()` when
-the node is popped. This needs a default-constructed handle that compares equal to another
-default-constructed handle and unequal to every handle returned by `push()`. A handle stays valid
-until its element is popped or erased, or the heap is cleared.
+<b>Handles.</b> `Fast_marching_3` keeps one `handle_type` per node in a `std::vector`, filled with
+default-constructed handles, and one bit per node telling whether the node is in the heap: a
+handle is used only while its element is in the heap, and handles are never compared, so a
+default-constructed handle may be singular (the mutable d-ary heap's wraps a `std::list`
+iterator). A handle stays valid until its element is popped, or the heap is cleared.
 
-Which members are used: `Fast_marching_3` calls `push()`, `top()`, `pop()`, `empty()`, `clear()`
-and `increase()`. `size()`, `update()` and `erase()` complete the concept for heaps whose entries
-are reordered in both directions or removed (the farthest-point heap of paper section 3.1 removes
-obsolete entries); the three Boost.Heap models below provide all of them.
+<b>Heaps without handles.</b> When `push()` returns `void`, `Fast_marching_3` uses neither
+`handle_type` nor `increase()`: where a time goes down it pushes a second entry, and skips an
+entry at the top whose time is no longer its node's. `Lazy_d_ary_heap_selector<Arity>` gives such
+a heap (an immutable `boost::heap::d_ary_heap`): it has every member below but `handle_type` and
+`increase()`.
 
 \cgalHasModel `boost::heap::d_ary_heap<Value, boost::heap::arity<Arity>, boost::heap::mutable_<true>, boost::heap::compare<Compare> >` (from `D_ary_heap_selector<Arity>`; without `mutable_<true>` a d-ary heap has no handles)
 \cgalHasModel `boost::heap::pairing_heap<Value, boost::heap::compare<Compare> >` (from `Pairing_heap_selector`)
 \cgalHasModel `boost::heap::fibonacci_heap<Value, boost::heap::compare<Compare> >` (from `Fibonacci_heap_selector`)
-
-\note The handle of the mutable d-ary heap wraps a `std::list` iterator, and a default-constructed
-one is a singular iterator. libstdc++ compares it as a null pointer, but its debug mode
-(`_GLIBCXX_DEBUG`) aborts on comparing it with a valid iterator, so `Fast_marching_3` with
-`D_ary_heap_selector` does not run in that mode; the pairing and Fibonacci heaps (node pointers) do.
 */
 class MutableHeap
 {
@@ -52,12 +50,8 @@ public:
   /// The element type (`Value`).
   typedef unspecified_type value_type;
 
-  /// The handle to an element returned by `push()`: default-constructible, copyable, and
-  /// equality-comparable, with the default-constructed value distinct from every valid handle.
+  /// The handle to an element returned by `push()`: default-constructible and copy-assignable.
   typedef unspecified_type handle_type;
-
-  /// An unsigned integral type.
-  typedef unspecified_type size_type;
 
   /// @}
 
@@ -84,9 +78,6 @@ public:
   /// Whether the heap is empty.
   bool empty() const;
 
-  /// The number of elements.
-  size_type size() const;
-
   /// Removes all the elements. All handles become invalid.
   void clear();
 
@@ -94,12 +85,6 @@ public:
   /// equivalence): the element moves toward the top. `Fast_marching_3` calls it when the time
   /// of a node in the narrow band decreases, since its comparator puts smaller times on top.
   void increase(handle_type h, const value_type& v);
-
-  /// Replaces the element of `h` by `v`, in either direction.
-  void update(handle_type h, const value_type& v);
-
-  /// Removes the element of `h`. `h` becomes invalid.
-  void erase(handle_type h);
 
   /// @}
 };

@@ -67,8 +67,7 @@ Memory: the solver's (16 bytes per node), and per input point 25 bytes (its inde
 its home node and its distance in single precision, its cell, its place in the tile) and a bit;
 8 bytes more with scales.
 
-\tparam Domain a model of `FastMarchingDomain` with `home_node(i)` and `number_of_input_points()`
-        (for instance `Offset_band_grid_3`)
+\tparam Domain a model of `FarthestPointSamplingDomain` (for instance `Offset_band_grid_3`)
 \tparam HeapSelector a heap selector (see `Mutable_heaps.h`) for the solver's `propagate()`
 */
 template <class Domain, class HeapSelector = Default_heap_selector>

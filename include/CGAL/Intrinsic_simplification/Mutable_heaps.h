@@ -22,9 +22,11 @@ namespace Intrinsic_simplification {
 
 A heap selector maps a value type and a strict comparator to a model of the
 `MutableHeap` concept: `Selector::heap<Value, Compare>` (the top is the element `t` for which
-`Compare(t, u)` is false for every `u`, as in the Boost.Heap convention). The Fast Marching
-narrow band and the farthest-point heap are parameterised by a selector, so that the heaps
-of Boost.Heap can be swapped and compared.
+`Compare(t, u)` is false for every `u`, as in the Boost.Heap convention), or to a heap without
+handles (`Lazy_d_ary_heap_selector`). The Fast Marching narrow band is parameterised by a
+selector (`Fast_marching_3`, and `Farthest_point_sampler_3` for its solver), so that the heaps
+of Boost.Heap can be swapped and compared; the sampler's heap of tiles is a 4-ary heap with
+handles whatever the selector.
 */
 /// @{
 

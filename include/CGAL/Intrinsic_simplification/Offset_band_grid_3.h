@@ -71,7 +71,7 @@ along z, so that the z neighbours of a node are the nodes stored just before and
 Building costs one pass over the cells of every ball, parallel with `Parallel_tag`; it never
 allocates a dense bounding-box array.
 
-\cgalModels `FastMarchingDomain`
+\cgalModels `FastMarchingDomain`, `FarthestPointSamplingDomain`
 
 \tparam GeomTraits a model of `Kernel`
 */
