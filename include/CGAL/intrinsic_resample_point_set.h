@@ -183,8 +183,8 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
   \cgalParamNEnd
 
   \cgalParamNBegin{select_percentage}
-    \cgalParamDescription{the number of points to write, as a percentage of the input points: `n p / 100` rounded to the nearest integer,
-                          at least 1, for `n` input points}
+    \cgalParamDescription{the number of points to write, as a percentage of the input points: `n p / 100`
+                          rounded to the nearest integer, at least 1, for `n` input points}
     \cgalParamType{floating scalar value in (0, 100]}
     \cgalParamDefault{`10` when neither `number_of_output_points` nor a density bound (`density_bound`,
                       `local_density_bound`) is given; otherwise unused}
@@ -379,7 +379,9 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
     \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
                    `PointRange` and whose value type is `geom_traits::Vector_3`}
     \cgalParamDefault{for a `CGAL::Point_set_3` with normals, its normal map; otherwise unused}
-    \cgalParamExtra{Without normals, each output normal is the unit normal of its fit, with either orientation.}
+    \cgalParamExtra{Without normals, each output normal is the unit normal of its fit, with either orientation.
+                    For a `CGAL::Point_set_3` whose `has_normal_map()` is false, a given `normal_map` is not read
+                    either.}
   \cgalParamNEnd
 
   \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors}
