@@ -387,7 +387,7 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
   \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors}
     \cgalParamDescription{how many nearest neighbours the neighbourhood of a fit starts from: the enhanced
                           neighbourhood (`Enhanced_neighborhoods`) grows from them where they do not surround the
-                          sample, up to `max(64, 4 k)` neighbours}
+                          sample, up to `max(64, 4 fitting_neighbors)` neighbours}
     \cgalParamType{an integral value from 6 to 1024}
     \cgalParamDefault{`24` (`jet_smooth_point_set()`'s advice for real scans)}
     \cgalParamExtra{More neighbours remove more noise and more detail. The input needs `fitting_neighbors + 1`

@@ -112,8 +112,8 @@ metric, lengths being integrals of the weight, and `density_report` checks it th
     \cgalParamDescription{how many points to keep}
     \cgalParamType{an integral value, at least 1}
     \cgalParamDefault{unused: `select_percentage` sets the size}
-    \cgalParamExtra{A value above the number of input points keeps them all. Points at one position are at
-                    distance 0 of each other: at most one point per distinct position is kept.}
+    \cgalParamExtra{At most the number of input points. Points at one position are at distance 0 of each
+                    other: at most one point per distinct position is kept.}
     \cgalParamExtra{Replaces `select_percentage`. With `density_bound` or `local_density_bound`, the sampling
                     stops at whichever is reached first.}
   \cgalParamNEnd
@@ -358,8 +358,8 @@ same order.
     \cgalParamDescription{how many points to keep}
     \cgalParamType{an integral value, at least 1}
     \cgalParamDefault{unused: `select_percentage` sets the size}
-    \cgalParamExtra{A value above the number of input points keeps them all. Points at one position are at
-                    distance 0 of each other: at most one point per distinct position is kept.}
+    \cgalParamExtra{At most the number of input points. Points at one position are at distance 0 of each
+                    other: at most one point per distinct position is kept.}
     \cgalParamExtra{Replaces `select_percentage`. With `density_bound` or `local_density_bound`, the sampling
                     stops at whichever is reached first.}
   \cgalParamNEnd
