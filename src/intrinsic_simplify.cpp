@@ -61,6 +61,7 @@
 #include <iostream>
 #include <memory>
 #include <new>
+#include <optional>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -440,112 +441,131 @@ void note_close_pairs(const IS::Density_report& report, const std::string& what)
               << '\n';
 }
 
-int run(const Options& o)
+typedef IS::Neighbor_graph_density_checker<point_set_file::Kernel> Checker;
+
+// The input as read: the points, the comments its header carries (the outputs keep them), and
+// the weights of --weights per point index (empty without).
+struct Input
 {
-  namespace PSF = point_set_file;
-  Files files = open_files(o);
   Point_set points;
   std::string comments;
-  PSF::read(o.input, points, comments);
-  if (!o.quiet) std::cerr << program << o.input << ", " << points.size() << " points\n";
-  const std::size_t n = points.size();
-  const std::vector<double> weights = o.weights.empty() ? std::vector<double>() : read_weights(points, o);
+  std::vector<double> weights;
+};
 
-  Result result;
-  const auto t0 = std::chrono::steady_clock::now();
-  Point_set::iterator first_removed = simplify(points, o, weights, result);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (o.progress) std::cerr << '\n';
+Input read_input(const Options& o)
+{
+  Input in;
+  point_set_file::read(o.input, in.points, in.comments);
+  if (!o.quiet) std::cerr << program << o.input << ", " << in.points.size() << " points\n";
+  if (!o.weights.empty()) in.weights = read_weights(in.points, o);
+  return in;
+}
 
-  // With --levels: the largest level's coverage radius is the insertion radius of the point
-  // sampled beyond it (0 when every point, or every distinct position, is a sample), and the
-  // checker is built on all the input points before the others are removed.
-  std::unique_ptr<IS::Levels_of_detail> cuts;
-  std::unique_ptr<IS::Neighbor_graph_density_checker<PSF::Kernel> > checker;
-  if (!o.levels.empty()) {
-    const std::size_t largest = size_of_percent(n, o.levels.back().percent);
-    double final_radius = 0;
-    if (result.radii.size() > largest) {
-      final_radius = result.radii[largest];
-      result.radii.resize(largest);
-      first_removed = points.begin() + std::ptrdiff_t(largest);
-    }
-    cuts = std::make_unique<IS::Levels_of_detail>(result.radii, final_radius);
-    if (!o.weighted())
-      checker = std::make_unique<IS::Neighbor_graph_density_checker<PSF::Kernel> >(
-          points, points.point_map(), IS::Neighbor_graph_density_checker<PSF::Kernel>::default_k, Concurrency_tag());
+// With --levels, out of the points of `n` sampled: the largest level's coverage radius is the
+// insertion radius of the point sampled beyond it (0 when every point, or every distinct
+// position, is a sample), which is then removed with the rest.
+std::unique_ptr<IS::Levels_of_detail> cut_after_largest_level(const Options& o, std::size_t n, Point_set& points,
+                                                              Result& result, Point_set::iterator& first_removed)
+{
+  const std::size_t largest = size_of_percent(n, o.levels.back().percent);
+  double final_radius = 0;
+  if (result.radii.size() > largest) {
+    final_radius = result.radii[largest];
+    result.radii.resize(largest);
+    first_removed = points.begin() + std::ptrdiff_t(largest);
   }
-  keep_with_radii(points, first_removed, result.radii, result.border);
-  if (o.resample) move_to_projections(points, result);
-  const std::vector<bool>& border = result.border;
+  return std::make_unique<IS::Levels_of_detail>(result.radii, final_radius);
+}
 
-  const std::vector<std::string> lost = PSF::properties_lost(points, files.output_format);
-  if (!lost.empty()) {
-    std::string list;
-    for (const auto& name : lost) list += (list.empty() ? "" : ", ") + name;
-    std::cerr << program << "note: " << std::filesystem::path(o.output).extension().string()
-              << (files.output_format == PSF::Format::las ? " keeps the points and the LAS fields only"
-                                                          : " keeps the points and normals only")
-              << "; not written: " << list << " (write .ply to keep them)\n";
-  }
+// Says which properties the output format cannot hold.
+void note_lost_properties(const Options& o, const Point_set& points, point_set_file::Format format)
+{
+  namespace PSF = point_set_file;
+  const std::vector<std::string> lost = PSF::properties_lost(points, format);
+  if (lost.empty()) return;
+  std::string list;
+  for (const auto& name : lost) list += (list.empty() ? "" : ", ") + name;
+  std::cerr << program << "note: " << std::filesystem::path(o.output).extension().string()
+            << (format == PSF::Format::las ? " keeps the points and the LAS fields only"
+                                           : " keeps the points and normals only")
+            << "; not written: " << list << " (write .ply to keep them)\n";
+}
 
+// The report's fields before the levels and the density.
+Json summary_json(const Options& o, const Point_set& kept, const Result& result, double seconds)
+{
   Json json;
   json["input"] = o.input;
   json["output"] = o.output;
-  json["kept"] = points.size();
+  json["kept"] = kept.size();
   json["resampled"] = o.resample;
   json["hole_points"] = std::count(result.sources.begin(), result.sources.end(), IS::no_source);
-  json["border_points"] = std::count(border.begin(), border.end(), true);
+  json["border_points"] = std::count(result.border.begin(), result.border.end(), true);
   json["seconds"] = seconds;
   json["curvature"] = o.curvature; // before "weights", which "density" follows (as the tests read it)
   json["weights"] = o.weights.empty() ? Json() : Json(o.weights);
-  IS::Density_report report = result.report; // the whole output's; with --levels, the largest level's
-  bool ok = !o.weighted();
+  return json;
+}
+
+// What the checks found: the report of the whole output (with --levels, of the largest level),
+// and with --levels whether every level holds and which fail.
+struct Checks
+{
+  IS::Density_report report;
+  bool levels_ok = true;
   std::string failures;
-  if (o.levels.empty()) {
-    if (!PSF::write(files.output->stream(), files.output_format, points, comments))
-      throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
-    ok = ok && report.ok();
-  } else {
-    Json levels = Json::array();
-    std::vector<PSF::Kernel::Point_3> samples;
-    for (auto it = points.begin(); it != points.end(); ++it) samples.push_back(points.point(*it));
-    for (std::size_t l = 0; l < o.levels.size(); ++l) {
-      const Level& level = o.levels[l];
-      const std::size_t asked = size_of_percent(n, level.percent), k = (std::min)(asked, points.size());
-      if (k < asked)
-        std::cerr << program << "--levels " << shortest(level.percent) << ": " << asked << " points asked, but the "
-                  << "input has " << k << " distinct positions: the level has " << k << '\n';
-      Json j;
-      j["percent"] = level.percent;
-      j["file"] = level.file;
-      j["size"] = k;
-      j["rho"] = cuts->coverage_radius(k);
-      j["separation"] = cuts->separation(k);
-      if (checker) {
-        report = (*checker)(std::vector<PSF::Kernel::Point_3>(samples.begin(), samples.begin() + std::ptrdiff_t(k)),
-                            cuts->coverage_radius(k));
-        j["ok"] = report.ok();
-        j["failed_clauses"] = report.failed_clauses();
-        j["density"] = report_json(report);
-        note_close_pairs(report, "level " + shortest(level.percent) + " %: ");
-        if (!report.ok())
-          failures += (failures.empty() ? "" : "; ") + std::string("level ") + shortest(level.percent) + " % (" +
-                      std::to_string(k) + " points, '" + level.file + "'): " + report.failed_clauses();
-        ok = ok && report.ok();
-      } else {
-        j["ok"] = nullptr;
-      }
-      levels.push_back(j);
-      Point_set cut(points);
-      cut.remove(cut.begin() + std::ptrdiff_t(k), cut.end());
-      cut.collect_garbage();
-      if (!PSF::write(files.levels[l]->stream(), files.output_format, cut, comments))
-        throw PSF::Error("cannot write output file " + PSF::in_quotes(level.file));
+};
+
+// With --levels: each level, the first points of `points`, checked for its own coverage radius
+// (not with a null `checker`: weighted) and written to its file; returns the report's "levels".
+Json write_levels(const Options& o, std::size_t n, const Point_set& points, const std::string& comments,
+                  const IS::Levels_of_detail& cuts, const Checker* checker, Files& files, Checks& checks)
+{
+  namespace PSF = point_set_file;
+  Json levels = Json::array();
+  std::vector<PSF::Kernel::Point_3> samples;
+  for (auto it = points.begin(); it != points.end(); ++it) samples.push_back(points.point(*it));
+  for (std::size_t l = 0; l < o.levels.size(); ++l) {
+    const Level& level = o.levels[l];
+    const std::size_t asked = size_of_percent(n, level.percent), k = (std::min)(asked, points.size());
+    if (k < asked)
+      std::cerr << program << "--levels " << shortest(level.percent) << ": " << asked << " points asked, but the "
+                << "input has " << k << " distinct positions: the level has " << k << '\n';
+    Json j;
+    j["percent"] = level.percent;
+    j["file"] = level.file;
+    j["size"] = k;
+    j["rho"] = cuts.coverage_radius(k);
+    j["separation"] = cuts.separation(k);
+    if (checker) {
+      const IS::Density_report report =
+          (*checker)(std::vector<PSF::Kernel::Point_3>(samples.begin(), samples.begin() + std::ptrdiff_t(k)),
+                     cuts.coverage_radius(k));
+      checks.report = report;
+      j["ok"] = report.ok();
+      j["failed_clauses"] = report.failed_clauses();
+      j["density"] = report_json(report);
+      note_close_pairs(report, "level " + shortest(level.percent) + " %: ");
+      if (!report.ok())
+        checks.failures += (checks.failures.empty() ? "" : "; ") + std::string("level ") + shortest(level.percent) +
+                           " % (" + std::to_string(k) + " points, '" + level.file + "'): " + report.failed_clauses();
+      checks.levels_ok = checks.levels_ok && report.ok();
+    } else {
+      j["ok"] = nullptr;
     }
-    json["levels"] = levels;
+    levels.push_back(j);
+    Point_set cut(points);
+    cut.remove(cut.begin() + std::ptrdiff_t(k), cut.end());
+    cut.collect_garbage();
+    if (!PSF::write(files.levels[l]->stream(), files.output_format, cut, comments))
+      throw PSF::Error("cannot write output file " + PSF::in_quotes(level.file));
   }
-  json["density"] = !o.weighted() ? report_json(report) : Json();
+  return levels;
+}
+
+// Writes the report, then renames every output from its temporary name at once.
+void commit_outputs(const Options& o, const Json& json, Files& files)
+{
   // Invalid UTF-8 in a file name is replaced, not refused: the report is still written.
   const auto dump = [&](int indent) { return json.dump(indent, ' ', false, Json::error_handler_t::replace); };
   if (files.report) files.report->stream() << dump(2) << '\n';
@@ -553,7 +573,11 @@ int run(const Options& o)
   for (auto& f : files.levels) f->commit();
   if (files.report) files.report->commit();
   if (!o.quiet) std::cout << dump(-1) << '\n';
+}
 
+// 0, or 3 when a check fails; stderr says which.
+int exit_code(const Options& o, const Checks& checks)
+{
   if (o.weighted()) {
     if (!o.quiet)
       std::cerr << program << (o.weights.empty() ? "--curvature" : "--weights")
@@ -562,63 +586,136 @@ int run(const Options& o)
     return 0;
   }
   if (o.levels.empty()) {
-    note_close_pairs(report, "");
-    if (!report.ok()) {
-      std::cerr << program << "density check failed: " << report.failed_clauses() << " (the output '" << o.output
-                << "' is written; exit code 3)\n";
+    note_close_pairs(checks.report, "");
+    if (!checks.report.ok()) {
+      std::cerr << program << "density check failed: " << checks.report.failed_clauses() << " (the output '"
+                << o.output << "' is written; exit code 3)\n";
       return 3;
     }
-  } else if (!ok) {
-    std::cerr << program << "density check failed: " << failures << " (the levels are written; exit code 3)\n";
+  } else if (!checks.levels_ok) {
+    std::cerr << program << "density check failed: " << checks.failures << " (the levels are written; exit code 3)\n";
     return 3;
   }
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+int run(const Options& o)
 {
-  Options o;
-  o.input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply";
-  std::vector<std::string> inputs;
-  std::string size_text, percent_text, rho_text, seed_text, levels_text;
-  constexpr std::uint64_t max_size = std::uint64_t(1) << 53, max_seed = 0xFFFFFFFFull;
-  const auto validator = [](const char* name, std::function<std::string(std::string&)> f) {
-    return CLI::Validator(std::move(f), "", name);
-  };
+  namespace PSF = point_set_file;
+  Files files = open_files(o);
+  Input in = read_input(o);
+  Point_set& points = in.points;
+  const std::size_t n = points.size();
 
-  CLI::App app("Intrinsic simplification of a point set: the kept points in progressive order, each with its\n"
-               "insertion radius, and a density report (JSON) by an independent checker.", "intrinsic_simplify");
-  app.footer(footer);
-  app.add_option("INPUT", inputs, "input point set {ply,xyz,off,las}; default: CGAL's points_3/building.ply")
+  Result result;
+  const auto t0 = std::chrono::steady_clock::now();
+  Point_set::iterator first_removed = simplify(points, o, in.weights, result);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.progress) std::cerr << '\n';
+
+  // The levels' checker is built on all the input points, before the others are removed.
+  std::unique_ptr<IS::Levels_of_detail> cuts;
+  std::unique_ptr<Checker> checker;
+  if (!o.levels.empty()) {
+    cuts = cut_after_largest_level(o, n, points, result, first_removed);
+    if (!o.weighted())
+      checker = std::make_unique<Checker>(points, points.point_map(), Checker::default_k, Concurrency_tag());
+  }
+  keep_with_radii(points, first_removed, result.radii, result.border);
+  if (o.resample) move_to_projections(points, result);
+  note_lost_properties(o, points, files.output_format);
+
+  Json json = summary_json(o, points, result, seconds);
+  Checks checks;
+  checks.report = result.report;
+  if (o.levels.empty()) {
+    if (!PSF::write(files.output->stream(), files.output_format, points, in.comments))
+      throw PSF::Error("cannot write output file " + PSF::in_quotes(o.output));
+  } else {
+    json["levels"] = write_levels(o, n, points, in.comments, *cuts, checker.get(), files, checks);
+  }
+  json["density"] = !o.weighted() ? report_json(checks.report) : Json();
+  commit_outputs(o, json, files);
+  return exit_code(o, checks);
+}
+
+constexpr std::uint64_t max_size = std::uint64_t(1) << 53, max_seed = 0xFFFFFFFFull;
+
+CLI::Validator validator(const char* name, std::function<std::string(std::string&)> f)
+{
+  return CLI::Validator(std::move(f), "", name);
+}
+
+// The value of --levels into `levels`, increasing, with their files left empty; a message when
+// it is refused.
+std::string parse_levels(const std::string& s, std::vector<Level>& levels)
+{
+  levels.clear();
+  const std::string range = "each level must be a percentage greater than 0 and at most 100";
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = s.find(',', start);
+    const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    Level l;
+    if (!parse_double(item, l.percent) || !(l.percent > 0) || !(l.percent <= 100))
+      return range + ", got '" + item + "' in '" + s + "' (percentages separated by commas, no blanks)";
+    levels.push_back(l);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  std::sort(levels.begin(), levels.end(), [](const Level& a, const Level& b) { return a.percent < b.percent; });
+  for (std::size_t i = 1; i < levels.size(); ++i)
+    if (levels[i].percent == levels[i - 1].percent)
+      return "two levels of " + shortest(levels[i].percent) + " % in '" + s +
+             "' (they would write one file); give each percentage once";
+  return {};
+}
+
+// The command line: the texts CLI11 writes the options' values into (the validators parse them
+// into Options), and the options whose presence is read after parsing.
+struct Command_line
+{
+  CLI::App app{"Intrinsic simplification of a point set: the kept points in progressive order, each with its\n"
+               "insertion radius, and a density report (JSON) by an independent checker.", "intrinsic_simplify"};
+  std::vector<std::string> inputs;
+  std::string size_text, percent_text, rho_text, seed_text, levels_text, curvature_text, hole_text, fit_text;
+  CLI::Option* size = nullptr;
+  CLI::Option* percent = nullptr;
+  CLI::Option* fit_neighbors = nullptr;
+};
+
+// INPUT, -o and when the sampling stops: --size, --percent, --levels, --rho.
+void add_size_options(Command_line& c, Options& o)
+{
+  CLI::App& app = c.app;
+  app.add_option("INPUT", c.inputs, "input point set {ply,xyz,off,las}; default: CGAL's points_3/building.ply")
       ->type_name("");
   app.add_option("-o", o.output,
                  "output point set {ply,xyz,off,las}; with --levels, the stem of the level\n"
                  "files (see --levels)")
       ->required()->type_name("OUTPUT");
-  auto* size_opt = app.add_option("--size", size_text, "number of points to keep, an integer from 1 to 2^53 (more\n"
-                                                       "than the input keeps every point)")
+  c.size = app.add_option("--size", c.size_text, "number of points to keep, an integer from 1 to 2^53 (more\n"
+                                                 "than the input keeps every point)")
       ->type_name("N")
-      ->check(validator("size", [&](std::string& s) -> std::string {
+      ->check(validator("size", [&o](std::string& s) -> std::string {
         std::uint64_t v = 0;
         if (!parse_integer(s, 1, max_size, true, v))
           return "must be an integer from 1 to 2^53 = " + std::to_string(max_size) + got(s);
         o.size = std::size_t(v);
         return {};
       }));
-  auto* percent_opt = app.add_option("--percent", percent_text,
-                                     "percentage of the input to keep, greater than 0 and at most\n"
-                                     "100; default 10 (unless --size, --levels or --rho)")
+  c.percent = app.add_option("--percent", c.percent_text,
+                             "percentage of the input to keep, greater than 0 and at most\n"
+                             "100; default 10 (unless --size, --levels or --rho)")
       ->type_name("P")
-      ->check(validator("percent", [&](std::string& s) -> std::string {
+      ->check(validator("percent", [&o](std::string& s) -> std::string {
         if (!parse_double(s, o.percent) || !(o.percent > 0) || !(o.percent <= 100))
           return "must be a number greater than 0 and at most 100" + got(s);
         return {};
       }));
-  size_opt->excludes(percent_opt);
+  c.size->excludes(c.percent);
   auto* levels_opt = app.add_option(
-      "--levels", levels_text,
+      "--levels", c.levels_text,
       "levels of detail: percentages of the input separated by commas,\n"
       "each greater than 0 and at most 100, in any order, no two equal.\n"
       "One run to the largest, then one file per level: OUTPUT's stem,\n"
@@ -627,42 +724,28 @@ int main(int argc, char** argv)
       "own coverage radius; -o OUTPUT itself is not written. Not with\n"
       "--size, --percent, --rho or --resample")
       ->type_name("P1,P2,...")
-      ->check(validator("levels", [&](std::string& s) -> std::string {
-        o.levels.clear();
-        const std::string range = "each level must be a percentage greater than 0 and at most 100";
-        std::size_t start = 0;
-        for (;;) {
-          const std::size_t comma = s.find(',', start);
-          const std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-          Level l;
-          if (!parse_double(item, l.percent) || !(l.percent > 0) || !(l.percent <= 100))
-            return range + ", got '" + item + "' in '" + s + "' (percentages separated by commas, no blanks)";
-          o.levels.push_back(l);
-          if (comma == std::string::npos) break;
-          start = comma + 1;
-        }
-        std::sort(o.levels.begin(), o.levels.end(), [](const Level& a, const Level& b) { return a.percent < b.percent; });
-        for (std::size_t i = 1; i < o.levels.size(); ++i)
-          if (o.levels[i].percent == o.levels[i - 1].percent)
-            return "two levels of " + shortest(o.levels[i].percent) + " % in '" + s +
-                   "' (they would write one file); give each percentage once";
-        return {};
-      }));
-  levels_opt->excludes(size_opt)->excludes(percent_opt);
-  auto* rho_opt = app.add_option("--rho", rho_text,
+      ->check(validator("levels", [&o](std::string& s) { return parse_levels(s, o.levels); }));
+  levels_opt->excludes(c.size)->excludes(c.percent);
+  auto* rho_opt = app.add_option("--rho", c.rho_text,
                                  "density bound: stop once every input point is within R of a\n"
                                  "sample; finite, greater than 0 (with --size or --percent,\n"
                                  "whichever stops first)")
       ->type_name("R")
-      ->check(validator("rho", [&](std::string& s) -> std::string {
+      ->check(validator("rho", [&o](std::string& s) -> std::string {
         if (!parse_double(s, o.rho) || !(o.rho > 0)) return "must be a finite number greater than 0" + got(s);
         return {};
       }));
   levels_opt->excludes(rho_opt);
-  app.add_option("--seed", seed_text, "random seed of the first sample, an integer from 0 to 2^32 - 1;\n"
-                                      "default 42")
+}
+
+// --seed, --weights and --curvature.
+void add_sampling_options(Command_line& c, Options& o)
+{
+  CLI::App& app = c.app;
+  app.add_option("--seed", c.seed_text, "random seed of the first sample, an integer from 0 to 2^32 - 1;\n"
+                                        "default 42")
       ->type_name("S")
-      ->check(validator("seed", [&](std::string& s) -> std::string {
+      ->check(validator("seed", [&o](std::string& s) -> std::string {
         std::uint64_t v = 0;
         if (!parse_integer(s, 0, max_seed, false, v))
           return "must be an integer from 0 to 2^32 - 1 = " + std::to_string(max_seed) + got(s);
@@ -679,19 +762,24 @@ int main(int argc, char** argv)
       ->check(validator("weights", [](std::string& s) -> std::string {
         return s.empty() ? "must name a vertex property of the PLY input, got ''" : std::string();
       }));
-  std::string curvature_text;
-  app.add_option("--curvature", curvature_text,
+  app.add_option("--curvature", c.curvature_text,
                  "curvature-sensitive sampling (curvature_sensitivity): points weigh\n"
                  "1 where flat to 1 + S where the surface bends most (its surface\n"
                  "variation), and samples crowd as the square of the weight; S from\n"
                  "0 to 100, default 0 (uniform). Times --weights if given. No density\n"
                  "check then, as with --weights")
       ->type_name("S")
-      ->check(validator("curvature", [&](std::string& s) -> std::string {
+      ->check(validator("curvature", [&o](std::string& s) -> std::string {
         if (!parse_double(s, o.curvature) || !(o.curvature >= 0) || !(o.curvature <= 100))
           return "must be a number from 0 to 100" + got(s);
         return {};
       }));
+}
+
+// --report, --resample, --keep-holes, --quiet, --max-hole-radius and --fit-neighbors.
+void add_output_options(Command_line& c, Options& o)
+{
+  CLI::App& app = c.app;
   app.add_option("--report", o.report_file, "also write the JSON report to this file (indented; on stdout,\n"
                                             "one line)")
       ->type_name("REPORT.json");
@@ -701,83 +789,123 @@ int main(int argc, char** argv)
   app.add_flag("--keep-holes", o.keep_holes, "with --resample: do not fill holes");
   app.add_flag("-q,--quiet", o.quiet, "print nothing but errors and warnings (no report on stdout, no\n"
                                       "progress bar; the progress bar is drawn only on a terminal)");
-  std::string hole_text;
-  app.add_option("--max-hole-radius", hole_text,
+  app.add_option("--max-hole-radius", c.hole_text,
                  "largest ball of the adaptive band (max_offset_radius), finite,\n"
                  "greater than 0: a hole is bridged, and filled with --resample,\n"
                  "where its rim's neighbourhoods close across it (within 64\n"
                  "neighbours) and their balls, at most R, meet; default 5 times the\n"
                  "average spacing")
       ->type_name("R")
-      ->check(validator("max-hole-radius", [&](std::string& s) -> std::string {
+      ->check(validator("max-hole-radius", [&o](std::string& s) -> std::string {
         if (!parse_double(s, o.max_hole_radius) || !(o.max_hole_radius > 0))
           return "must be a finite number greater than 0" + got(s);
         return {};
       }));
-  std::string fit_text;
-  auto* fit_opt = app.add_option("--fit-neighbors", fit_text,
-                                 "with --resample: neighbours of each jet fit, an integer from 6\n"
-                                 "to 1024; default 24")
+  c.fit_neighbors = app.add_option("--fit-neighbors", c.fit_text,
+                                   "with --resample: neighbours of each jet fit, an integer from 6\n"
+                                   "to 1024; default 24")
       ->type_name("K")
-      ->check(validator("fit-neighbors", [&](std::string& s) -> std::string {
+      ->check(validator("fit-neighbors", [&o](std::string& s) -> std::string {
         std::uint64_t v = 0;
         if (!parse_integer(s, 6, 1024, false, v)) return "must be an integer from 6 to 1024" + got(s);
         o.fit_neighbors = static_cast<unsigned int>(v);
         return {};
       }));
-  const char* const usage =
-      "usage: intrinsic_simplify [INPUT.{ply,xyz,off,las}] -o OUTPUT.{ply,xyz,off,las}\n"
-      "         [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S] [--weights PROPERTY]\n"
-      "         [--curvature S] [--report REPORT.json] [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
-      "         [--quiet]\n"
-      "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
-  const auto usage_error = [&](const std::string& message) {
-    std::cerr << program << message << '\n' << usage;
-    return 2;
-  };
+}
+
+const char* const usage =
+    "usage: intrinsic_simplify [INPUT.{ply,xyz,off,las}] -o OUTPUT.{ply,xyz,off,las}\n"
+    "         [--size N | --percent P | --levels P1,P2,...] [--rho R] [--seed S] [--weights PROPERTY]\n"
+    "         [--curvature S] [--report REPORT.json] [--max-hole-radius R] [--resample [--fit-neighbors K] [--keep-holes]]\n"
+    "         [--quiet]\n"
+    "  default INPUT: CGAL's points_3/building.ply; default size: 10% of the input; --help for more\n";
+
+int usage_error(const std::string& message)
+{
+  std::cerr << program << message << '\n' << usage;
+  return 2;
+}
+
+// CLI11's own messages (a value missing, or too many) name the option: its range added.
+std::string with_range(std::string message)
+{
+  const std::pair<const char*, const char*> ranges[] = {
+      {"-o", "OUTPUT, a file name ending in .ply, .xyz, .off or .las"},
+      {"--size", "N, an integer from 1 to 2^53"},
+      {"--percent", "P, a number greater than 0 and at most 100"},
+      {"--levels", "P1,P2,..., percentages greater than 0 and at most 100 separated by commas"},
+      {"--rho", "R, a finite number greater than 0"},
+      {"--seed", "S, an integer from 0 to 2^32 - 1"},
+      {"--weights", "PROPERTY, a number property of the PLY input's vertices"},
+      {"--curvature", "S, a number from 0 to 100"},
+      {"--report", "REPORT.json, a file name"},
+      {"--max-hole-radius", "R, a finite number greater than 0"},
+      {"--fit-neighbors", "K, an integer from 6 to 1024"}};
+  if (message.find("required") != std::string::npos)
+    for (const auto& r : ranges)
+      if (message.rfind(std::string(r.first) + ":", 0) == 0) message += " (" + std::string(r.first) + " takes " + r.second + ")";
+  return message;
+}
+
+// Parses the command line into `o`; the exit code when the tool stops there (--help, a usage error).
+std::optional<int> parse(Command_line& c, int argc, char** argv)
+{
   try {
-    app.parse(argc, argv);
-    if (inputs.size() > 1) {
+    c.app.parse(argc, argv);
+    if (c.inputs.size() > 1) {
       std::string list;
-      for (const auto& i : inputs) list += (list.empty() ? "'" : ", '") + i + "'";
-      throw CLI::ValidationError("INPUT", "at most one input file, got " + std::to_string(inputs.size()) + ": " + list);
+      for (const auto& i : c.inputs) list += (list.empty() ? "'" : ", '") + i + "'";
+      throw CLI::ValidationError("INPUT", "at most one input file, got " + std::to_string(c.inputs.size()) + ": " + list);
     }
   } catch (const CLI::CallForHelp&) {
-    std::cout << app.help();
+    std::cout << c.app.help();
     return 0;
   } catch (const CLI::ParseError& e) {
-    // CLI11's own messages (a value missing, or too many) name the option: add its range.
-    const std::pair<const char*, const char*> ranges[] = {
-        {"-o", "OUTPUT, a file name ending in .ply, .xyz, .off or .las"},
-        {"--size", "N, an integer from 1 to 2^53"},
-        {"--percent", "P, a number greater than 0 and at most 100"},
-        {"--levels", "P1,P2,..., percentages greater than 0 and at most 100 separated by commas"},
-        {"--rho", "R, a finite number greater than 0"},
-        {"--seed", "S, an integer from 0 to 2^32 - 1"},
-        {"--weights", "PROPERTY, a number property of the PLY input's vertices"},
-        {"--curvature", "S, a number from 0 to 100"},
-        {"--report", "REPORT.json, a file name"},
-        {"--max-hole-radius", "R, a finite number greater than 0"},
-        {"--fit-neighbors", "K, an integer from 6 to 1024"}};
-    std::string message = e.what();
-    if (message.find("required") != std::string::npos)
-      for (const auto& r : ranges)
-        if (message.rfind(std::string(r.first) + ":", 0) == 0) message += " (" + std::string(r.first) + " takes " + r.second + ")";
-    return usage_error(message);
+    return usage_error(with_range(e.what()));
   }
-  if (fit_opt->count() > 0 && !o.resample)
-    return usage_error("--fit-neighbors: needs --resample (it sets the neighbours of the jet fits)");
-  if (o.keep_holes && !o.resample) return usage_error("--keep-holes: needs --resample (only resampling fills holes)");
+  return std::nullopt;
+}
+
+// The options that need another one, or exclude one beyond what CLI11 checks; empty if none.
+std::string combination_error(const Command_line& c, const Options& o)
+{
+  if (c.fit_neighbors->count() > 0 && !o.resample)
+    return "--fit-neighbors: needs --resample (it sets the neighbours of the jet fits)";
+  if (o.keep_holes && !o.resample) return "--keep-holes: needs --resample (only resampling fills holes)";
   if (!o.levels.empty() && o.resample)
-    return usage_error("--levels: not with --resample (a level's check needs the samples before the projection); "
-                       "resample one level with --size or --percent");
-  if (!inputs.empty()) o.input = inputs.front();
+    return "--levels: not with --resample (a level's check needs the samples before the projection); "
+           "resample one level with --size or --percent";
+  return {};
+}
+
+// What follows from the options parsed: the input, the levels' files, the progress bar, which
+// of size, percentage and bound stop, and the default 10 %.
+void complete(const Command_line& c, Options& o)
+{
+  if (!c.inputs.empty()) o.input = c.inputs.front();
   for (Level& l : o.levels) l.file = level_file(o.output, l.percent);
   o.progress = !o.quiet && isatty(STDERR_FILENO) == 1;
-  o.has_size = size_opt->count() > 0;
-  o.has_percent = percent_opt->count() > 0;
+  o.has_size = c.size->count() > 0;
+  o.has_percent = c.percent->count() > 0;
   o.has_rho = o.rho > 0;
   if (!o.has_size && !o.has_percent && !o.has_rho && o.levels.empty()) o.percent = 10;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  o.input = std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/building.ply";
+  Command_line c;
+  c.app.footer(footer);
+  add_size_options(c, o);
+  add_sampling_options(c, o);
+  add_output_options(c, o);
+  if (const std::optional<int> rc = parse(c, argc, argv)) return *rc;
+  const std::string wrong = combination_error(c, o);
+  if (!wrong.empty()) return usage_error(wrong);
+  complete(c, o);
   try {
     return run(o);
   } catch (const Usage_error& e) {
