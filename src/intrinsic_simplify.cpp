@@ -496,7 +496,7 @@ Json summary_json(const Options& o, const Point_set& kept, const Result& result,
 {
   Json json;
   json["input"] = o.input;
-  json["output"] = o.output;
+  json["output"] = o.levels.empty() ? Json(o.output) : Json(); // the level files are in "levels"
   json["kept"] = kept.size();
   json["resampled"] = o.resample;
   json["hole_points"] = std::count(result.sources.begin(), result.sources.end(), IS::no_source);

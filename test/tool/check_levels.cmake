@@ -10,7 +10,7 @@
 # levels in increasing order with those files and sizes, coverage radii that do not increase, each
 # level's separation at least its coverage radius, each level's check for its own radius (ok
 # true; null, with no density report, under --weights; "mixed": not all true), and the top-level
-# kept and density those of the largest level.
+# kept and density those of the largest level, and output null (OUTPUT is not written).
 # With WEIGHTED_FROM, first writes WEIGHTED_PLY from that XYZ file: an ascii PLY with a float
 # vertex property w, 4 where z >= 0 and 1 elsewhere.
 cmake_minimum_required(VERSION 3.19) # string(JSON)
@@ -168,6 +168,10 @@ foreach(i RANGE ${last})
 endforeach()
 if(EXPECT_OK STREQUAL "mixed" AND all_ok)
   fail("every level passes its check; expected one to fail")
+endif()
+string(JSON output_type TYPE "${json}" output)
+if(NOT output_type STREQUAL "NULL")
+  fail("the report's output is of type ${output_type}, expected null: with --levels only the level files are written")
 endif()
 string(JSON kept GET "${json}" kept)
 string(JSON density_type TYPE "${json}" density)
