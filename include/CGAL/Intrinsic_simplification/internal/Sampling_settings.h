@@ -154,50 +154,57 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
   return s;
 }
 
-// The weights of `point_weights` read into `s.weights`, one per point of the range, in input
-// order: the sampling then takes a plain vector, compiled once whatever the weight map. Each is
-// checked: finite and > 0, within [1e-30, 1e30] as grid spacings are (arrival times are floats:
-// all weights 3e38 overflowed them to infinity, measured).
+// One value per point of the range, in input order, from `map`: the sampling then takes a plain
+// vector, compiled once whatever the map. Each value is checked by `valid`; the first refused
+// one throws `who + refusal(i, value)`.
+template <class T, class PointRange, class Map, class Valid, class Refusal>
+std::vector<T> read_per_point(const PointRange& points, const Map& map, const Valid& valid, const Refusal& refusal,
+                              const std::string& who)
+{
+  std::vector<T> values;
+  std::size_t i = 0;
+  for (auto it = points.begin(); it != points.end(); ++it, ++i) {
+    const double v = double(get(map, *it));
+    if (!valid(v)) throw Invalid_input(who + refusal(i, v));
+    values.push_back(T(v));
+  }
+  return values;
+}
+
+// The weights of `point_weights` read into `s.weights`, each finite and > 0, within [1e-30,
+// 1e30] as grid spacings are (arrival times are floats: all weights 3e38 overflowed them to
+// infinity, measured).
 template <class PointRange, class NamedParameters>
 void read_point_weights(const PointRange& points, const NamedParameters& np, Sampling_settings& s)
 {
   namespace ip = Intrinsic_simplification::internal_np;
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, ip::point_weights_t>::value) {
-    const auto weight_map = CGAL::parameters::get_parameter(np, ip::point_weights);
-    std::vector<float> weights;
-    std::size_t i = 0;
-    for (auto it = points.begin(); it != points.end(); ++it, ++i) {
-      const double w = double(get(weight_map, *it));
-      if (!(w >= 1e-30 && w <= 1e30))
-        throw Invalid_input(s.who + "point_weights: the weight of point " + std::to_string(i) + " is " + number(w) +
-                            "; weights must be finite and > 0, from 1e-30 to 1e30 (arrival times are floats): "
-                            "give that point such a weight, or scale all the weights.");
-      weights.push_back(float(w));
-    }
-    s.weights = std::move(weights);
-  }
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, ip::point_weights_t>::value)
+    s.weights = read_per_point<float>(
+        points, CGAL::parameters::get_parameter(np, ip::point_weights),
+        [](double w) { return w >= 1e-30 && w <= 1e30; },
+        [](std::size_t i, double w) {
+          return "point_weights: the weight of point " + std::to_string(i) + " is " + number(w) +
+                 "; weights must be finite and > 0, from 1e-30 to 1e30 (arrival times are floats): "
+                 "give that point such a weight, or scale all the weights.";
+        },
+        s.who);
 }
 
-// The local density bounds of `local_density_bound` read into `s.local_rho`, one per point of the
-// range, in input order, each checked finite and > 0 (doubles: a constant bound is density_bound
-// bit for bit).
+// The local density bounds of `local_density_bound` read into `s.local_rho`, each finite and > 0
+// (doubles: a constant bound is density_bound bit for bit).
 template <class PointRange, class NamedParameters>
 void read_local_density_bound(const PointRange& points, const NamedParameters& np, Sampling_settings& s)
 {
   namespace ip = Intrinsic_simplification::internal_np;
-  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, ip::local_density_bound_t>::value) {
-    const auto rho_map = CGAL::parameters::get_parameter(np, ip::local_density_bound);
-    std::vector<double> rho;
-    std::size_t i = 0;
-    for (auto it = points.begin(); it != points.end(); ++it, ++i) {
-      const double r = double(get(rho_map, *it));
-      if (!(r > 0 && std::isfinite(r)))
-        throw Invalid_input(s.who + "local_density_bound: the bound of point " + std::to_string(i) + " is " + number(r) +
-                            "; every bound must be a finite length > 0: give that point one.");
-      rho.push_back(r);
-    }
-    s.local_rho = std::move(rho);
-  }
+  if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters, ip::local_density_bound_t>::value)
+    s.local_rho = read_per_point<double>(
+        points, CGAL::parameters::get_parameter(np, ip::local_density_bound),
+        [](double r) { return r > 0 && std::isfinite(r); },
+        [](std::size_t i, double r) {
+          return "local_density_bound: the bound of point " + std::to_string(i) + " is " + number(r) +
+                 "; every bound must be a finite length > 0: give that point one.";
+        },
+        s.who);
 }
 
 // The outputs of `result` moved to the references `np` holds (the samples stay).
