@@ -73,19 +73,16 @@ inline void check_number_of_points(std::size_t n, const std::string& function)
     throw Invalid_input(who + std::to_string(n) + " points; at most 4294967294 are supported: split the input.");
 }
 
-// The settings of `np` for `n` points, each checked with a message naming `function`.
+// When the sampling stops: number_of_output_points, else select_percentage (default 10 % unless
+// a bound is given), capped by n; density_bound or local_density_bound, not both.
 template <class NamedParameters>
-Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, const std::string& function)
+void read_stop_settings(const NamedParameters& np, std::size_t n, Sampling_settings& s)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
   namespace ip = Intrinsic_simplification::internal_np;
-  Sampling_settings s;
-  s.who = function + "(): ";
   const std::string& who = s.who;
-
-  // How many samples: number_of_output_points, else select_percentage (default 10%), capped by n.
   const bool has_size = !is_default_parameter<NamedParameters, CGAL::internal_np::number_of_output_points_t>::value;
   const bool has_percentage = !is_default_parameter<NamedParameters, CGAL::internal_np::select_percentage_t>::value;
   if constexpr (!is_default_parameter<NamedParameters, ip::density_bound_t>::value) {
@@ -112,15 +109,20 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
     s.target = (std::max)(std::size_t(1), std::size_t(std::llround(double(n) * pct / 100.0)));
   }
   s.has_target = has_size || has_percentage || !has_bound;
-  s.callback = choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
-  s.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
+}
 
-  // The band parameters given, checked in the caller's units.
+// The band parameters given, checked in the caller's units.
+template <class NamedParameters>
+void read_band_settings(const NamedParameters& np, Sampling_settings& s)
+{
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace ip = Intrinsic_simplification::internal_np;
   const auto positive = [&](auto tag, const char* name, std::optional<double>& value) {
     if constexpr (!is_default_parameter<NamedParameters, decltype(tag)>::value) {
       const double v = double(get_parameter(np, tag));
       if (!(v > 0 && std::isfinite(v)))
-        throw Invalid_input(who + name + " is " + number(v) + "; it must be finite and > 0.");
+        throw Invalid_input(s.who + name + " is " + number(v) + "; it must be finite and > 0.");
       value = v;
     }
   };
@@ -128,29 +130,53 @@ Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, co
   positive(ip::grid_spacing, "grid_spacing", s.grid_spacing);
   positive(ip::offset_radius, "offset_radius", s.offset_radius);
   if (s.grid_spacing && s.offset_radius && !(*s.offset_radius >= *s.grid_spacing && *s.offset_radius <= 64 * *s.grid_spacing))
-    throw Invalid_input(who + "offset_radius is " + number(*s.offset_radius) + " with grid_spacing " +
+    throw Invalid_input(s.who + "offset_radius is " + number(*s.offset_radius) + " with grid_spacing " +
                         number(*s.grid_spacing) +
                         "; the radius must be 1 to 64 grid spacings, so that every point has band nodes around it.");
   if constexpr (!is_default_parameter<NamedParameters, ip::max_band_nodes_t>::value)
     s.max_band_nodes = std::size_t(get_parameter(np, ip::max_band_nodes));
+}
 
+// The outputs asked for, and the curvature's strength; the report is refused where no check
+// can make it.
+template <class NamedParameters>
+void read_output_settings(const NamedParameters& np, Sampling_settings& s)
+{
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace ip = Intrinsic_simplification::internal_np;
   s.wants_borders = !is_default_parameter<NamedParameters, ip::border_points_t>::value;
   s.wants_cells = !is_default_parameter<NamedParameters, ip::voronoi_cells_t>::value;
   s.wants_report = !is_default_parameter<NamedParameters, ip::density_report_t>::value;
   if constexpr (!is_default_parameter<NamedParameters, ip::curvature_sensitivity_t>::value) {
     const double strength = double(get_parameter(np, ip::curvature_sensitivity));
     if (!(strength >= 0 && strength <= 100))
-      throw Invalid_input(who + "curvature_sensitivity is " + number(strength) +
+      throw Invalid_input(s.who + "curvature_sensitivity is " + number(strength) +
                           "; it must be in [0, 100] (0: uniform; the most curved points weigh 1 + it).");
     s.curvature_strength = strength;
   }
   // The weighted check (Neighbor_graph_density_checker::set_point_weights()) has no local mode.
   const bool weighted = !is_default_parameter<NamedParameters, ip::point_weights_t>::value;
   if (s.wants_report && s.local_bound && (weighted || s.curvature_strength > 0))
-    throw Invalid_input(who + "density_report is not available with local_density_bound and " +
+    throw Invalid_input(s.who + "density_report is not available with local_density_bound and " +
                         (weighted ? "point_weights" : "curvature_sensitivity > 0") +
                         " together: the weighted check measures against a constant rho; leave out one of the "
                         "three (insertion_radii gives the weighted distances over the local bounds).");
+}
+
+// The settings of `np` for `n` points, each checked with a message naming `function`.
+template <class NamedParameters>
+Sampling_settings sampling_settings(const NamedParameters& np, std::size_t n, const std::string& function)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Sampling_settings s;
+  s.who = function + "(): ";
+  read_stop_settings(np, n, s);
+  s.callback = choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
+  s.seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 42u);
+  read_band_settings(np, s);
+  read_output_settings(np, s);
   return s;
 }
 
