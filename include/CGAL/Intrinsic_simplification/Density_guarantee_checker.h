@@ -577,16 +577,7 @@ public:
   /// Checks `samples` against `rho` with the tolerances `tol`.
   Density_report operator()(const std::vector<Point_3>& samples, double rho, const Density_tolerances& tol) const
   {
-    Density_report r;
-    r.rho = rho;
-    r.tolerance = tol.separation;
-    r.coverage_tolerance = tol.coverage;
-    r.neighbor_tolerance = tol.neighbor;
-    r.k = k_;
-    r.mean_edge_length = mean_edge_length_;
-    r.neighbor_edge_limit = neighbor_edge_limit();
-    r.number_of_input_points = number_of_input_points();
-    r.number_of_samples = samples.size();
+    Density_report r = report_header(rho, tol, samples.size());
 
     const std::vector<Sample> s = to_samples(samples);
     const double threshold = rho - tol.separation; // what separation must reach, in any metric
@@ -661,28 +652,12 @@ public:
     if (weighted_)
       throw std::invalid_argument("Neighbor_graph_density_checker: a local bound with point weights is not supported; "
                                   "check against a constant rho, or call set_point_weights({}) first.");
-    const double inf = std::numeric_limits<double>::infinity();
-    Density_report r;
+    double min_rho = 0, max_rho = 0;
+    const bool valid_rho = local_rho_range(point_rho, sample_rho, min_rho, max_rho);
+    Density_report r = report_header(max_rho, default_tolerances(max_rho), samples.size());
     r.local = true;
-    bool valid_rho = true;
-    r.min_local_rho = inf;
-    r.max_local_rho = point_rho.empty() ? 0 : -inf;
-    for (double x : point_rho) {
-      valid_rho = valid_rho && x >= 0; // false for NaN
-      r.min_local_rho = (std::min)(r.min_local_rho, x);
-      r.max_local_rho = (std::max)(r.max_local_rho, x);
-    }
-    for (double x : sample_rho) valid_rho = valid_rho && x >= 0;
-    const Density_tolerances tol = default_tolerances(r.max_local_rho);
-    r.rho = r.max_local_rho;
-    r.tolerance = tol.separation;
-    r.coverage_tolerance = tol.coverage;
-    r.neighbor_tolerance = tol.neighbor;
-    r.k = k_;
-    r.mean_edge_length = mean_edge_length_;
-    r.neighbor_edge_limit = neighbor_edge_limit();
-    r.number_of_input_points = number_of_input_points();
-    r.number_of_samples = samples.size();
+    r.min_local_rho = min_rho;
+    r.max_local_rho = max_rho;
 
     const std::vector<Sample> s = to_samples(samples);
     const Euclidean_separation euclidean = local_euclidean_separation(s, sample_rho, r.min_separation_ratio);
@@ -691,44 +666,8 @@ public:
 
     Attachments att;
     const States state = propagate(s, att);
-
-    // Coverage per input point, against its own bound.
-    const Stretch_bound b = stretch_bound(k_);
-    double reached_max = 0;
-    std::size_t unreached = 0, uncovered = 0, first_unreached = none, farthest = 0;
-    r.coverage_ratio = 0;
-    for (std::size_t i = 0; i < node_of_point_.size(); ++i) {
-      const std::uint32_t t = node_of_point_[i];
-      const double d = t == none ? inf : distance(state, t);
-      if (d == inf) {
-        if (unreached++ == 0) first_unreached = i;
-        continue;
-      }
-      reached_max = (std::max)(reached_max, d);
-      const double ratio = d / point_rho[i]; // NaN for 0 / 0 (a point on a sample, bound 0): not kept
-      if (ratio > r.coverage_ratio) {
-        r.coverage_ratio = ratio;
-        farthest = i;
-      }
-      uncovered += !(d <= point_rho[i] * (1 + b.relative) + b.coverage_edges * mean_edge_length_);
-    }
-    r.number_of_unreached_points = unreached;
-    r.number_of_uncovered_points = uncovered;
-    r.coverage_radius_of_reached_points = reached_max;
-    r.coverage_radius = unreached > 0 ? inf : reached_max;
-    if (unreached > 0) r.coverage_ratio = inf;
-    r.farthest_point = unreached > 0 ? first_unreached : farthest;
-
-    // Neighbours, each shared edge against its own allowance; a node's bound is its points' smallest.
-    Local_allowance allowance{std::vector<double>(nodes_.size(), inf), sample_rho, 1 + b.relative,
-                              b.neighbor_edges * mean_edge_length_};
-    for (std::size_t i = 0; i < node_of_point_.size(); ++i)
-      if (node_of_point_[i] != none)
-        allowance.node[node_of_point_[i]] = (std::min)(allowance.node[node_of_point_[i]], point_rho[i]);
-    neighbor_pairs(s, state, att, r, &allowance);
-    r.max_neighbor_allowance_ratio = r.number_of_neighbor_pairs > 0 ? r.max_neighbor_distance : 0;
-    r.max_neighbor_distance = r.min_neighbor_distance = std::numeric_limits<double>::quiet_NaN();
-
+    local_coverage(state, point_rho, r);
+    local_neighbors(s, state, att, point_rho, sample_rho, r);
     graph_separation(s, att, euclidean.close, 0, 0, r, &sample_rho);
     r.min_close_pair_graph_ratio = r.min_close_pair_graph_distance;
     r.min_close_pair_graph_distance = std::numeric_limits<double>::quiet_NaN();
@@ -738,7 +677,7 @@ public:
     r.separation_proven = valid_rho && (fewer_than_two || r.min_separation_ratio >= threshold);
     r.separation_ok = r.separation_proven || (valid_rho && !std::isnan(r.min_separation) &&
                                               r.min_close_pair_graph_ratio >= threshold);
-    r.coverage_ok = valid_rho && unreached == 0 && uncovered == 0;
+    r.coverage_ok = valid_rho && r.number_of_unreached_points == 0 && r.number_of_uncovered_points == 0;
     r.neighbors_ok = valid_rho && r.max_neighbor_allowance_ratio <= 1;
     return r;
   }
@@ -976,6 +915,40 @@ private:
     return s;
   }
 
+  // What a report says before the samples are measured.
+  Density_report report_header(double rho, const Density_tolerances& tol, std::size_t samples) const
+  {
+    Density_report r;
+    r.rho = rho;
+    r.tolerance = tol.separation;
+    r.coverage_tolerance = tol.coverage;
+    r.neighbor_tolerance = tol.neighbor;
+    r.k = k_;
+    r.mean_edge_length = mean_edge_length_;
+    r.neighbor_edge_limit = neighbor_edge_limit();
+    r.number_of_input_points = number_of_input_points();
+    r.number_of_samples = samples;
+    return r;
+  }
+
+  // The smallest and largest point bounds (0 and 0 without points); false when a point or sample
+  // bound is NaN or negative.
+  static bool local_rho_range(const std::vector<double>& point_rho, const std::vector<double>& sample_rho,
+                              double& min_rho, double& max_rho)
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    bool valid_rho = true;
+    min_rho = inf;
+    max_rho = point_rho.empty() ? 0 : -inf;
+    for (double x : point_rho) {
+      valid_rho = valid_rho && x >= 0; // false for NaN
+      min_rho = (std::min)(min_rho, x);
+      max_rho = (std::max)(max_rho, x);
+    }
+    for (double x : sample_rho) valid_rho = valid_rho && x >= 0;
+    return valid_rho;
+  }
+
   // The Euclidean separation of the samples: its minimum, and the pairs closer than `threshold`.
   struct Euclidean_separation
   {
@@ -986,51 +959,90 @@ private:
     std::vector<std::uint64_t> close_pairs; // weighted: the pairs the bound does not certify, sorted keys
   };
 
+  // The samples in a tree, for the Euclidean separation: slot t holds sample e[t].i.
+  struct Sample_tree
+  {
+    std::vector<Entry> e;
+    Tree tree;
+    const Point& operator[](std::size_t t) const { return e[t].p; } // the positions the queries read
+  };
+
+  // Builds `st`, unless there is no pair to measure: then false, with `out.min` NaN when a sample
+  // is not finite, +inf below two samples.
+  bool build_sample_tree(const std::vector<Sample>& s, Sample_tree& st, Euclidean_separation& out) const
+  {
+    for (const Sample& x : s)
+      if (!x.finite) {
+        out.min = std::numeric_limits<double>::quiet_NaN();
+        return false;
+      }
+    if (s.size() < 2) {
+      out.min = std::numeric_limits<double>::infinity();
+      return false;
+    }
+    st.e.reserve(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) st.e.push_back(Entry{s[i].p, std::uint32_t(i)});
+    if (parallel_) {
+#ifdef CGAL_LINKED_WITH_TBB
+      st.tree.template build<CGAL::Parallel_tag>(st.e);
+#endif
+    } else
+      st.tree.template build<CGAL::Sequential_tag>(st.e);
+    return true;
+  }
+
+  // The samples nearest to slot t but itself, k doubled from 8 until the k-th is at `reach2`
+  // (squared) or farther, or all are found: their slots in `idx`, squared distances in `d2`,
+  // ascending; returns how many.
+  static int nearest_within(const Sample_tree& st, std::size_t t, double reach2, std::vector<std::uint32_t>& idx,
+                            std::vector<double>& d2)
+  {
+    int found = 0;
+    for (std::size_t k = 8;; k *= 2) {
+      const int want = int((std::min)({k, st.e.size() - 1, std::size_t((std::numeric_limits<int>::max)())}));
+      idx.resize(std::size_t(want));
+      d2.resize(std::size_t(want));
+      found = st.tree.nearest(st, st.e[t].p, want, idx.data(), d2.data(), std::uint32_t(t));
+      if (found < want || std::size_t(want) == st.e.size() - 1 || !(d2[std::size_t(found) - 1] < reach2)) break;
+    }
+    return found;
+  }
+
+  // The close samples (ascending) and the number of close pairs, from the close partners of each
+  // slot (each pair counted from both its samples).
+  static void close_from_partners(const Sample_tree& st, const std::vector<std::size_t>& partners,
+                                  Euclidean_separation& out)
+  {
+    std::size_t ends = 0;
+    for (std::size_t t = 0; t < st.e.size(); ++t)
+      if (partners[t] > 0) {
+        out.close.push_back(st.e[t].i);
+        ends += partners[t];
+      }
+    out.pairs = ends / 2;
+    std::sort(out.close.begin(), out.close.end());
+  }
+
   // A tree of the samples, one nearest-neighbour query each, and a count of the neighbours
   // within the threshold for the samples whose nearest one is.
   Euclidean_separation euclidean_separation(const std::vector<Sample>& s, double threshold) const
   {
     Euclidean_separation out;
-    for (const Sample& x : s)
-      if (!x.finite) {
-        out.min = std::numeric_limits<double>::quiet_NaN();
-        return out;
-      }
-    if (s.size() < 2) {
-      out.min = std::numeric_limits<double>::infinity();
-      return out;
-    }
-    std::vector<Entry> e;
-    e.reserve(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
-    Tree tree;
-    if (parallel_) {
-#ifdef CGAL_LINKED_WITH_TBB
-      tree.build<CGAL::Parallel_tag>(e);
-#endif
-    } else
-      tree.build<CGAL::Sequential_tag>(e);
-    struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
-    const Positions pos{e};
+    Sample_tree st;
+    if (!build_sample_tree(s, st, out)) return out;
+    const std::vector<Entry>& e = st.e;
     const double threshold2 = threshold > 0 ? threshold * threshold : 0; // false for NaN
     std::vector<double> nearest(e.size());
     std::vector<std::size_t> partners(e.size(), 0);
     for_each(e.size(), [&](std::size_t t) {
       std::uint32_t idx[2] = {0, 0};
       double d2[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-      tree.nearest(pos, e[t].p, 1, idx, d2, std::uint32_t(t));
+      st.tree.nearest(st, e[t].p, 1, idx, d2, std::uint32_t(t));
       nearest[t] = d2[0];
-      if (d2[0] < threshold2) partners[t] = tree.count_within(pos, e[t].p, threshold2, std::uint32_t(t));
+      if (d2[0] < threshold2) partners[t] = st.tree.count_within(st, e[t].p, threshold2, std::uint32_t(t));
     });
     out.min = std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
-    std::size_t ends = 0; // each pair counted from both its samples
-    for (std::size_t t = 0; t < e.size(); ++t)
-      if (partners[t] > 0) {
-        out.close.push_back(e[t].i);
-        ends += partners[t];
-      }
-    out.pairs = ends / 2;
-    std::sort(out.close.begin(), out.close.end());
+    close_from_partners(st, partners, out);
     return out;
   }
 
@@ -1084,27 +1096,9 @@ private:
   {
     const double inf = std::numeric_limits<double>::infinity();
     Euclidean_separation out;
-    for (const Sample& x : s)
-      if (!x.finite) {
-        out.min = std::numeric_limits<double>::quiet_NaN();
-        return out;
-      }
-    if (s.size() < 2) {
-      out.min = inf;
-      return out;
-    }
-    std::vector<Entry> e;
-    e.reserve(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
-    Tree tree;
-    if (parallel_) {
-#ifdef CGAL_LINKED_WITH_TBB
-      tree.build<CGAL::Parallel_tag>(e);
-#endif
-    } else
-      tree.build<CGAL::Sequential_tag>(e);
-    struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
-    const Positions pos{e};
+    Sample_tree st;
+    if (!build_sample_tree(s, st, out)) return out;
+    const std::vector<Entry>& e = st.e;
     const double reach = threshold > 0 ? threshold / min_weight_ : 0; // false for NaN
     const double reach2 = reach * reach;
     std::vector<double> nearest(e.size());
@@ -1112,14 +1106,7 @@ private:
     for_each(e.size(), [&](std::size_t t) {
       std::vector<std::uint32_t> idx;
       std::vector<double> d2;
-      int found = 0;
-      for (int k = 8;; k *= 2) { // the partners within reach
-        const int want = int((std::min)(std::size_t(k), e.size() - 1));
-        idx.resize(std::size_t(want));
-        d2.resize(std::size_t(want));
-        found = tree.nearest(pos, e[t].p, want, idx.data(), d2.data(), std::uint32_t(t));
-        if (found < want || std::size_t(want) == e.size() - 1 || !(d2[std::size_t(found) - 1] < reach2)) break;
-      }
+      const int found = nearest_within(st, t, reach2, idx, d2); // the partners within reach
       nearest[t] = found > 0 ? d2[0] : inf;
       int partners = 0;
       while (partners < found && d2[std::size_t(partners)] < reach2) ++partners;
@@ -1186,27 +1173,12 @@ private:
     const double inf = std::numeric_limits<double>::infinity();
     min_ratio = inf;
     Euclidean_separation out;
-    for (const Sample& x : s)
-      if (!x.finite) {
-        out.min = min_ratio = std::numeric_limits<double>::quiet_NaN();
-        return out;
-      }
-    if (s.size() < 2) {
-      out.min = inf;
+    Sample_tree st;
+    if (!build_sample_tree(s, st, out)) {
+      if (std::isnan(out.min)) min_ratio = out.min;
       return out;
     }
-    std::vector<Entry> e;
-    e.reserve(s.size());
-    for (std::size_t i = 0; i < s.size(); ++i) e.push_back(Entry{s[i].p, std::uint32_t(i)});
-    Tree tree;
-    if (parallel_) {
-#ifdef CGAL_LINKED_WITH_TBB
-      tree.build<CGAL::Parallel_tag>(e);
-#endif
-    } else
-      tree.build<CGAL::Sequential_tag>(e);
-    struct Positions { const std::vector<Entry>& e; const Point& operator[](std::size_t t) const { return e[t].p; } };
-    const Positions pos{e};
+    const std::vector<Entry>& e = st.e;
     const double keep = 1 - separation_relative_tolerance;
     std::vector<double> nearest(e.size()), ratio(e.size());
     std::vector<std::size_t> partners(e.size(), 0);
@@ -1214,14 +1186,7 @@ private:
       const double ra = rho[e[t].i], reach2 = 4 * ra * ra;
       std::vector<std::uint32_t> idx;
       std::vector<double> d2;
-      int found = 0;
-      for (std::size_t k = 8;; k *= 2) {
-        const int want = int((std::min)({k, e.size() - 1, std::size_t((std::numeric_limits<int>::max)())}));
-        idx.resize(std::size_t(want));
-        d2.resize(std::size_t(want));
-        found = tree.nearest(pos, e[t].p, want, idx.data(), d2.data(), std::uint32_t(t));
-        if (found < want || std::size_t(want) == e.size() - 1 || !(d2[std::size_t(found) - 1] < reach2)) break;
-      }
+      const int found = nearest_within(st, t, reach2, idx, d2);
       nearest[t] = found > 0 ? d2[0] : inf;
       ratio[t] = inf;
       for (int j = 0; j < found && d2[std::size_t(j)] < reach2; ++j) {
@@ -1232,14 +1197,7 @@ private:
     });
     out.min = std::sqrt(*std::min_element(nearest.begin(), nearest.end()));
     min_ratio = *std::min_element(ratio.begin(), ratio.end());
-    std::size_t ends = 0;
-    for (std::size_t t = 0; t < e.size(); ++t)
-      if (partners[t] > 0) {
-        out.close.push_back(e[t].i);
-        ends += partners[t];
-      }
-    out.pairs = ends / 2;
-    std::sort(out.close.begin(), out.close.end());
+    close_from_partners(st, partners, out);
     return out;
   }
 
@@ -1527,6 +1485,53 @@ private:
         for (const auto& u : updates[c]) push(u.first, u.second);
     }
     return state;
+  }
+
+  // Coverage per input point, against its own bound.
+  void local_coverage(const States& state, const std::vector<double>& point_rho, Density_report& r) const
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    const Stretch_bound b = stretch_bound(k_);
+    double reached_max = 0;
+    std::size_t unreached = 0, uncovered = 0, first_unreached = none, farthest = 0;
+    r.coverage_ratio = 0;
+    for (std::size_t i = 0; i < node_of_point_.size(); ++i) {
+      const std::uint32_t t = node_of_point_[i];
+      const double d = t == none ? inf : distance(state, t);
+      if (d == inf) {
+        if (unreached++ == 0) first_unreached = i;
+        continue;
+      }
+      reached_max = (std::max)(reached_max, d);
+      const double ratio = d / point_rho[i]; // NaN for 0 / 0 (a point on a sample, bound 0): not kept
+      if (ratio > r.coverage_ratio) {
+        r.coverage_ratio = ratio;
+        farthest = i;
+      }
+      uncovered += !(d <= point_rho[i] * (1 + b.relative) + b.coverage_edges * mean_edge_length_);
+    }
+    r.number_of_unreached_points = unreached;
+    r.number_of_uncovered_points = uncovered;
+    r.coverage_radius_of_reached_points = reached_max;
+    r.coverage_radius = unreached > 0 ? inf : reached_max;
+    if (unreached > 0) r.coverage_ratio = inf;
+    r.farthest_point = unreached > 0 ? first_unreached : farthest;
+  }
+
+  // Neighbours, each shared edge against its own allowance; a node's bound is its points' smallest.
+  void local_neighbors(const std::vector<Sample>& s, const States& state, const Attachments& att,
+                       const std::vector<double>& point_rho, const std::vector<double>& sample_rho,
+                       Density_report& r) const
+  {
+    const Stretch_bound b = stretch_bound(k_);
+    Local_allowance allowance{std::vector<double>(nodes_.size(), std::numeric_limits<double>::infinity()), sample_rho,
+                              1 + b.relative, b.neighbor_edges * mean_edge_length_};
+    for (std::size_t i = 0; i < node_of_point_.size(); ++i)
+      if (node_of_point_[i] != none)
+        allowance.node[node_of_point_[i]] = (std::min)(allowance.node[node_of_point_[i]], point_rho[i]);
+    neighbor_pairs(s, state, att, r, &allowance);
+    r.max_neighbor_allowance_ratio = r.number_of_neighbor_pairs > 0 ? r.max_neighbor_distance : 0;
+    r.max_neighbor_distance = r.min_neighbor_distance = std::numeric_limits<double>::quiet_NaN();
   }
 
   // Neighbour pairs and their distances, over the edges between cells (each once) and the edges
