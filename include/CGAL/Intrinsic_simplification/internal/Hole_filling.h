@@ -55,6 +55,17 @@ struct Hole_points
   std::vector<std::size_t> nearest;               // the input point nearest to the node it came from
 };
 
+// `per_point` (one value per input point, or empty) extended to the hole points: each takes the
+// value of its nearest input point, as a band node does.
+template <class T, class Kernel>
+std::vector<T> extended_to_hole_points(std::vector<T> per_point, const Hole_points<Kernel>& holes)
+{
+  if (per_point.empty()) return per_point;
+  per_point.reserve(per_point.size() + holes.nearest.size());
+  for (std::size_t k = 0; k < holes.nearest.size(); ++k) per_point.push_back(per_point[holes.nearest[k]]);
+  return per_point;
+}
+
 template <class ConcurrencyTag, class Kernel, class Band, class Global, class PointMap>
 Hole_points<Kernel> hole_points(const std::vector<std::unique_ptr<Band> >& bands, const Global& global,
                                 const Enhanced_neighborhoods<Kernel>& neighborhoods, PointMap point_map,

@@ -332,7 +332,7 @@ std::vector<double> local_rho_in_frame(const Sampling_settings& settings, std::s
 {
   std::vector<double> rho;
   if (settings.local_rho.empty()) return rho;
-  rho.reserve(n + (holes ? holes->position.size() : 0));
+  rho.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     rho.push_back(frame.to_frame(settings.local_rho[i])); // times a power of 2: exact unless out of range
     if (!(rho.back() > 0 && std::isfinite(rho.back())))
@@ -340,9 +340,7 @@ std::vector<double> local_rho_in_frame(const Sampling_settings& settings, std::s
                           number(settings.local_rho[i]) + ", is out of the range of doubles once the points are " +
                           "scaled to a unit box: give bounds closer to the points' extent.");
   }
-  if (holes)
-    for (std::size_t k = 0; k < holes->position.size(); ++k) rho.push_back(rho[holes->nearest[k]]);
-  return rho;
+  return holes ? extended_to_hole_points(std::move(rho), *holes) : rho;
 }
 
 // The samples (input indices, in progressive order) of the n points of a range, with the outputs
@@ -391,11 +389,8 @@ Sampling_result sample_points(const Scaled_points<PointRange, PointMap, typename
     if (!holes->position.empty()) {
       std::vector<double>& radii = plan.prm.radii;
       if (!radii.empty()) radii.resize(n + holes->position.size(), *std::min_element(radii.begin(), radii.end()));
-      // A hole point weighs as the input point nearest to it, as a node does.
-      std::vector<float> all_speeds = speeds;
-      if (!speeds.empty())
-        for (std::size_t k = 0; k < holes->position.size(); ++k) all_speeds.push_back(speeds[holes->nearest[k]]);
-      build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings, all_speeds);
+      build_group_bands<ConcurrencyTag>(bands, n + holes->position.size(), point_at, plan, frame, settings,
+                                        extended_to_hole_points(speeds, *holes));
     }
   }
   const std::vector<double> local_rho = local_rho_in_frame(settings, n, frame, holes);
