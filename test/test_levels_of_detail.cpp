@@ -8,6 +8,8 @@
 #define BOOST_TEST_MODULE levels_of_detail
 #include <boost/test/included/unit_test.hpp>
 
+#include "test_data.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/compute_average_spacing.h>
@@ -30,29 +32,13 @@ namespace {
 
 const double inf = std::numeric_limits<double>::infinity();
 
-std::vector<Point> kitten()
-{
-  std::vector<Point> pts;
-  BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3/kitten.xyz",
-                                      std::back_inserter(pts)));
-  return pts;
-}
+std::vector<Point> kitten() { return test_data::read_data_points<Point>("points_3/kitten.xyz"); }
 
-struct Run
-{
-  std::vector<Point> samples;
-  std::vector<double> radii;
-  IS::Density_report report;
-};
+typedef test_data::Reported_run<Point> Run;
 
 Run simplify(const std::vector<Point>& pts, std::size_t size)
 {
-  Run r;
-  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-      pts, std::back_inserter(r.samples),
-      ISP::combine(ISP::insertion_radii(std::ref(r.radii)), ISP::density_report(std::ref(r.report)),
-                   CGAL::parameters::number_of_output_points(size).random_seed(5)));
-  return r;
+  return test_data::simplify_with_report(pts, CGAL::parameters::number_of_output_points(size).random_seed(5));
 }
 
 std::vector<Point> prefix(const std::vector<Point>& samples, std::size_t k)
@@ -161,13 +147,9 @@ BOOST_AUTO_TEST_CASE(a_shorter_run_on_the_same_band_is_the_prefix)
 {
   const double s = CGAL::to_double(CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, 6));
   const auto fixed = [&](std::size_t size) {
-    Run r;
-    CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-        pts, std::back_inserter(r.samples),
-        ISP::combine(ISP::grid_spacing(s), ISP::offset_radius(2.5 * s), ISP::insertion_radii(std::ref(r.radii)),
-                     ISP::density_report(std::ref(r.report)),
-                     CGAL::parameters::number_of_output_points(size).random_seed(5)));
-    return r;
+    return test_data::simplify_with_report(
+        pts, ISP::combine(ISP::grid_spacing(s), ISP::offset_radius(2.5 * s),
+                          CGAL::parameters::number_of_output_points(size).random_seed(5)));
   };
   const Run longer = fixed(400);
   const IS::Levels_of_detail long_levels(longer.radii, longer.report.rho);

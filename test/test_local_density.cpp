@@ -11,6 +11,7 @@
 #include <boost/test/included/unit_test.hpp>
 
 #include "analytic_surfaces.h"
+#include "test_data.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intrinsic_simplification/Density_guarantee_checker.h>
@@ -325,33 +326,16 @@ BOOST_AUTO_TEST_CASE(bad_bounds_are_refused_and_the_range_left_intact)
   for (double v : bad) {
     std::vector<Bounded_point> points = with_rho(analytic::plane<Point>(3000, 1.0), 0.1);
     points[17].second = v;
-    const std::vector<Bounded_point> copy = points;
-    const auto same = [&] {
-      for (std::size_t i = 0; i < points.size(); ++i)
-        if (!(points[i].first == copy[i].first) ||
-            !(points[i].second == copy[i].second || (std::isnan(points[i].second) && std::isnan(copy[i].second))))
-          return false;
-      return true;
-    };
-    try {
-      CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-          points, ISP::local_density_bound(rho_map).point_map(point_map).number_of_output_points(100));
-      BOOST_ERROR("bound " << v << " was not refused");
-    } catch (const IS::Invalid_input& e) {
-      const std::string what = e.what();
-      BOOST_TEST_MESSAGE("refused: " << what);
-      BOOST_TEST(what.find("intrinsic_simplify_point_set()") != std::string::npos);
-      BOOST_TEST(what.find("local_density_bound") != std::string::npos);
-      BOOST_TEST(what.find("point 17 is " + IS::internal::number(v)) != std::string::npos);
-      BOOST_TEST(what.find("> 0") != std::string::npos);
-    }
-    BOOST_TEST(same());
-    std::vector<std::pair<Point, Vector> > out;
-    BOOST_CHECK_THROW(CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
-                          points, std::back_inserter(out), ISP::local_density_bound(rho_map).point_map(point_map)),
-                      IS::Invalid_input);
-    BOOST_TEST(out.empty());
-    BOOST_TEST(same());
+    test_data::check_bad_value_refused(
+        points, v, "local_density_bound",
+        [](std::vector<Bounded_point>& pts) {
+          CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+              pts, ISP::local_density_bound(rho_map).point_map(point_map).number_of_output_points(100));
+        },
+        [](std::vector<Bounded_point>& pts, std::vector<std::pair<Point, Vector> >& out) {
+          CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
+              pts, std::back_inserter(out), ISP::local_density_bound(rho_map).point_map(point_map));
+        });
   }
 
   std::vector<Bounded_point> points = with_rho(analytic::plane<Point>(3000, 1.0), 0.1);

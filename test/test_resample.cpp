@@ -8,6 +8,8 @@
 #define BOOST_TEST_MODULE resample
 #include <boost/test/included/unit_test.hpp>
 
+#include "test_data.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -310,8 +312,7 @@ BOOST_AUTO_TEST_CASE(small_holes_are_filled_and_large_ones_kept)
 BOOST_AUTO_TEST_CASE(real_scans_are_resampled)
 {
   for (const std::string name : {"points_3/radar.xyz", "points_3/building.ply"}) {
-    std::vector<Point> pts;
-    BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/" + name, std::back_inserter(pts)));
+    const std::vector<Point> pts = test_data::read_data_points<Point>(name);
     std::vector<std::pair<Point, Vector> > out;
     std::vector<std::size_t> sources;
     IS::Density_report report;

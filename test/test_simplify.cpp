@@ -9,6 +9,7 @@
 #include <boost/test/included/unit_test.hpp>
 
 #include "analytic_surfaces.h"
+#include "test_data.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Fuzzy_sphere.h>
@@ -47,32 +48,16 @@ typedef IS::Offset_band_grid_3<K> Band;
 
 namespace {
 
-// The points of a file of CGAL's data set (any format CGAL::IO::read_points reads).
-std::vector<Point> read_data_points(const std::string& name)
-{
-  std::vector<Point> pts;
-  BOOST_REQUIRE(CGAL::IO::read_points(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/" + name, std::back_inserter(pts)));
-  return pts;
-}
+std::vector<Point> read_data_points(const std::string& name) { return test_data::read_data_points<Point>(name); }
 
 // A point set and the output size to simplify it to.
 struct Sized_case { std::string name; std::vector<Point> pts; std::size_t size; };
 
 // The default simplification of `pts` to `size` points, with its insertion radii and density report.
-struct Reported_result
-{
-  std::vector<Point> out;
-  std::vector<double> radii;
-  IS::Density_report report;
-};
+typedef test_data::Reported_run<Point> Reported_result;
 Reported_result simplify_with_report(const std::vector<Point>& pts, std::size_t size)
 {
-  Reported_result r;
-  CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-      pts, std::back_inserter(r.out),
-      ISP::combine(ISP::insertion_radii(std::ref(r.radii)), ISP::density_report(std::ref(r.report)),
-                   CGAL::parameters::number_of_output_points(size)));
-  return r;
+  return test_data::simplify_with_report(pts, CGAL::parameters::number_of_output_points(size));
 }
 
 } // namespace
@@ -160,7 +145,7 @@ void check_density_guarantee(const Sized_case& c)
   const Reported_result r = simplify_with_report(c.pts, c.size);
   const IS::Density_report& report = r.report;
   BOOST_TEST_MESSAGE(c.name << ": " << report.to_json());
-  BOOST_TEST(r.out.size() == c.size);
+  BOOST_TEST(r.samples.size() == c.size);
   BOOST_TEST(r.radii.size() == c.size);
   BOOST_TEST(report.ok(), c.name << " fails " << report.failed_clauses());
   BOOST_TEST(report.min_separation > 0.5 * report.rho);
@@ -206,7 +191,7 @@ void check_in_exact_geodesics(const std::string& name, const std::vector<Point>&
                               const std::vector<double>& to_predecessors, double coverage)
 {
   const std::vector<double>& radii = r.radii;
-  const std::size_t M = r.out.size();
+  const std::size_t M = r.samples.size();
   const double rho = radii.back();
   const double s = CGAL::to_double(CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, 6));
   const double h = IS::internal::simplification_band_parameters(s, s * std::sqrt(double(pts.size()) / double(M))).spacing;
@@ -261,7 +246,7 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics)
   const std::size_t M = 800;
   for (const Analytic_case& c : cases) {
     const Reported_result r = simplify_with_report(c.pts, M);
-    const std::vector<Point>& out = r.out;
+    const std::vector<Point>& out = r.samples;
     BOOST_REQUIRE(out.size() == M);
     std::vector<double> to_predecessors(M, std::numeric_limits<double>::infinity());
     for (std::size_t k = 1; k < M; ++k)
@@ -307,15 +292,15 @@ BOOST_AUTO_TEST_CASE(non_uniform_density_is_simplified_evenly)
   for (double ratio : {1.0, 10.0, 30.0}) {
     const std::vector<Point> pts = sphere_with_density_ratio(n, ratio, 7);
     const Reported_result r = simplify_with_report(pts, M);
-    BOOST_REQUIRE(r.out.size() == M);
+    BOOST_REQUIRE(r.samples.size() == M);
     const double rho = r.radii.back();
     double separation = std::numeric_limits<double>::infinity(), coverage = 0;
     for (std::size_t a = 0; a < M; ++a)
       for (std::size_t b = a + 1; b < M; ++b)
-        separation = (std::min)(separation, analytic::sphere_geodesic(r.out[a], r.out[b], 1.0));
+        separation = (std::min)(separation, analytic::sphere_geodesic(r.samples[a], r.samples[b], 1.0));
     for (const Point& p : pts) {
       double d = std::numeric_limits<double>::infinity();
-      for (const Point& q : r.out) d = (std::min)(d, analytic::sphere_geodesic(p, q, 1.0));
+      for (const Point& q : r.samples) d = (std::min)(d, analytic::sphere_geodesic(p, q, 1.0));
       coverage = (std::max)(coverage, d);
     }
     const double even = coverage / separation;
@@ -344,16 +329,16 @@ BOOST_AUTO_TEST_CASE(guarantee_holds_in_exact_geodesics_on_a_torus)
   const std::size_t M = 800;
   const std::vector<Point> pts = analytic::torus<Point>(40000, R, r);
   const Reported_result result = simplify_with_report(pts, M);
-  BOOST_REQUIRE(result.out.size() == M);
+  BOOST_REQUIRE(result.samples.size() == M);
   // The radii above a tenth of the half core circle against the coarse mesh (they cost seconds
   // each on the fine one), the others against the fine one.
   std::size_t first_late = 1;
   while (first_late < M && result.radii[first_late] > 0.1 * analytic::pi * R) ++first_late;
   const analytic::Torus_mesh_geodesics<K> fine(R, r, 0.04), coarse(R, r, 0.1);
-  std::vector<double> to_predecessors = coarse.distances_to_predecessors(result.out, 0, first_late);
-  const std::vector<double> late = fine.distances_to_predecessors(result.out, first_late, M);
+  std::vector<double> to_predecessors = coarse.distances_to_predecessors(result.samples, 0, first_late);
+  const std::vector<double> late = fine.distances_to_predecessors(result.samples, first_late, M);
   to_predecessors.insert(to_predecessors.end(), late.begin(), late.end());
-  const std::vector<double> to_samples = fine.distances_to_nearest(result.out, pts);
+  const std::vector<double> to_samples = fine.distances_to_nearest(result.samples, pts);
   check_in_exact_geodesics("torus", pts, result, to_predecessors, *std::max_element(to_samples.begin(), to_samples.end()));
 }
 
@@ -644,7 +629,7 @@ void compare_with_cgal_simplifications(const Sized_case& c)
   {
     const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(c.pts, 6);
     const Reported_result own = simplify_with_report(c.pts, c.size);
-    const std::vector<Point>& ours = own.out;
+    const std::vector<Point>& ours = own.samples;
     const std::vector<Point> grid = tune(s, 1000 * s, c.size, [&](double cell) {
       std::vector<Point> copy = c.pts;
       copy.erase(CGAL::grid_simplify_point_set(copy, cell), copy.end());

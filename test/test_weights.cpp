@@ -10,6 +10,7 @@
 #include <boost/test/included/unit_test.hpp>
 
 #include "analytic_surfaces.h"
+#include "test_data.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -280,34 +281,17 @@ BOOST_AUTO_TEST_CASE(bad_weights_are_refused_and_the_input_left_intact)
   for (double w : bad) {
     std::vector<Weighted_point> points = weighted(analytic::plane<Point>(3000, 1.0), one);
     points[17].second = w;
-    const std::vector<Weighted_point> copy = points;
-    const auto same = [&] {
-      for (std::size_t i = 0; i < points.size(); ++i)
-        if (!(points[i].first == copy[i].first) ||
-            !(points[i].second == copy[i].second || (std::isnan(points[i].second) && std::isnan(copy[i].second))))
-          return false;
-      return true;
-    };
-    try {
-      CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
-          points, ISP::point_weights(weight_map).point_map(point_map).number_of_output_points(100));
-      BOOST_ERROR("weight " << w << " was not refused");
-    } catch (const IS::Invalid_input& e) {
-      const std::string what = e.what();
-      BOOST_TEST_MESSAGE("refused: " << what);
-      BOOST_TEST(what.find("intrinsic_simplify_point_set()") != std::string::npos);
-      BOOST_TEST(what.find("point_weights") != std::string::npos);
-      BOOST_TEST(what.find("point 17 is " + IS::internal::number(w)) != std::string::npos);
-      BOOST_TEST(what.find("> 0") != std::string::npos);
-    }
-    BOOST_TEST(same());
-    std::vector<std::pair<Point, Vector> > out;
-    BOOST_CHECK_THROW(CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
-                          points, std::back_inserter(out),
-                          ISP::point_weights(weight_map).point_map(point_map).number_of_output_points(100)),
-                      IS::Invalid_input);
-    BOOST_TEST(out.empty());
-    BOOST_TEST(same());
+    test_data::check_bad_value_refused(
+        points, w, "point_weights",
+        [&](std::vector<Weighted_point>& pts) {
+          CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(
+              pts, ISP::point_weights(weight_map).point_map(point_map).number_of_output_points(100));
+        },
+        [&](std::vector<Weighted_point>& pts, std::vector<std::pair<Point, Vector> >& out) {
+          CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
+              pts, std::back_inserter(out),
+              ISP::point_weights(weight_map).point_map(point_map).number_of_output_points(100));
+        });
   }
 
   // A density report with weights and a local bound: the weighted check has no local mode.
