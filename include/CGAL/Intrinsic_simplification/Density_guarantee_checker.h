@@ -771,9 +771,19 @@ private:
     if (k == 0) throw std::invalid_argument("Neighbor_graph_density_checker: k must be at least 1");
     parallel_ = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
     k_ = k;
+    build_nodes<ConcurrencyTag>(points, point_map);
+    build_nearest(k);
+    build_reverse_edges();
+    build_components();
+    build_mean_edge_length();
+    internal::release_free_memory();
+  }
 
-    // The distinct positions of the finite points (the others are in no node), in tree order:
-    // node t is slot t of the tree (spatially coherent).
+  // The distinct positions of the finite points (the others are in no node), in tree order:
+  // node t is slot t of the tree (spatially coherent).
+  template <class ConcurrencyTag, class PointRange, class PointMap>
+  void build_nodes(const PointRange& points, PointMap point_map)
+  {
     std::size_t n = 0;
     for (auto it = points.begin(); it != points.end(); ++it) ++n;
     if (n >= std::size_t(none)) throw std::length_error("Neighbor_graph_density_checker: too many points");
@@ -792,9 +802,12 @@ private:
       node_of_point_ = std::move(distinct.position_of);
       nodes_ = std::move(distinct.position);
     }
-    const std::size_t m = nodes_.size();
+  }
 
-    // The k nearest other nodes of every node (fewer when there are fewer nodes).
+  // The k nearest other nodes of every node (fewer when there are fewer nodes).
+  void build_nearest(unsigned int k)
+  {
+    const std::size_t m = nodes_.size();
     kk_ = m == 0 ? 0 : std::size_t((std::min)(std::size_t(k), m - 1));
     if (double(kk_) * double(m) >= double(none)) throw std::length_error("Neighbor_graph_density_checker: k times the number of points must be below 2^32");
     knn_.resize(kk_ * m);
@@ -811,7 +824,12 @@ private:
           for (std::size_t e = 0; e < kk_; ++e) len[e] = float(std::sqrt(squared_distance(nodes_[t], nodes_[out[e]])));
         }
       });
-    // The reverse edges j -> t of the non-mutual ones t -> j, in compressed rows.
+  }
+
+  // The reverse edges j -> t of the non-mutual ones t -> j, in compressed rows.
+  void build_reverse_edges()
+  {
+    const std::size_t m = nodes_.size();
     auto has = [&](std::size_t j, std::uint32_t t) {
       const std::uint32_t* b = &knn_[j * kk_];
       bool found = false;
@@ -854,29 +872,35 @@ private:
       for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e)
         extra_length_[e] = float(std::sqrt(squared_distance(nodes_[t], nodes_[extra_[e]])));
     });
+  }
 
-    // Connected components (union-find over the rows, a root being the smallest node of its set).
-    {
-      Uninit_vector<std::uint32_t> parent(m);
-      for (std::size_t t = 0; t < m; ++t) parent[t] = std::uint32_t(t);
-      auto find = [&](std::uint32_t x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-      };
-      number_of_components_ = m;
-      for (std::size_t t = 0; t < m; ++t)
-        for (std::size_t e = 0; e < kk_; ++e) {
-          const std::uint32_t a = find(std::uint32_t(t)), b = find(knn_[t * kk_ + e]);
-          if (a != b) {
-            parent[(std::max)(a, b)] = (std::min)(a, b);
-            --number_of_components_;
-          }
+  // Connected components (union-find over the rows, a root being the smallest node of its set).
+  void build_components()
+  {
+    const std::size_t m = nodes_.size();
+    Uninit_vector<std::uint32_t> parent(m);
+    for (std::size_t t = 0; t < m; ++t) parent[t] = std::uint32_t(t);
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    number_of_components_ = m;
+    for (std::size_t t = 0; t < m; ++t)
+      for (std::size_t e = 0; e < kk_; ++e) {
+        const std::uint32_t a = find(std::uint32_t(t)), b = find(knn_[t * kk_ + e]);
+        if (a != b) {
+          parent[(std::max)(a, b)] = (std::min)(a, b);
+          --number_of_components_;
         }
-    }
+      }
+  }
 
-    // Mean edge length (each edge appears in the rows of both its ends), of the edges no longer
-    // than internal::outlier_limit() of the nodes' mean neighbour distances: an outlier's edges,
-    // as long as its distance to the scan, would inflate the tolerances.
+  // Mean edge length (each edge appears in the rows of both its ends), of the edges no longer
+  // than internal::outlier_limit() of the nodes' mean neighbour distances: an outlier's edges,
+  // as long as its distance to the scan, would inflate the tolerances; too short a mean throws.
+  void build_mean_edge_length()
+  {
+    const std::size_t m = nodes_.size();
     std::vector<double> row_mean(m, 0);
     for (std::size_t t = 0; t < m && kk_ > 0; ++t) {
       for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) row_mean[t] += knn_length_[e];
@@ -901,7 +925,6 @@ private:
            " (intrinsic_simplify_point_set() does).";
       throw Invalid_input(o.str());
     }
-    internal::release_free_memory();
   }
 
   std::vector<Sample> to_samples(const std::vector<Point_3>& samples) const
@@ -1371,24 +1394,7 @@ private:
     const std::size_t m = nodes_.size();
     States state(m);
     for_each(m, [&](std::size_t t) { state[t].store(unreached, std::memory_order_relaxed); });
-    const std::size_t per = (std::min)(std::size_t(k_), m);
-    att.node.assign(s.size() * per, none);
-    att.length.assign(s.size() * per, 0.f);
-    for_each(s.size(), [&](std::size_t i) {
-      if (!s[i].finite || per == 0) return;
-      std::vector<double> d2(per);
-      const int found = tree_.nearest(nodes_, s[i].p, int(per), &att.node[i * per], d2.data());
-      for (int e = 0; e < found; ++e) att.length[i * per + std::size_t(e)] = float(std::sqrt(d2[std::size_t(e)]));
-      // Weighted: an attachment costs the weights along it, from the sample's nearest nodes.
-      if (weighted_) {
-        const std::uint32_t* near = &att.node[i * per];
-        for (int e = 0; e < found; ++e) {
-          float& len = att.length[i * per + std::size_t(e)];
-          const auto candidates = [&](const auto& f) { for (int x = 0; x < found; ++x) f(near[x]); };
-          len = segment_cost(s[i].p, nodes_[near[e]], len, candidates, candidates);
-        }
-      }
-    });
+    const std::size_t per = attach(s, att);
 
     // Buckets: a window of `window` buckets from the current one, farther ones in `overflow`.
     const double mean_cost = weighted_ ? mean_edge_cost_ : mean_edge_length_;
@@ -1485,6 +1491,32 @@ private:
         for (const auto& u : updates[c]) push(u.first, u.second);
     }
     return state;
+  }
+
+  // Each sample's k nearest nodes (fewer below) and the lengths (or costs) of those attachments;
+  // returns the row width k.
+  std::size_t attach(const std::vector<Sample>& s, Attachments& att) const
+  {
+    const std::size_t m = nodes_.size();
+    const std::size_t per = (std::min)(std::size_t(k_), m);
+    att.node.assign(s.size() * per, none);
+    att.length.assign(s.size() * per, 0.f);
+    for_each(s.size(), [&](std::size_t i) {
+      if (!s[i].finite || per == 0) return;
+      std::vector<double> d2(per);
+      const int found = tree_.nearest(nodes_, s[i].p, int(per), &att.node[i * per], d2.data());
+      for (int e = 0; e < found; ++e) att.length[i * per + std::size_t(e)] = float(std::sqrt(d2[std::size_t(e)]));
+      // Weighted: an attachment costs the weights along it, from the sample's nearest nodes.
+      if (weighted_) {
+        const std::uint32_t* near = &att.node[i * per];
+        for (int e = 0; e < found; ++e) {
+          float& len = att.length[i * per + std::size_t(e)];
+          const auto candidates = [&](const auto& f) { for (int x = 0; x < found; ++x) f(near[x]); };
+          len = segment_cost(s[i].p, nodes_[near[e]], len, candidates, candidates);
+        }
+      }
+    });
+    return per;
   }
 
   // Coverage per input point, against its own bound.
