@@ -220,6 +220,35 @@ BOOST_AUTO_TEST_CASE(a_point_set_with_normals)
   BOOST_TEST(inward == 0u);
 }
 
+// A given normal map is read whatever the range: here a Point_set_3 without a normal property,
+// whose inward normals live in a property of another name; and the set's own parameters() (an
+// unset normal map) is no normal map.
+BOOST_AUTO_TEST_CASE(a_given_normal_map_is_read_whatever_the_point_set)
+{
+  const Sphere_sample s = noisy_sphere(4000, 0.2);
+  CGAL::Point_set_3<Point> set(false);
+  auto inward_normals = set.add_property_map<Vector>("inward", Vector(0, 0, 0)).first;
+  for (const Point& p : s.noisy)
+    inward_normals[*set.insert(p)] = -(p - CGAL::ORIGIN) / std::sqrt((p - CGAL::ORIGIN).squared_length());
+  BOOST_REQUIRE(!set.has_normal_map());
+  std::vector<std::pair<Point, Vector> > out;
+  CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
+      set, std::back_inserter(out), CGAL::parameters::point_map(set.point_map()).normal_map(inward_normals));
+  BOOST_REQUIRE_EQUAL(out.size(), 400u);
+  std::size_t outward = 0;
+  for (const auto& [p, n] : out)
+    if (n * (p - CGAL::ORIGIN) > 0) ++outward;
+  BOOST_TEST(outward == 0u);
+
+  std::vector<std::pair<Point, Vector> > unoriented;
+  CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(set, std::back_inserter(unoriented), set.parameters());
+  BOOST_REQUIRE_EQUAL(unoriented.size(), 400u);
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    BOOST_TEST(unoriented[j].first == out[j].first);
+    BOOST_TEST(std::abs(unoriented[j].second * out[j].second) > 0.999);  // the same fit, either orientation
+  }
+}
+
 namespace {
 
 // The angle between p and the unit vector c, seen from the centre: the geodesic distance on the unit sphere.

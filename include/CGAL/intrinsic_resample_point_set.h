@@ -27,6 +27,7 @@
 #include <iterator>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -34,13 +35,19 @@ namespace CGAL {
 namespace Intrinsic_simplification {
 namespace internal {
 
-/// Whether a range carries normals: a `Point_set_3` when it has a normal map; any other range
-/// when a `normal_map` is given (checked by the caller).
-template <class PointRange>
-bool has_normals(const PointRange&) { return true; }
+/// Whether a given normal map can be read: always, but for the normal map of a `Point_set_3`
+/// that has no normal property (what its `parameters()` pass for a set without normals).
+template <class PointRange, class NormalMap>
+bool readable_normals(const PointRange&, const NormalMap&) { return true; }
 
-template <class Point, class Vector>
-bool has_normals(const CGAL::Point_set_3<Point, Vector>& points) { return points.has_normal_map(); }
+template <class Point, class Vector, class NormalMap>
+bool readable_normals(const CGAL::Point_set_3<Point, Vector>&, const NormalMap& normal_map)
+{
+  if constexpr (std::is_same<NormalMap, typename CGAL::Point_set_3<Point, Vector>::Vector_map>::value)
+    return bool(normal_map);
+  else
+    return true;
+}
 
 /// The fit of the resampling, from the named parameters (the Gaussian scale set later).
 template <class NamedParameters>
@@ -378,10 +385,10 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
                           to a point filling a hole)}
     \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of the iterator of
                    `PointRange` and whose value type is `geom_traits::Vector_3`}
-    \cgalParamDefault{for a `CGAL::Point_set_3` with normals, its normal map; otherwise unused}
+    \cgalParamDefault{unused (for a `CGAL::Point_set_3`, `points.parameters()` passes its normal map)}
     \cgalParamExtra{Without normals, each output normal is the unit normal of its fit, with either orientation.
-                    For a `CGAL::Point_set_3` whose `has_normal_map()` is false, a given `normal_map` is not read
-                    either.}
+                    A given map is read for any range; the normal map of a `CGAL::Point_set_3` without a
+                    normal property (`has_normal_map()` false) counts as none.}
   \cgalParamNEnd
 
   \cgalParamNBegin{Intrinsic_simplification::parameters::fitting_neighbors}
@@ -494,8 +501,8 @@ OutputIterator intrinsic_resample_point_set(const PointRange& points, OutputIter
   // Normals oriented as the input's (a given normal_map, or a Point_set_3's own), read in one
   // pass over the range (any forward range): the outputs sorted by the input point orienting each.
   if constexpr (NP_helper::has_normal_map()) {
-    if (is::internal::has_normals(points)) {
-      const auto normal_map = NP_helper::get_normal_map(points, np);
+    const auto normal_map = NP_helper::get_normal_map(points, np);
+    if (is::internal::readable_normals(points, normal_map)) {
       std::vector<std::pair<std::size_t, std::size_t> > by_input(m);
       for (std::size_t j = 0; j < m; ++j) by_input[j] = {oriented_by[j], j};
       std::sort(by_input.begin(), by_input.end());
