@@ -187,7 +187,7 @@ BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
     else {
       BOOST_TEST(r[i] >= (std::min)(r_max, 0.75 * double(nb.radius(i))) - 1e-15);
       const std::uint32_t far = nb.neighbors(i).back();
-      BOOST_TEST(r[far] >= (std::min)(r_max, 0.75 * double(nb.radius(i))) - 1e-15);
+      if (!nb.is_border(far)) BOOST_TEST(r[far] >= (std::min)(r_max, 0.75 * double(nb.radius(i))) - 1e-15);
     }
     if (pts[i].x() > 1.2 && pts[i].x() < 1.8 && pts[i].y() > 0.2 && pts[i].y() < 0.8) sparse_mean += r[i], ++sparse;
     if (pts[i].x() > 0.2 && pts[i].x() < 0.8 && pts[i].y() > 0.2 && pts[i].y() < 0.8) dense_mean += r[i], ++dense_count;
@@ -196,6 +196,39 @@ BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
   dense_mean /= double(dense_count);
   BOOST_TEST_MESSAGE("mean radius: dense " << dense_mean / dense << " dense spacings, sparse " << sparse_mean / dense);
   BOOST_TEST(sparse_mean >= 0.5 * 4 * dense_mean); // the radii follow at least half the spacing ratio, 4
+}
+
+// A border point's ball reaches no farther than its standard neighbourhood, also where it is the
+// farthest neighbour of an interior point (whose ball would otherwise be shared): a rim ball must
+// not reach across the rim. On a disc, and on the density step's rim.
+BOOST_AUTO_TEST_CASE(border_balls_stay_within_their_standard_radius)
+{
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> step;
+  while (step.size() < 17000) {
+    const double x = 2 * u(gen), y = u(gen);
+    if (x < 1 || u(gen) < 1.0 / 16) step.emplace_back(x, y, 0);
+  }
+  for (const std::vector<Point>& pts : {random_disc(20000), step}) {
+    const auto nb = neighborhoods(pts);
+    const double r_min = 2.5 / std::sqrt(double(pts.size())), r_max = 8 * r_min;
+    const std::vector<double> r = IS::adaptive_offset_radii(nb, r_min, r_max);
+    std::size_t border = 0, far_of_interior = 0, above = 0;
+    std::vector<bool> is_far(pts.size(), false);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (!nb.is_border(i) && !nb.neighbors(i).empty()) is_far[nb.neighbors(i).back()] = true;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (!nb.is_border(i)) continue;
+      ++border;
+      far_of_interior += is_far[i];
+      if (r[i] > (std::max)(r_min, double(nb.standard_radius(i))) + 1e-15) ++above;
+    }
+    BOOST_TEST_MESSAGE(border << " border points, " << far_of_interior << " of them an interior point's farthest "
+                              << "neighbour, " << above << " radii above the bound");
+    BOOST_TEST(far_of_interior > 0u);  // the case this test is about occurs
+    BOOST_TEST(above == 0u);
+  }
 }
 
 // intrinsic_simplify_point_set() returns the border label of every input point: the same as the

@@ -413,7 +413,8 @@ The radius `r_i` of point `i` is the largest of `min_radius`, `reach` times its 
 radius and `reach` times the radii of the points whose farthest neighbour it is, then bounded by
 `max_radius` and by half the distance to the nearest neighbour off its tangent plane (another
 part of the surface; never below `min_radius`). Border points (`Enhanced_neighborhoods::is_border()`)
-grow their balls only to their standard neighbourhood (`standard_radius()`), which
+grow their balls only to their standard neighbourhood (`standard_radius()`), also when they are
+another point's farthest neighbour, which
 follows the border without reaching across it: a legitimate boundary, or a hole too large for the
 neighbourhoods, stays open.
 
@@ -444,7 +445,7 @@ std::vector<double> adaptive_offset_radii(const Enhanced_neighborhoods<Kernel>& 
     const double d = reach * CGAL::to_double(neighborhoods.radius(i));
     r[i] = (std::max)(r[i], d);
     const std::size_t far = nb.back();
-    r[far] = (std::max)(r[far], d);
+    if (!neighborhoods.is_border(far)) r[far] = (std::max)(r[far], d);
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double apart = 0.5 * CGAL::to_double(neighborhoods.off_sheet_distance(i));
