@@ -241,6 +241,11 @@ BOOST_AUTO_TEST_CASE(refusals_name_the_parameter)
     CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(sphere, ISP::max_band_nodes(std::size_t(1000)));
   });
   BOOST_TEST((contains(nodes, "max_band_nodes = 1000") && contains(nodes, "grid_spacing")));
+  // A negative int would wrap to no limit: refused before it becomes one, as 0 is.
+  for (const int bad : {0, -1})
+    BOOST_TEST(contains(refusal<IS::Invalid_input>([&] {
+      CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(sphere, ISP::max_band_nodes(bad));
+    }), "max_band_nodes is " + std::to_string(bad)));
   BOOST_TEST((sphere == sphere_copy)); // refused in place: left as it was
 
   // A connected line of 30000 points 1 apart on a grid of 0.01: 3 million cells along x, more

@@ -133,8 +133,14 @@ void read_band_settings(const NamedParameters& np, Sampling_settings& s)
     throw Invalid_input(s.who + "offset_radius is " + number(*s.offset_radius) + " with grid_spacing " +
                         number(*s.grid_spacing) +
                         "; the radius must be 1 to 64 grid spacings, so that every point has band nodes around it.");
-  if constexpr (!is_default_parameter<NamedParameters, ip::max_band_nodes_t>::value)
-    s.max_band_nodes = std::size_t(get_parameter(np, ip::max_band_nodes));
+  if constexpr (!is_default_parameter<NamedParameters, ip::max_band_nodes_t>::value) {
+    // Read in its own type first: a negative int would wrap to no limit at all.
+    const auto v = get_parameter(np, ip::max_band_nodes);
+    if (!(v >= 1) || !(double(v) < 1.8e19))
+      throw Invalid_input(s.who + "max_band_nodes is " + number(double(v)) +
+                          "; it must be a number of nodes, at least 1 (default max(10^8, 16 n)).");
+    s.max_band_nodes = std::size_t(v);
+  }
 }
 
 // The outputs asked for, and the curvature's strength; the report is refused where no check

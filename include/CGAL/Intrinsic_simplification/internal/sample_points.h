@@ -332,7 +332,7 @@ std::vector<double> local_rho_in_frame(const Sampling_settings& settings, std::s
 {
   std::vector<double> rho;
   if (settings.local_rho.empty()) return rho;
-  rho.reserve(n);
+  rho.reserve(n + (holes ? holes->nearest.size() : 0)); // extended in place below
   for (std::size_t i = 0; i < n; ++i) {
     rho.push_back(frame.to_frame(settings.local_rho[i])); // times a power of 2: exact unless out of range
     if (!(rho.back() > 0 && std::isfinite(rho.back())))
