@@ -400,6 +400,14 @@ BOOST_AUTO_TEST_CASE(bad_parameters_are_refused)
   refused(CGAL::parameters::degree_fitting(5), "degree_fitting is 5");
   refused(CGAL::parameters::degree_fitting(2).degree_monge(3), "degree_monge is 3");
   refused(ISP::fitting_neighbors(3), "fitting_neighbors is 3");
+  // A plane's fit alone is not refused: its Monge form defaults to degree 1, as if given.
+  std::vector<std::pair<Point, Vector> > plane_fit, plane_fit_given;
+  BOOST_CHECK_NO_THROW(CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
+      s.clean, std::back_inserter(plane_fit), CGAL::parameters::degree_fitting(1)));
+  CGAL::intrinsic_resample_point_set<CGAL::Sequential_tag>(
+      s.clean, std::back_inserter(plane_fit_given), CGAL::parameters::degree_fitting(1).degree_monge(1));
+  BOOST_TEST(plane_fit.size() == 200u);
+  BOOST_TEST((plane_fit == plane_fit_given));
   refused(CGAL::parameters::number_of_output_points(0), "number_of_output_points");
   BOOST_TEST(out.empty());
   // Fewer distinct points than a fit needs.

@@ -58,7 +58,9 @@ Jet_projection_parameters resampling_fit(const NamedParameters& np)
   Jet_projection_parameters fit;
   fit.weighting = choose_parameter(get_parameter(np, internal_np::jet_weighting), fit.weighting);
   fit.degree_fitting = int(choose_parameter(get_parameter(np, CGAL::internal_np::degree_fitting), fit.degree_fitting));
-  fit.degree_monge = int(choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), fit.degree_monge));
+  // By default the Monge form is of degree 2, or 1 on a plane's fit (which has no degree 2).
+  fit.degree_monge = int(choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge),
+                                          (std::min)(fit.degree_monge, fit.degree_fitting)));
   return fit;
 }
 
@@ -418,14 +420,13 @@ bridge) keep their border, and no node beyond a rim is used (its neighbours do n
     \cgalParamType{int, from 1 to 4}
     \cgalParamDefault{`2`}
     \cgalParamExtra{Where the neighbours do not determine the polynomial (too few, or all on a curve), the degree
-                    is lowered, down to the plane. With `Jet_weighting::unweighted`, at least `degree_monge`
-                    (degree 1 needs `degree_monge` 1).}
+                    is lowered, down to the plane. With `Jet_weighting::unweighted`, at least `degree_monge`.}
   \cgalParamNEnd
 
   \cgalParamNBegin{degree_monge}
     \cgalParamDescription{the degree of the Monge form of CGAL's `Monge_via_jet_fitting`}
     \cgalParamType{int, from 1 to `degree_fitting`}
-    \cgalParamDefault{`2`}
+    \cgalParamDefault{`min(2, degree_fitting)`}
     \cgalParamExtra{Used with `Jet_weighting::unweighted` only; the weighted fits take the normal of their
                     polynomial.}
   \cgalParamNEnd
