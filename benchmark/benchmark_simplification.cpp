@@ -5,7 +5,7 @@
 //
 //   benchmark_simplification [--cases LIST|none] [--large] [--repeats R] [--skip-bruteforce] [--scaling]
 //                            [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]
-//                            [--write-outputs DIR]
+//                            [--write-outputs DIR] [--graph-k K1,K2,...]
 //
 // Cases: building (CGAL's points_3/building.ply, 100k points -> 1000 and -> 10000), armadillo1m
 // (CGAL's meshes/armadillo.off sampled to 1M points -> 10k), armadillo1m-100k (the same 1M -> 100k,
@@ -37,6 +37,10 @@
 // (seconds: the median of the R runs). --write-outputs DIR writes every case's input and outputs
 // as binary PLY files, DIR/CASE_input.ply and DIR/CASE_METHOD.ply (CASE e.g. building-1k,
 // METHOD ours, grid, hierarchy, fps).
+//
+// --graph-k K1,K2,... adds, per case, the coverage radius and sep/cov of every method along the
+// K-nearest-neighbour graph of the input for each K (the table's are along 12): how much of a
+// difference between two methods is the graph's own zigzag between scan lines, which shrinks as K grows.
 //
 // A benchmark, not a test: build in Release. It prints markdown tables.
 
@@ -372,6 +376,7 @@ struct Options
   std::vector<std::size_t> vs_output_M, vs_input_N;     // --time-vs-output ...:M1,M2; --time-vs-input
   std::string write_dir;                                // --write-outputs
   std::FILE* csv = nullptr;                             // --csv
+  std::vector<std::size_t> graph_k;                     // --graph-k
 };
 
 struct Method
@@ -513,6 +518,24 @@ void run_case(const std::string& title, const std::string& slug, const std::vect
     std::printf("ours / %s: time %.3f, peak memory %.3f, sep/cov %.3f\n", other.name.c_str(),
                 median(ours.times) / median(other.times), ours.peak / other.peak, ours.q.ratio / other.q.ratio);
   };
+  if (!opt.graph_k.empty()) {
+    std::vector<std::string> header = {"method"};
+    std::vector<std::vector<std::string> > graph_rows(methods.size());
+    for (std::size_t j = 0; j < methods.size(); ++j) graph_rows[j] = {methods[j].name};
+    for (std::size_t k : opt.graph_k) {
+      const Checker checker(points, Point_map(), k, Fast_tag());
+      header.push_back("coverage k " + std::to_string(k));
+      header.push_back("sep/cov k " + std::to_string(k));
+      for (std::size_t j = 0; j < methods.size(); ++j) {
+        const Quality q = evaluate(checker, methods[j].out);
+        graph_rows[j].push_back(coverage_cell(q));
+        graph_rows[j].push_back(num("%.3f", q.ratio));
+      }
+    }
+    std::printf("\nalong other k-nearest-neighbour graphs of the input (min sep: Euclidean, as above):\n\n");
+    print_table(header, graph_rows);
+    std::printf("\n");
+  }
   ratio(methods[2]);
   if (bruteforce) {
     ratio(methods[3]);
@@ -655,11 +678,12 @@ Options parse(int argc, char** argv)
       if (!o.csv) throw std::invalid_argument("cannot write '" + file + "'");
       std::fprintf(o.csv, "case,input,target,method,output,seconds,other_cores\n");
     } else if (a == "--write-outputs") o.write_dir = value();
+    else if (a == "--graph-k") o.graph_k = sizes(value(), a);
     else if (a == "--help" || a == "-h") {
       std::printf("usage: %s [--cases building,armadillo1m,armadillo1m-100k,armadillo4m|none] [--large]\n"
                   "          [--repeats R] [--skip-bruteforce] [--bruteforce-4m] [--scaling]\n"
                   "          [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]\n"
-                  "          [--write-outputs DIR]\n"
+                  "          [--write-outputs DIR] [--graph-k K1,K2,...]\n"
                   "(see the comment at the top of benchmark/benchmark_simplification.cpp)\n",
                   argv[0]);
       std::exit(0);
