@@ -13,6 +13,11 @@
 // median of R runs, default 3), ns per visit, bends (number_of_bends()), solver bytes per node
 // (memory_bytes()) and the peak VmRSS increase of the march per node.
 //
+// Then the insertion loop of a farthest point sampling (Farthest_point_sampler_3, the sampler of
+// intrinsic_simplify_point_set()) on the same band, to N/100 samples: visits and time after 1, 10,
+// 100, ... samples (one run; the sampler's construction apart). The work grows with the number of
+// decades of samples, each about the same, since the k-th sample's front covers about 1/k of the band.
+//
 // A benchmark, not a test: build in Release.
 
 #include "measure.h"
@@ -21,6 +26,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
+#include <CGAL/Intrinsic_simplification/Farthest_point_sampler_3.h>
 #include <CGAL/Intrinsic_simplification/Fast_marching_3.h>
 #include <CGAL/Intrinsic_simplification/Offset_band_grid_3.h>
 #include <CGAL/intrinsic_simplify_point_set.h> // internal::simplification_band_parameters()
@@ -145,6 +151,27 @@ int main(int argc, char** argv)
       std::printf("| %s | %.0f | %zu | %.3f | %.3f (%s) | %.1f | %zu | %.1f | %.1f |\n", c.name, nodes, r.visits,
                   double(r.visits) / nodes, med, runs.c_str(), 1e9 * med / double(r.visits), r.bends,
                   r.solver_bytes / nodes, r.peak_bytes / nodes);
+    }
+
+    // The insertion loop, by decade of samples.
+    t0 = Clock::now();
+    IS::Farthest_point_sampler_3<Band> sampler(band, [&](std::size_t i) { return points[i]; }, 1u);
+    std::printf("\nfarthest point sampling to %zu samples (sampler set up in %.3f s):\n\n", N / 100, seconds_since(t0));
+    std::printf("| samples | visits | visits/node | time s | decade's visits/node | decade's time s | insertion radius / s |\n"
+                "| --- | --- | --- | --- | --- | --- | --- |\n");
+    t0 = Clock::now();
+    std::size_t last_visits = 0;
+    double last_time = 0;
+    for (std::size_t k = 1, next = 1; k <= N / 100; ++k) {
+      const auto* sample = sampler.insert_next();
+      if (sample == nullptr) break;
+      if (k != next && k != N / 100) continue;
+      const double t = seconds_since(t0);
+      const std::size_t v = sampler.number_of_node_updates();
+      std::printf("| %zu | %zu | %.2f | %.3f | %.2f | %.3f | %.4g |\n", k, v, double(v) / nodes, t,
+                  double(v - last_visits) / nodes, t - last_time, double(sample->insertion_radius) / s);
+      last_visits = v, last_time = t;
+      next *= 10;
     }
     std::ifstream load("/proc/loadavg");
     std::string one_minute;

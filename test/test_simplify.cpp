@@ -168,10 +168,10 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
 // The building scan's density varies (scan lines). With one ball radius for the whole band the
 // band was porous where the scan is sparse, the fronts detoured, and two samples the k-NN graph
 // finds 0.91 apart were measured at least rho = 1.04 apart in the band: separation failed. The
-// adaptive balls close it: separation is proven by Euclidean distance (asserted here). Known
-// failure, issue 15: the coverage clause along the 12-nearest-neighbour graph, whose paths zigzag
-// between the scan lines, passes or fails with the sampling's trajectory (1.48 rho and 1.71 rho
-// measured for two builds whose radii differed by float rounding; the limit is 1.57 rho).
+// adaptive balls close it: separation is proven by Euclidean distance (asserted here). Allowed
+// to fail once: the coverage clause along the 12-nearest-neighbour graph, whose paths zigzag
+// between the scan lines, passes or fails with the sampling's trajectory (1.35 rho in the Release
+// build now, 1.48 and 1.71 rho measured for two earlier builds; the limit is 1.57 rho).
 BOOST_AUTO_TEST_CASE(density_guarantee_on_the_building_scan, *boost::unit_test::expected_failures(1))
 {
   const Sized_case c{"building 2000", read_data_points("points_3/building.ply"), 2000};
@@ -676,11 +676,13 @@ BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
   compare_with_cgal_simplifications({"kitten", read_data_points("points_3/kitten.xyz"), 500});
 }
 
-// Known failure, issue 15: at 1,000 points (1 %) the report's coverage and neighbour clauses fail
-// along the 12-nearest-neighbour graph, whose paths zigzag between the scan lines (on this scan
-// its coverage radius is 1.33 times the 48-neighbour graph's), and ours is less even than
-// Euclidean sampling in that metric (1.58 against 1.51 coverage / separation). Separation holds
-// (0.99 rho).
+// Allowed to fail twice: at 1,000 points (1 %) the report's coverage and neighbour clauses are
+// measured along the 12-nearest-neighbour graph, whose paths zigzag between the scan lines (its
+// coverage radius here is 1.2 times the 48-neighbour graph's), and the comparison with Euclidean
+// sampling in that metric flips with the graph's k (benchmarks.md, section 0). In the Release
+// build now: coverage holds (1.35 rho), the neighbour clause fails by 1 % (4.255 against 4.209),
+// ours is more even than Euclidean sampling (1.38 against 1.77 coverage / separation); separation
+// is proven by Euclidean distance (0.98 rho, within its tolerance).
 BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification_on_the_building_scan, *boost::unit_test::expected_failures(2))
 {
   compare_with_cgal_simplifications({"building", read_data_points("points_3/building.ply"), 1000});

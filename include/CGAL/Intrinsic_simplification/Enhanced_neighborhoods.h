@@ -422,9 +422,9 @@ The paper's balls reach the farthest neighbour (`reach` = 1). The default, 0.75,
 whose centres are `d` apart a lens `1.1 d` across (the band stays open to the front there, a grid
 spacing being at most `0.6 d` where the balls grow: `intrinsic_simplify_point_set()` grows them
 from 2.5 spacings), and keeps the band smaller and apart from other parts of the surface: on
-CGAL's building scan at 50 % kept, 11.5 nodes per input point against 13.2 at `reach` = 1, and
-the density report at 2 % kept holds (at 1 it fails its neighbour clause); on spheres whose
-density varies 1:30, the same exact separation (1.0006 rho) at both.
+CGAL's building scan, 11.4 nodes per input point against 13.0 at `reach` = 1 at 50 % kept, 2.5
+against 2.8 at 2 % (the density report holds at both); on spheres whose density varies 1:30, the
+same exact separation (1.0006 rho) at both.
 
 \returns one radius per input point, in input order.
 \pre `0 < reach`, `min_radius <= max_radius`
