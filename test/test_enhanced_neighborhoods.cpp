@@ -43,6 +43,20 @@ std::vector<Point> random_disc(std::size_t n)
   return pts;
 }
 
+// 17,000 random points of the rectangle [0, 2] x [0, 1] of the plane z = 0, its right half 16
+// times sparser than its left (fixed seed).
+std::vector<Point> density_step()
+{
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> pts;
+  while (pts.size() < 17000) {
+    const double x = 2 * u(gen), y = u(gen);
+    if (x < 1 || u(gen) < 1.0 / 16) pts.emplace_back(x, y, 0);
+  }
+  return pts;
+}
+
 // The largest angle between successive directions from p to qs, projected on the plane z = 0.
 double planar_gap(const Point& p, const std::vector<Point>& qs)
 {
@@ -166,13 +180,7 @@ BOOST_AUTO_TEST_CASE(duplicates_share_a_neighborhood)
 // standard radius. One radius for the whole band would give a ratio of 1 between the halves.
 BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
 {
-  std::mt19937 gen(5);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Point> pts;
-  while (pts.size() < 17000) {
-    const double x = 2 * u(gen), y = u(gen);
-    if (x < 1 || u(gen) < 1.0 / 16) pts.emplace_back(x, y, 0);
-  }
+  const std::vector<Point> pts = density_step();
   const auto nb = neighborhoods(pts);
   const double dense = 1.0 / std::sqrt(16000.0), r_min = 2.5 * dense, r_max = 8 * r_min;
   const std::vector<double> r = IS::adaptive_offset_radii(nb, r_min, r_max);
@@ -203,14 +211,7 @@ BOOST_AUTO_TEST_CASE(adaptive_radii_follow_the_density)
 // not reach across the rim. On a disc, and on the density step's rim.
 BOOST_AUTO_TEST_CASE(border_balls_stay_within_their_standard_radius)
 {
-  std::mt19937 gen(5);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Point> step;
-  while (step.size() < 17000) {
-    const double x = 2 * u(gen), y = u(gen);
-    if (x < 1 || u(gen) < 1.0 / 16) step.emplace_back(x, y, 0);
-  }
-  for (const std::vector<Point>& pts : {random_disc(20000), step}) {
+  for (const std::vector<Point>& pts : {random_disc(20000), density_step()}) {
     const auto nb = neighborhoods(pts);
     const double r_min = 2.5 / std::sqrt(double(pts.size())), r_max = 8 * r_min;
     const std::vector<double> r = IS::adaptive_offset_radii(nb, r_min, r_max);

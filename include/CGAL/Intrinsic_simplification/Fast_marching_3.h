@@ -424,10 +424,10 @@ private:
       if (uniform_speed_) {
         through_anchor = double(std::abs(s.anchor_t)) +
                          speed_ * std::sqrt(square(xm[0] - a[0]) + square(xm[1] - a[1]) + square(xm[2] - a[2]));
-        if (float(through_anchor) < old) sight = sees(m, xm, a, s.anchor, label, nullptr, n, d ^ 1);
+        if (float(through_anchor) < old) sight = sees(m, xm, a, s.anchor, label, nullptr);
       } else { // the speed integrated over the cells the segment crosses
         double integral = 0;
-        sight = sees(m, xm, a, s.anchor, label, &integral, n, d ^ 1);
+        sight = sees(m, xm, a, s.anchor, label, &integral);
         through_anchor = double(std::abs(s.anchor_t)) + integral;
       }
       if (sight != Sight::none && float(through_anchor) < old && (uniform_speed_ || through_anchor <= through_n)) {
@@ -461,10 +461,8 @@ private:
   enum class Sight { none, cut_corner, clear };
   // With `integral`, the walk goes on to the anchor's cell and adds up the speed of every cell
   // times the length of the segment in it.
-  // `back` is m's neighbour in direction `back_direction` (the node whose front offers the
-  // anchor): a step there needs no read of m's links, which are not in the cache yet.
   Sight sees(Node m, const double xm[3], const double a[3], std::uint32_t anchor, std::uint32_t label,
-             double* integral, Node back, int back_direction) const
+             double* integral) const
   {
     double next[3], step[3];
     int dir[3];
@@ -495,7 +493,7 @@ private:
         add_cell(length);
         return sight;
       }
-      Node ahead = current == m && dir[k] == back_direction ? back : domain_.neighbor(current, dir[k]);
+      Node ahead = domain_.neighbor(current, dir[k]);
       if (ahead == Domain::null_node()) {
         const int k2 = k == 0 ? (next[1] <= next[2] ? 1 : 2) : k == 1 ? (next[0] <= next[2] ? 0 : 2) : (next[0] <= next[1] ? 0 : 1);
         outside += next[k2] - next[k];
