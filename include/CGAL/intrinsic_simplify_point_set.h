@@ -252,7 +252,7 @@ metric, lengths being integrals of the weight, and `density_report` checks it th
   \cgalParamNBegin{Intrinsic_simplification::parameters::max_band_nodes}
     \cgalParamDescription{the largest number of nodes of the offset band, all its groups together: a larger band
                           is refused with `Band_size_exceeded` before its arrays are allocated (\ref ISBandLimit)}
-    \cgalParamType{`std::size_t`}
+    \cgalParamType{`std::size_t`, at least 1 (0 or a negative value is refused with `Invalid_input`)}
     \cgalParamDefault{`max(10^8, 16 n)`, `n` the number of input points}
     \cgalParamExtra{The default follows the input, so that the band of the default parameters is not refused
                     (\ref ISSimplificationBand gives its size).}

@@ -497,64 +497,12 @@ public:
         << "; it must be a finite length >= 0.";
       throw std::invalid_argument(o.str());
     }
-    Uninit_vector<float> w(nodes_.size(), std::numeric_limits<float>::infinity());
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (std::size_t i = 0; i < weights.size(); ++i) {
-      const double x = weights[i];
-      if (!(x >= 1e-30 && x <= 1e30)) {
-        std::ostringstream o;
-        o << "Neighbor_graph_density_checker::set_point_weights(): the weight of point " << i << " is " << x
-          << "; weights must be finite, from 1e-30 to 1e30: give that point such a weight, or scale all the weights.";
-        throw std::invalid_argument(o.str());
-      }
-      if (node_of_point_[i] == none) continue; // not in the graph
-      lo = (std::min)(lo, x);
-      hi = (std::max)(hi, x);
-      float& wt = w[node_of_point_[i]];
-      wt = (std::min)(wt, float(x));
-    }
-    node_weight_.swap(w);
+    set_node_weights(weights);
     weighted_ = true;
-    // Every edge's cost, from both ends' rows (an edge has the same cost in both).
-    knn_cost_.resize(knn_length_.size());
-    extra_cost_.resize(extra_length_.size());
-    for_each(nodes_.size(), [&](std::size_t t) {
-      const auto edge = [&](std::uint32_t j, float len) {
-        const std::uint32_t a = (std::min)(std::uint32_t(t), j), b = (std::max)(std::uint32_t(t), j); // one order
-        // Each half's candidates: both ends and the nearer end's k nearest nodes.
-        const auto near = [&](std::uint32_t end) {
-          return [&, end](const auto& f) {
-            f(a);
-            f(b);
-            for (std::size_t e = std::size_t(end) * kk_; e < std::size_t(end + 1) * kk_; ++e) f(knn_[e]);
-          };
-        };
-        return segment_cost(nodes_[a], nodes_[b], len, near(a), near(b));
-      };
-      for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) knn_cost_[e] = edge(knn_[e], knn_length_[e]);
-      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) extra_cost_[e] = edge(extra_[e], extra_length_[e]);
-    });
-    min_weight_ = nodes_.empty() ? 1 : lo;
-    max_weight_ = nodes_.empty() ? 1 : hi;
+    set_edge_costs();
     weight_margin_ = margin ? *margin : neighbor_edge_limit();
-    // The mean edge cost, over the edges of the mean edge length and in its order (the same
-    // value with weights all one): the width of the propagation's buckets.
-    double sum = 0;
-    std::size_t kept = 0;
-    for (std::size_t e = 0; e < knn_length_.size(); ++e)
-      if (knn_length_[e] <= outlier_edge_limit_) {
-        sum += knn_cost_[e];
-        ++kept;
-      }
-    for (std::size_t t = 0; t < nodes_.size(); ++t)
-      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e)
-        if (extra_length_[e] <= outlier_edge_limit_) {
-          sum += extra_cost_[e];
-          ++kept;
-        }
-    mean_edge_cost_ = kept > 0 ? sum / double(kept) : 0;
+    set_mean_edge_cost();
   }
-
   /// Whether the checks are weighted (`set_point_weights()`).
   bool weighted() const { return weighted_; }
   /// The smallest and largest weight of an input point in the graph (1 unweighted).
@@ -733,6 +681,76 @@ private:
     Point p;
     bool finite;
   };
+
+  // Each graph node's weight, the smallest of its points' (a node holds the points of one
+  // position), and the range of the weights over the points in the graph; refuses a weight out of
+  // range, naming its point.
+  void set_node_weights(const std::vector<double>& weights)
+  {
+    Uninit_vector<float> w(nodes_.size(), std::numeric_limits<float>::infinity());
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      const double x = weights[i];
+      if (!(x >= 1e-30 && x <= 1e30)) {
+        std::ostringstream o;
+        o << "Neighbor_graph_density_checker::set_point_weights(): the weight of point " << i << " is " << x
+          << "; weights must be finite, from 1e-30 to 1e30: give that point such a weight, or scale all the weights.";
+        throw std::invalid_argument(o.str());
+      }
+      if (node_of_point_[i] == none) continue; // not in the graph
+      lo = (std::min)(lo, x);
+      hi = (std::max)(hi, x);
+      float& wt = w[node_of_point_[i]];
+      wt = (std::min)(wt, float(x));
+    }
+    node_weight_.swap(w);
+    min_weight_ = nodes_.empty() ? 1 : lo;
+    max_weight_ = nodes_.empty() ? 1 : hi;
+  }
+
+  // Every edge's cost, from both ends' rows (an edge has the same cost in both).
+  void set_edge_costs()
+  {
+    knn_cost_.resize(knn_length_.size());
+    extra_cost_.resize(extra_length_.size());
+    for_each(nodes_.size(), [&](std::size_t t) {
+      const auto edge = [&](std::uint32_t j, float len) {
+        const std::uint32_t a = (std::min)(std::uint32_t(t), j), b = (std::max)(std::uint32_t(t), j); // one order
+        // Each half's candidates: both ends and the nearer end's k nearest nodes.
+        const auto near = [&](std::uint32_t end) {
+          return [&, end](const auto& f) {
+            f(a);
+            f(b);
+            for (std::size_t e = std::size_t(end) * kk_; e < std::size_t(end + 1) * kk_; ++e) f(knn_[e]);
+          };
+        };
+        return segment_cost(nodes_[a], nodes_[b], len, near(a), near(b));
+      };
+      for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) knn_cost_[e] = edge(knn_[e], knn_length_[e]);
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e) extra_cost_[e] = edge(extra_[e], extra_length_[e]);
+    });
+  }
+
+  // The mean edge cost, over the edges of the mean edge length and in its order (the same value
+  // with weights all one): the width of the propagation's buckets.
+  void set_mean_edge_cost()
+  {
+    double sum = 0;
+    std::size_t kept = 0;
+    for (std::size_t e = 0; e < knn_length_.size(); ++e)
+      if (knn_length_[e] <= outlier_edge_limit_) {
+        sum += knn_cost_[e];
+        ++kept;
+      }
+    for (std::size_t t = 0; t < nodes_.size(); ++t)
+      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e)
+        if (extra_length_[e] <= outlier_edge_limit_) {
+          sum += extra_cost_[e];
+          ++kept;
+        }
+    mean_edge_cost_ = kept > 0 ? sum / double(kept) : 0;
+  }
+
   // Per sample, its k nearest nodes and the distances to them (none past the last).
   struct Attachments
   {
