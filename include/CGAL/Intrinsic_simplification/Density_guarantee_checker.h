@@ -733,22 +733,24 @@ private:
 
   // The mean edge cost, over the edges of the mean edge length and in its order (the same value
   // with weights all one): the width of the propagation's buckets.
-  void set_mean_edge_cost()
+  void set_mean_edge_cost() { mean_edge_cost_ = mean_over_kept_edges(knn_cost_, extra_cost_); }
+
+  // The mean of a per-edge value over the edges no longer than outlier_edge_limit_, in storage order
+  // (k-NN rows, then reverse edges): one loop, so the mean edge cost keeps the mean edge length's edges and order.
+  double mean_over_kept_edges(const Uninit_vector<float>& knn_values, const Uninit_vector<float>& extra_values) const
   {
     double sum = 0;
     std::size_t kept = 0;
-    for (std::size_t e = 0; e < knn_length_.size(); ++e)
-      if (knn_length_[e] <= outlier_edge_limit_) {
-        sum += knn_cost_[e];
-        ++kept;
-      }
-    for (std::size_t t = 0; t < nodes_.size(); ++t)
-      for (std::uint32_t e = extra_first_[t]; e < extra_first_[t + 1]; ++e)
-        if (extra_length_[e] <= outlier_edge_limit_) {
-          sum += extra_cost_[e];
+    const auto add = [&](const Uninit_vector<float>& lengths, const Uninit_vector<float>& values) {
+      for (std::size_t e = 0; e < lengths.size(); ++e)
+        if (lengths[e] <= outlier_edge_limit_) {
+          sum += values[e];
           ++kept;
         }
-    mean_edge_cost_ = kept > 0 ? sum / double(kept) : 0;
+    };
+    add(knn_length_, knn_values);
+    add(extra_length_, extra_values);
+    return kept > 0 ? sum / double(kept) : 0;
   }
 
   // Per sample, its k nearest nodes and the distances to them (none past the last).
@@ -924,18 +926,9 @@ private:
       for (std::size_t e = t * kk_; e < (t + 1) * kk_; ++e) row_mean[t] += knn_length_[e];
       row_mean[t] /= double(kk_);
     }
-    const double limit = internal::outlier_limit(std::move(row_mean));
-    outlier_edge_limit_ = limit;
-    double sum = 0;
-    std::size_t kept = 0;
-    for (const auto* lengths : {&knn_length_, &extra_length_})
-      for (std::size_t e = 0; e < lengths->size(); ++e)
-        if ((*lengths)[e] <= limit) {
-          sum += (*lengths)[e];
-          ++kept;
-        }
+    outlier_edge_limit_ = internal::outlier_limit(std::move(row_mean));
     number_of_edges_ = (knn_length_.size() + extra_length_.size()) / 2;
-    mean_edge_length_ = kept > 0 ? sum / double(kept) : 0;
+    mean_edge_length_ = mean_over_kept_edges(knn_length_, extra_length_);
     if (m > 1 && !(mean_edge_length_ >= min_edge_length)) {
       std::ostringstream o;
       o << "Neighbor_graph_density_checker: the mean edge length is " << mean_edge_length_
