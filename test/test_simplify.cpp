@@ -60,6 +60,50 @@ Reported_result simplify_with_report(const std::vector<Point>& pts, std::size_t 
   return test_data::simplify_with_report(pts, CGAL::parameters::number_of_output_points(size));
 }
 
+// Brute-force Euclidean farthest point sampling of `m` points from `first` (the baseline to beat),
+// with its farthest distance left: its rho (every input point is within it of a sample, and its
+// samples are at least that far apart).
+struct Euclidean_sampling { std::vector<Point> samples; double rho; };
+Euclidean_sampling euclidean_farthest_point_sampling(const std::vector<Point>& pts, const Point& first, std::size_t m)
+{
+  Euclidean_sampling e{std::vector<Point>(1, first), 0};
+  std::vector<double> d2(pts.size(), std::numeric_limits<double>::infinity());
+  for (;;) {
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      d2[i] = std::min(d2[i], CGAL::squared_distance(pts[i], e.samples.back()));
+      if (d2[i] > d2[far]) far = i;
+    }
+    if (e.samples.size() == m) {
+      e.rho = std::sqrt(d2[far]);
+      return e;
+    }
+    e.samples.push_back(pts[far]);
+  }
+}
+
+// The clauses a report of ours fails where a Euclidean farthest point sampling of as many points
+// from the same first sample, judged by a checker of the same graph at its own rho, passes them:
+// empty when ours fails only where the baseline fails too. Such clauses are the graph's, not the
+// sampling's: on CGAL's building scan the 12-neighbour graph's paths zigzag between the scan lines
+// (at 1 % Euclidean sampling fails coverage and neighbours along it, ours neighbours by 1 %).
+std::string clauses_failed_beyond_euclidean_sampling(const std::vector<Point>& pts, const std::vector<Point>& ours,
+                                                     const IS::Density_report& report)
+{
+  if (report.ok()) return "";
+  const Euclidean_sampling e = euclidean_farthest_point_sampling(pts, ours.front(), ours.size());
+  const IS::Neighbor_graph_density_checker<K> checker(pts, report.k, CGAL::Parallel_tag());
+  const IS::Density_report baseline = checker(e.samples, e.rho);
+  BOOST_TEST_MESSAGE("ours fails " << report.failed_clauses() << "; Euclidean farthest point sampling of "
+                     << e.samples.size() << " points along the same graph: "
+                     << (baseline.ok() ? "ok" : "fails " + baseline.failed_clauses()) << ", " << baseline.to_json());
+  std::string worse;
+  if (!report.separation_ok && baseline.separation_ok) worse += " separation";
+  if (!report.coverage_ok && baseline.coverage_ok) worse += " coverage";
+  if (!report.neighbors_ok && baseline.neighbors_ok) worse += " neighbours";
+  return worse;
+}
+
 } // namespace
 
 // After every insertion, a fresh multi-source march from all samples so far, each input point's
@@ -140,14 +184,20 @@ BOOST_AUTO_TEST_CASE(work_per_insertion_is_the_new_cell)
 }
 
 namespace {
-void check_density_guarantee(const Sized_case& c)
+// With `graph_may_decide`, the report may fail a clause that Euclidean farthest point sampling of
+// the same size fails too along the same graph (clauses_failed_beyond_euclidean_sampling()).
+void check_density_guarantee(const Sized_case& c, bool graph_may_decide = false)
 {
   const Reported_result r = simplify_with_report(c.pts, c.size);
   const IS::Density_report& report = r.report;
   BOOST_TEST_MESSAGE(c.name << ": " << report.to_json());
   BOOST_TEST(r.samples.size() == c.size);
   BOOST_TEST(r.radii.size() == c.size);
-  BOOST_TEST(report.ok(), c.name << " fails " << report.failed_clauses());
+  if (graph_may_decide) {
+    const std::string worse = clauses_failed_beyond_euclidean_sampling(c.pts, r.samples, report);
+    BOOST_TEST(worse.empty(), c.name << " fails" << worse << " where Euclidean farthest point sampling passes");
+  } else
+    BOOST_TEST(report.ok(), c.name << " fails " << report.failed_clauses());
   BOOST_TEST(report.min_separation > 0.5 * report.rho);
   // Insertion radii never increase.
   std::size_t increases = 0;
@@ -168,14 +218,15 @@ BOOST_AUTO_TEST_CASE(density_guarantee_on_real_scans_and_sphere)
 // The building scan's density varies (scan lines). With one ball radius for the whole band the
 // band was porous where the scan is sparse, the fronts detoured, and two samples the k-NN graph
 // finds 0.91 apart were measured at least rho = 1.04 apart in the band: separation failed. The
-// adaptive balls close it: separation is proven by Euclidean distance (asserted here). Allowed
-// to fail once: the coverage clause along the 12-nearest-neighbour graph, whose paths zigzag
-// between the scan lines, passes or fails with the sampling's trajectory (1.35 rho in the Release
-// build now, 1.48 and 1.71 rho measured for two earlier builds; the limit is 1.57 rho).
-BOOST_AUTO_TEST_CASE(density_guarantee_on_the_building_scan, *boost::unit_test::expected_failures(1))
+// adaptive balls close it: separation is proven by Euclidean distance (asserted here). Coverage
+// along the 12-nearest-neighbour graph, whose paths zigzag between the scan lines, passes or fails
+// with the sampling's trajectory (1.35 rho in the Release build now, 1.48 and 1.71 rho measured
+// for two earlier builds; the limit is 1.57 rho): a clause may fail only where Euclidean sampling
+// fails it too.
+BOOST_AUTO_TEST_CASE(density_guarantee_on_the_building_scan)
 {
   const Sized_case c{"building 2000", read_data_points("points_3/building.ply"), 2000};
-  check_density_guarantee(c);
+  check_density_guarantee(c, true);
   const Reported_result r = simplify_with_report(c.pts, c.size);
   BOOST_TEST(r.report.separation_proven);
   BOOST_TEST(r.report.separation_ok);
@@ -602,29 +653,13 @@ std::vector<Point> tune(double lo, double hi, std::size_t m, Run run)
   return best;
 }
 
-// Brute-force Euclidean farthest point sampling of `m` points from `first` (the baseline to beat).
-std::vector<Point> euclidean_farthest_point_sampling(const std::vector<Point>& pts, const Point& first, std::size_t m)
-{
-  std::vector<Point> out(1, first);
-  std::vector<double> d2(pts.size(), std::numeric_limits<double>::infinity());
-  while (out.size() < m) {
-    std::size_t far = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      d2[i] = std::min(d2[i], CGAL::squared_distance(pts[i], out.back()));
-      if (d2[i] > d2[far]) far = i;
-    }
-    out.push_back(pts[far]);
-  }
-  return out;
-}
-
 } // namespace
 
 namespace {
 // Ours, grid and hierarchy (tuned to the same size) and a brute-force Euclidean farthest point
 // sampling, judged by one independent checker: ours must be more even than CGAL's two and at
 // least as even as the Euclidean one; its own report must hold.
-void compare_with_cgal_simplifications(const Sized_case& c)
+void compare_with_cgal_simplifications(const Sized_case& c, bool graph_may_decide = false)
 {
   {
     const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(c.pts, 6);
@@ -641,7 +676,7 @@ void compare_with_cgal_simplifications(const Sized_case& c)
                  copy.end());
       return copy;
     });
-    const std::vector<Point> euclidean = euclidean_farthest_point_sampling(c.pts, ours.front(), c.size);
+    const std::vector<Point> euclidean = euclidean_farthest_point_sampling(c.pts, ours.front(), c.size).samples;
     // One independent checker measures all four: coverage along the k-NN graph of the input,
     // separation in Euclidean distance.
     const IS::Neighbor_graph_density_checker<K> checker(c.pts);
@@ -659,7 +694,11 @@ void compare_with_cgal_simplifications(const Sized_case& c)
                               << " | grid (" << grid.size() << ") " << q_grid.ratio << ", " << q_grid.cv
                               << " | hierarchy (" << hierarchy.size() << ") " << q_hierarchy.ratio << ", " << q_hierarchy.cv
                               << " | ours' own report: " << own.report.to_json());
-    BOOST_TEST(own.report.ok(), c.name << " fails " << own.report.failed_clauses());
+    if (graph_may_decide) {
+      const std::string worse = clauses_failed_beyond_euclidean_sampling(c.pts, ours, own.report);
+      BOOST_TEST(worse.empty(), c.name << " fails" << worse << " where Euclidean farthest point sampling passes");
+    } else
+      BOOST_TEST(own.report.ok(), c.name << " fails " << own.report.failed_clauses());
     BOOST_TEST(q_ours.ratio <= q_euclidean.ratio); // at least as even as Euclidean sampling where the metrics agree
     BOOST_TEST(q_ours.ratio < q_grid.ratio);
     BOOST_TEST(q_ours.ratio < q_hierarchy.ratio);
@@ -676,16 +715,16 @@ BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification)
   compare_with_cgal_simplifications({"kitten", read_data_points("points_3/kitten.xyz"), 500});
 }
 
-// Allowed to fail twice: at 1,000 points (1 %) the report's coverage and neighbour clauses are
-// measured along the 12-nearest-neighbour graph, whose paths zigzag between the scan lines (its
-// coverage radius here is 1.2 times the 48-neighbour graph's), and the comparison with Euclidean
-// sampling in that metric flips with the graph's k (benchmarks.md, section 0). In the Release
-// build now: coverage holds (1.35 rho), the neighbour clause fails by 1 % (4.255 against 4.209),
-// ours is more even than Euclidean sampling (1.38 against 1.77 coverage / separation); separation
-// is proven by Euclidean distance (0.98 rho, within its tolerance).
-BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification_on_the_building_scan, *boost::unit_test::expected_failures(2))
+// At 1,000 points (1 %) the report's coverage and neighbour clauses are measured along the
+// 12-nearest-neighbour graph, whose paths zigzag between the scan lines (its coverage radius here
+// is 1.2 times the 48-neighbour graph's): in the Release build now coverage holds (1.35 rho) and
+// the neighbour clause fails by 1 % (4.255 against 4.209), where Euclidean farthest point sampling
+// of 1,000 points fails both (coverage 2.60 against 2.11, neighbours 4.54 against 4.22): a clause
+// may fail only where it fails too. Ours is the more even one along this graph (1.38 against 1.77
+// coverage / separation); the order flips with the graph's k (benchmarks.md, section 0).
+BOOST_AUTO_TEST_CASE(beats_grid_and_hierarchy_simplification_on_the_building_scan)
 {
-  compare_with_cgal_simplifications({"building", read_data_points("points_3/building.ply"), 1000});
+  compare_with_cgal_simplifications({"building", read_data_points("points_3/building.ply"), 1000}, true);
 }
 
 BOOST_AUTO_TEST_CASE(forward_ranges_give_the_same_result)
@@ -717,7 +756,7 @@ BOOST_AUTO_TEST_CASE(close_sheets_defeat_euclidean_farthest_point_sampling)
   std::vector<Point> ours;
   CGAL::intrinsic_simplify_point_set<CGAL::Sequential_tag>(pts, std::back_inserter(ours),
                                                            CGAL::parameters::number_of_output_points(m));
-  const std::vector<Point> euclidean = euclidean_farthest_point_sampling(pts, ours.front(), m);
+  const std::vector<Point> euclidean = euclidean_farthest_point_sampling(pts, ours.front(), m).samples;
   const IS::Neighbor_graph_density_checker<K> checker(pts);
   BOOST_TEST_REQUIRE(checker.number_of_components() == 2u); // the graph keeps the sheets apart
   const IS::Density_report r_ours = checker(ours, checker(ours, 0).coverage_radius);
@@ -766,15 +805,19 @@ BOOST_AUTO_TEST_CASE(every_reduction_at_the_defaults)
                          << ", min separation / rho " << report.min_separation / report.rho);
       BOOST_TEST(out.size() == m);
       BOOST_TEST(nodes_per_point <= 12.0); // 9.4 measured on the armadillo at the finest grid, 0.9 s (50 %)
-      // Known limits, warned about rather than asserted: the building scan at 1 % and less (issue
-      // 15: where the scan is sparse the band is porous); the armadillo at 0.1 %, where rho spans
-      // parts of the body that come within a band's width of each other, which the band joins and
-      // the graph does not (its coverage fails).
-      const bool known_limit = (scan.first == "building" && percent <= 1) || (scan.first == "armadillo 60k" && percent <= 0.1);
-      if (known_limit)
-        BOOST_TEST_WARN(report.ok(), scan.first << " at " << percent << " % fails " << report.failed_clauses());
-      else
-        BOOST_TEST(report.ok(), scan.first << " at " << percent << " % fails " << report.failed_clauses());
+      // The report holds, or fails only clauses that Euclidean farthest point sampling fails too
+      // along the same graph (on the building: neighbours at 1 %, coverage and neighbours at 0.1 %), but for one
+      // known limit, warned about: separation on the building at 0.1 %. Its band falls into 16
+      // components (specks of 1 to 155 points, 1.2 to 3 away from the rest, where the graph's
+      // edges reach across), each with a sample of its own, and keeps apart pieces 2.3 apart across
+      // the air that the graph joins in 5.6 (rho 5.78): 94 pairs below rho - tolerance, the
+      // nearest 0.29 rho apart.
+      const std::string worse = clauses_failed_beyond_euclidean_sampling(pts, out, report);
+      if (scan.first == "building" && percent == 0.1) {
+        BOOST_TEST((worse.empty() || worse == " separation"), scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes");
+        BOOST_TEST_WARN(worse.empty(), scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes");
+      } else
+        BOOST_TEST(worse.empty(), scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes");
     }
   }
 }
