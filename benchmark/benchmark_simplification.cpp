@@ -7,7 +7,7 @@
 //                            [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]
 //                            [--write-outputs DIR] [--graph-k K1,K2,...]
 //
-// Cases: building (CGAL's points_3/building.ply, 100k points -> 1000 and -> 10000), armadillo1m
+// Cases: building (CGAL's points_3/building.ply, 100k points -> 100, -> 1000 and -> 10000), armadillo1m
 // (CGAL's meshes/armadillo.off sampled to 1M points -> 10k), armadillo1m-100k (the same 1M -> 100k,
 // 10 %), armadillo4m (sampled to 4M -> 40k; also added by --large). Default: all but armadillo4m.
 //
@@ -344,6 +344,17 @@ double nn_cv(const std::vector<Point>& samples)
   return mean > 0 ? std::sqrt((std::max)(0.0, sum2 / m - mean * mean)) / mean : nan_;
 }
 
+// The largest Euclidean distance from an input point to its nearest sample.
+double euclidean_coverage(const std::vector<Point>& points, const std::vector<Point>& samples)
+{
+  typedef CGAL::Search_traits_3<K> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  Knn::Tree tree(samples.begin(), samples.end());
+  double worst = 0;
+  for (const Point& p : points) worst = (std::max)(worst, CGAL::to_double(Knn(tree, p, 1).begin()->second));
+  return std::sqrt(worst);
+}
+
 std::string coverage_cell(const Quality& q)
 {
   return q.unreached > 0 ? "inf (" + count(q.unreached) + " pts unreached)" : num("%.5g", q.coverage);
@@ -514,6 +525,18 @@ void run_case(const std::string& title, const std::string& slug, const std::vect
               own.coverage_radius, own.min_separation, own.number_of_close_pairs, own.min_close_pair_graph_distance,
               own.separation_proven ? "; proven by Euclidean distance" : "", own.max_neighbor_distance,
               2 * own.rho + own.neighbor_tolerance, again == ours.out ? "" : "; WARNING: another output");
+  if (bruteforce) { // the same report of the baseline, at its own rho: which clauses the graph decides
+    const Method& fps = methods[3];
+    const double rho = euclidean_coverage(points, fps.out);
+    const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
+    const IS::Density_report r = checker(fps.out, rho);
+    std::printf("Euclidean FPS's density report along the same graph, at its own rho (its farthest Euclidean"
+                " distance left, %.5g): %s; coverage %s, max neighbour distance %.5g (2 rho + tolerance %.5g)\n",
+                rho, r.ok() ? "ok" : ("FAILS " + r.failed_clauses()).c_str(),
+                r.number_of_unreached_points > 0 ? ("inf (" + count(r.number_of_unreached_points) + " pts unreached)").c_str()
+                                                 : num("%.5g", r.coverage_radius).c_str(),
+                r.max_neighbor_distance, 2 * rho + r.neighbor_tolerance);
+  }
   auto ratio = [&](const Method& other) {
     std::printf("ours / %s: time %.3f, peak memory %.3f, sep/cov %.3f\n", other.name.c_str(),
                 median(ours.times) / median(other.times), ours.peak / other.peak, ours.q.ratio / other.q.ratio);
@@ -725,6 +748,7 @@ int main(int argc, char** argv)
     for (const std::string& c : opt.cases) {
       if (c == "building") {
         const std::vector<Point> pts = read_building();
+        run_case("building 100k -> 100 (0.1 %)", "building-100", pts, 100, opt);
         run_case("building 100k -> 1k", "building-1k", pts, 1000, opt);
         run_case("building 100k -> 10k", "building-10k", pts, 10000, opt);
       } else if (c == "armadillo1m" || c == "armadillo1m-100k") {
