@@ -5,7 +5,7 @@
 //
 //   benchmark_simplification [--cases LIST|none] [--large] [--repeats R] [--skip-bruteforce] [--scaling]
 //                            [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]
-//                            [--write-outputs DIR] [--graph-k K1,K2,...]
+//                            [--write-outputs DIR] [--graph-k K1,K2,...] [--scans-at-10]
 //
 // Cases: building (CGAL's points_3/building.ply, 100k points -> 100, -> 1000 and -> 10000), armadillo1m
 // (CGAL's meshes/armadillo.off sampled to 1M points -> 10k), armadillo1m-100k (the same 1M -> 100k,
@@ -38,6 +38,9 @@
 // as binary PLY files, DIR/CASE_input.ply and DIR/CASE_METHOD.ply (CASE e.g. building-1k,
 // METHOD ours, grid, hierarchy, fps).
 //
+// --scans-at-10 runs ours and Euclidean FPS, alternated R times, at 10 % of every point file of
+// CGAL's points_3 (the median time of each, their ratio, ours' own density report).
+//
 // --graph-k K1,K2,... adds, per case, the coverage radius and sep/cov of every method along the
 // K-nearest-neighbour graph of the input for each K (the table's are along 12): how much of a
 // difference between two methods is the graph's own zigzag between scan lines, which shrinks as K grows.
@@ -66,6 +69,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -382,7 +386,7 @@ struct Options
 {
   std::vector<std::string> cases = {"building", "armadillo1m", "armadillo1m-100k"};
   int repeats = 1;
-  bool skip_bruteforce = false, bruteforce_4m = false, scaling = false;
+  bool skip_bruteforce = false, bruteforce_4m = false, scaling = false, scans_at_10 = false;
   std::size_t vs_output_N = 0;                          // --time-vs-output N:...
   std::vector<std::size_t> vs_output_M, vs_input_N;     // --time-vs-output ...:M1,M2; --time-vs-input
   std::string write_dir;                                // --write-outputs
@@ -622,6 +626,48 @@ void scaling(const Options& opt)
 }
 
 // ---------------------------------------------------------------------------------------------
+// Every scan of points_3 at 10 %: ours against Euclidean FPS
+// ---------------------------------------------------------------------------------------------
+
+void scans_at_10_percent(const Options& opt)
+{
+  std::printf("\n## Every scan of points_3 at 10 %%: ours and Euclidean FPS (median of %d alternated run%s)\n\n",
+              opt.repeats, opt.repeats > 1 ? "s" : "");
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(INTRINSIC_SIMPLIFICATION_DATA) + "/points_3"))
+    if (entry.is_regular_file()) files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  std::vector<std::vector<std::string> > rows;
+  for (const std::string& file : files) {
+    std::vector<Point> points;
+    try {
+      points = read_data_points<Point>("points_3/" + file);
+    } catch (const std::exception& e) {
+      std::printf("  skipped %s: %s\n", file.c_str(), e.what());
+      continue;
+    }
+    const std::size_t N = points.size(), M = (std::max)(std::size_t(1), (N + 5) / 10);
+    std::vector<double> t_ours, t_fps;
+    std::size_t nodes = 0;
+    for (int rep = 0; rep < opt.repeats; ++rep) {
+      Measure m;
+      run_ours(points, M, m, nodes);
+      t_ours.push_back(m.seconds);
+      run_bruteforce(points, M, m);
+      t_fps.push_back(m.seconds);
+    }
+    IS::Density_report own;
+    std::vector<Point> out;
+    CGAL::intrinsic_simplify_point_set<Fast_tag>(
+        points, std::back_inserter(out),
+        ISP::combine(ISP::density_report(std::ref(own)), CGAL::parameters::number_of_output_points(M)));
+    rows.push_back({file, count(N), count(M), times_cell(t_ours), times_cell(t_fps),
+                    num("%.2f", median(t_ours) / median(t_fps)), own.ok() ? "ok" : "fails " + own.failed_clauses()});
+  }
+  print_table({"scan", "points", "output", "ours s", "Euclidean FPS s", "ours / FPS", "ours' own report"}, rows);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Sweeps: time of ours, grid and hierarchy against output size, and against input size at 1 %
 // ---------------------------------------------------------------------------------------------
 
@@ -688,6 +734,7 @@ Options parse(int argc, char** argv)
     else if (a == "--skip-bruteforce") o.skip_bruteforce = true;
     else if (a == "--bruteforce-4m") o.bruteforce_4m = true;
     else if (a == "--scaling") o.scaling = true;
+    else if (a == "--scans-at-10") o.scans_at_10 = true;
     else if (a == "--time-vs-output") {
       const std::string v = value();
       const std::size_t colon = v.find(':');
@@ -706,7 +753,7 @@ Options parse(int argc, char** argv)
       std::printf("usage: %s [--cases building,armadillo1m,armadillo1m-100k,armadillo4m|none] [--large]\n"
                   "          [--repeats R] [--skip-bruteforce] [--bruteforce-4m] [--scaling]\n"
                   "          [--time-vs-output N:M1,M2,...] [--time-vs-input N1,N2,...] [--csv FILE]\n"
-                  "          [--write-outputs DIR] [--graph-k K1,K2,...]\n"
+                  "          [--write-outputs DIR] [--graph-k K1,K2,...] [--scans-at-10]\n"
                   "(see the comment at the top of benchmark/benchmark_simplification.cpp)\n",
                   argv[0]);
       std::exit(0);
@@ -762,6 +809,7 @@ int main(int argc, char** argv)
     }
     std::vector<Point>().swap(armadillo1m);
     if (opt.scaling) scaling(opt);
+    if (opt.scans_at_10) scans_at_10_percent(opt);
     if (!opt.vs_output_M.empty() || !opt.vs_input_N.empty()) sweeps(opt);
     if (opt.csv) std::fclose(opt.csv);
     std::printf("\ntotal %.1f s; other processes used %.2f cores on average\n", seconds_since(t0), other_cores_since(cpu0));
