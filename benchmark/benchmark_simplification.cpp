@@ -69,9 +69,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <iterator>
 #include <limits>
@@ -127,6 +127,16 @@ std::vector<Point> sample_armadillo(std::size_t N)
 
 // `nodes` receives the number of nodes of the band the call builds (its number_of_band_nodes
 // output: the timed call itself reports it, at no measurable cost).
+// Ours at the defaults with its own density report (rho = its final farthest distance); untimed.
+std::vector<Point> run_ours_with_report(const std::vector<Point>& points, std::size_t M, IS::Density_report& report)
+{
+  std::vector<Point> out;
+  CGAL::intrinsic_simplify_point_set<Fast_tag>(
+      points, std::back_inserter(out),
+      ISP::combine(ISP::density_report(std::ref(report)), CGAL::parameters::number_of_output_points(M)));
+  return out;
+}
+
 std::vector<Point> run_ours(const std::vector<Point>& points, std::size_t M, Measure& m, std::size_t& nodes)
 {
   std::vector<Point> out;
@@ -497,17 +507,12 @@ void run_case(const std::string& title, const std::string& slug, const std::vect
               count(ours_nodes[0]).c_str(), double(ours_nodes[0]) / double(N), shape.h, shape.r0, 2 * shape.r0);
   methods[0].nodes = num("%.2f", double(ours_nodes[0]) / double(N));
 
-  {
-    const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
-    for (Method& me : methods) me.q = evaluate(checker, me.out);
-  }
-  // Ours' own density report (rho = its final farthest distance): one more call, not in the table.
+  const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
+  for (Method& me : methods) me.q = evaluate(checker, me.out);
+  // Ours' own density report: one more call, not in the table.
   IS::Density_report own;
-  std::vector<Point> again;
   const auto t_own = Clock::now();
-  CGAL::intrinsic_simplify_point_set<Fast_tag>(
-      points, std::back_inserter(again),
-      ISP::combine(ISP::density_report(std::ref(own)), CGAL::parameters::number_of_output_points(M)));
+  const std::vector<Point> again = run_ours_with_report(points, M, own);
   const double t_with_report = seconds_since(t_own);
 
   std::vector<std::vector<std::string> > rows;
@@ -532,7 +537,6 @@ void run_case(const std::string& title, const std::string& slug, const std::vect
   if (bruteforce) { // the same report of the baseline, at its own rho: which clauses the graph decides
     const Method& fps = methods[3];
     const double rho = euclidean_coverage(points, fps.out);
-    const Checker checker(points, Point_map(), Checker::default_k, Fast_tag());
     const IS::Density_report r = checker(fps.out, rho);
     std::printf("Euclidean FPS's density report along the same graph, at its own rho (its farthest Euclidean"
                 " distance left, %.5g): %s; coverage %s, max neighbour distance %.5g (2 rho + tolerance %.5g)\n",
@@ -657,10 +661,7 @@ void scans_at_10_percent(const Options& opt)
       t_fps.push_back(m.seconds);
     }
     IS::Density_report own;
-    std::vector<Point> out;
-    CGAL::intrinsic_simplify_point_set<Fast_tag>(
-        points, std::back_inserter(out),
-        ISP::combine(ISP::density_report(std::ref(own)), CGAL::parameters::number_of_output_points(M)));
+    run_ours_with_report(points, M, own);
     rows.push_back({file, count(N), count(M), times_cell(t_ours), times_cell(t_fps),
                     num("%.2f", median(t_ours) / median(t_fps)), own.ok() ? "ok" : "fails " + own.failed_clauses()});
   }

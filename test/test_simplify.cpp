@@ -33,6 +33,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <random>
 #include <string>
@@ -102,6 +103,18 @@ std::string clauses_failed_beyond_euclidean_sampling(const std::vector<Point>& p
   if (!report.coverage_ok && baseline.coverage_ok) worse += " coverage";
   if (!report.neighbors_ok && baseline.neighbors_ok) worse += " neighbours";
   return worse;
+}
+
+// Ours' report on `pts` holds; with `graph_may_decide`, it fails no clause that Euclidean
+// farthest point sampling of the same size passes (clauses_failed_beyond_euclidean_sampling()).
+void check_own_report(const std::string& name, const std::vector<Point>& pts, const std::vector<Point>& ours,
+                      const IS::Density_report& report, bool graph_may_decide)
+{
+  if (graph_may_decide) {
+    const std::string worse = clauses_failed_beyond_euclidean_sampling(pts, ours, report);
+    BOOST_TEST(worse.empty(), name << " fails" << worse << " where Euclidean farthest point sampling passes");
+  } else
+    BOOST_TEST(report.ok(), name << " fails " << report.failed_clauses());
 }
 
 } // namespace
@@ -184,8 +197,7 @@ BOOST_AUTO_TEST_CASE(work_per_insertion_is_the_new_cell)
 }
 
 namespace {
-// With `graph_may_decide`, the report may fail a clause that Euclidean farthest point sampling of
-// the same size fails too along the same graph (clauses_failed_beyond_euclidean_sampling()).
+// `graph_may_decide`: see check_own_report().
 void check_density_guarantee(const Sized_case& c, bool graph_may_decide = false)
 {
   const Reported_result r = simplify_with_report(c.pts, c.size);
@@ -193,11 +205,7 @@ void check_density_guarantee(const Sized_case& c, bool graph_may_decide = false)
   BOOST_TEST_MESSAGE(c.name << ": " << report.to_json());
   BOOST_TEST(r.samples.size() == c.size);
   BOOST_TEST(r.radii.size() == c.size);
-  if (graph_may_decide) {
-    const std::string worse = clauses_failed_beyond_euclidean_sampling(c.pts, r.samples, report);
-    BOOST_TEST(worse.empty(), c.name << " fails" << worse << " where Euclidean farthest point sampling passes");
-  } else
-    BOOST_TEST(report.ok(), c.name << " fails " << report.failed_clauses());
+  check_own_report(c.name, c.pts, r.samples, report, graph_may_decide);
   BOOST_TEST(report.min_separation > 0.5 * report.rho);
   // Insertion radii never increase.
   std::size_t increases = 0;
@@ -658,7 +666,8 @@ std::vector<Point> tune(double lo, double hi, std::size_t m, Run run)
 namespace {
 // Ours, grid and hierarchy (tuned to the same size) and a brute-force Euclidean farthest point
 // sampling, judged by one independent checker: ours must be more even than CGAL's two and at
-// least as even as the Euclidean one; its own report must hold.
+// least as even as the Euclidean one; its own report must hold (`graph_may_decide`: see
+// check_own_report()).
 void compare_with_cgal_simplifications(const Sized_case& c, bool graph_may_decide = false)
 {
   {
@@ -694,11 +703,7 @@ void compare_with_cgal_simplifications(const Sized_case& c, bool graph_may_decid
                               << " | grid (" << grid.size() << ") " << q_grid.ratio << ", " << q_grid.cv
                               << " | hierarchy (" << hierarchy.size() << ") " << q_hierarchy.ratio << ", " << q_hierarchy.cv
                               << " | ours' own report: " << own.report.to_json());
-    if (graph_may_decide) {
-      const std::string worse = clauses_failed_beyond_euclidean_sampling(c.pts, ours, own.report);
-      BOOST_TEST(worse.empty(), c.name << " fails" << worse << " where Euclidean farthest point sampling passes");
-    } else
-      BOOST_TEST(own.report.ok(), c.name << " fails " << own.report.failed_clauses());
+    check_own_report(c.name, c.pts, ours, own.report, graph_may_decide);
     BOOST_TEST(q_ours.ratio <= q_euclidean.ratio); // at least as even as Euclidean sampling where the metrics agree
     BOOST_TEST(q_ours.ratio < q_grid.ratio);
     BOOST_TEST(q_ours.ratio < q_hierarchy.ratio);
@@ -806,18 +811,20 @@ BOOST_AUTO_TEST_CASE(every_reduction_at_the_defaults)
       BOOST_TEST(out.size() == m);
       BOOST_TEST(nodes_per_point <= 12.0); // 9.4 measured on the armadillo at the finest grid, 0.9 s (50 %)
       // The report holds, or fails only clauses that Euclidean farthest point sampling fails too
-      // along the same graph (on the building: neighbours at 1 %, coverage and neighbours at 0.1 %), but for one
-      // known limit, warned about: separation on the building at 0.1 %. Its band falls into 16
-      // components (specks of 1 to 155 points, 1.2 to 3 away from the rest, where the graph's
-      // edges reach across), each with a sample of its own, and keeps apart pieces 2.3 apart across
-      // the air that the graph joins in 5.6 (rho 5.78): 94 pairs below rho - tolerance, the
-      // nearest 0.29 rho apart.
+      // along the same graph (on the building: neighbours at 1 %, coverage and neighbours at
+      // 0.1 %), but for one known limit, warned about: separation on the building at 0.1 %. Its
+      // band falls into 16 components (specks of 1 to 155 points, 1.2 to 3 away from the rest,
+      // where the graph's edges reach across), each with a sample of its own, and keeps apart
+      // pieces 2.3 apart across the air that the graph joins in 5.6 (rho 5.78): 94 pairs below
+      // rho - tolerance, the nearest 0.29 rho apart.
       const std::string worse = clauses_failed_beyond_euclidean_sampling(pts, out, report);
+      std::ostringstream what;
+      what << scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes";
       if (scan.first == "building" && percent == 0.1) {
-        BOOST_TEST((worse.empty() || worse == " separation"), scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes");
-        BOOST_TEST_WARN(worse.empty(), scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes");
+        BOOST_TEST((worse.empty() || worse == " separation"), what.str());
+        BOOST_TEST_WARN(worse.empty(), what.str());
       } else
-        BOOST_TEST(worse.empty(), scan.first << " at " << percent << " % fails" << worse << " where Euclidean sampling passes");
+        BOOST_TEST(worse.empty(), what.str());
     }
   }
 }

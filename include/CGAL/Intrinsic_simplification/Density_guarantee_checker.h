@@ -501,8 +501,11 @@ public:
     weighted_ = true;
     set_edge_costs();
     weight_margin_ = margin ? *margin : neighbor_edge_limit();
-    set_mean_edge_cost();
+    // The mean edge cost, over the edges of the mean edge length and in its order (the same value
+    // with weights all one): the width of the propagation's buckets.
+    mean_edge_cost_ = mean_over_kept_edges(knn_cost_, extra_cost_);
   }
+
   /// Whether the checks are weighted (`set_point_weights()`).
   bool weighted() const { return weighted_; }
   /// The smallest and largest weight of an input point in the graph (1 unweighted).
@@ -731,12 +734,9 @@ private:
     });
   }
 
-  // The mean edge cost, over the edges of the mean edge length and in its order (the same value
-  // with weights all one): the width of the propagation's buckets.
-  void set_mean_edge_cost() { mean_edge_cost_ = mean_over_kept_edges(knn_cost_, extra_cost_); }
-
-  // The mean of a per-edge value over the edges no longer than outlier_edge_limit_, in storage order
-  // (k-NN rows, then reverse edges): one loop, so the mean edge cost keeps the mean edge length's edges and order.
+  // The mean of a per-edge value over the edges no longer than outlier_edge_limit_, in storage
+  // order (k-NN rows, then reverse edges): one loop, so that the mean edge cost keeps the mean edge
+  // length's edges and order.
   double mean_over_kept_edges(const Uninit_vector<float>& knn_values, const Uninit_vector<float>& extra_values) const
   {
     double sum = 0;
