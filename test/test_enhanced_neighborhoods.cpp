@@ -14,9 +14,11 @@
 
 #include "analytic_surfaces.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -109,6 +111,91 @@ BOOST_AUTO_TEST_CASE(anisotropic_rows_are_surrounded)
     }
   }
   BOOST_TEST(interior > 500u);
+}
+
+// Every neighbourhood against a brute-force evaluation of every growth step (min, 1.5 times, ...,
+// max) over all the other points sorted by distance: the first step whose normal is reliable and
+// whose largest angle gap (atan2 on the plane of the two largest eigenvectors) is within the
+// limit, else the last step. Scan-like rows (random along the row, 15 times sparser across, the
+// outer rows a border), half of them noisy across the plane, so that points close at every step,
+// reach the maximum unclosed, or close with an unreliable normal.
+BOOST_AUTO_TEST_CASE(every_neighborhood_is_the_first_step_that_closes_by_brute_force)
+{
+  std::mt19937 gen(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> pts;
+  for (int row = 0; row < 15; ++row)
+    for (int i = 0; i < 150; ++i)
+      pts.emplace_back(3 * u(gen), 0.3 * row + 0.02 * u(gen), row % 2 == 0 ? 0.0 : 0.05 * (u(gen) - 0.5));
+  const IS::Enhanced_neighborhood_parameters prm;
+  const auto nb = neighborhoods(pts, prm);
+  std::vector<std::size_t> steps{prm.min_neighbors};
+  while (steps.back() < prm.max_neighbors)
+    steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
+  std::size_t at_first_step = 0, grown = 0, unclosed = 0, unreliable = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    std::vector<std::pair<double, std::size_t> > others;
+    for (std::size_t j = 0; j < pts.size(); ++j)
+      if (j != i) others.emplace_back(std::sqrt(CGAL::squared_distance(pts[i], pts[j])), j);
+    std::sort(others.begin(), others.end());
+    std::size_t count = 0;
+    bool closed = false, reliable = false;
+    double gap = 0;
+    for (std::size_t k : steps) {
+      count = k;
+      const double support = others[k - 1].first * (1 + 1e-9);
+      const double own = IS::internal::quadratic_b_spline(0);
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      double total = own;
+      std::vector<Eigen::Vector3d> e(k);
+      std::vector<double> w(k);
+      for (std::size_t j = 0; j < k; ++j) {
+        const Point& q = pts[others[j].second];
+        e[j] = Eigen::Vector3d(q.x() - pts[i].x(), q.y() - pts[i].y(), q.z() - pts[i].z());
+        w[j] = IS::internal::quadratic_b_spline(1.5 * others[j].first / support);
+        centroid += w[j] * e[j];
+        total += w[j];
+      }
+      centroid /= total;
+      Eigen::Matrix3d cov = own * centroid * centroid.transpose();
+      for (std::size_t j = 0; j < k; ++j) cov += w[j] * (e[j] - centroid) * (e[j] - centroid).transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+      eigen.computeDirect(cov);
+      const Eigen::Vector3d lambda = eigen.eigenvalues();
+      reliable = lambda[1] > 0 && lambda[0] <= prm.max_normal_eigenvalue_ratio * lambda[1];
+      const Eigen::Vector3d n = eigen.eigenvectors().col(0), a = eigen.eigenvectors().col(1), b = eigen.eigenvectors().col(2);
+      std::vector<double> angle;
+      for (std::size_t j = 0; j < k; ++j)
+        if (std::abs(e[j].dot(n)) <= 0.8660254037844386 * others[j].first) angle.push_back(std::atan2(e[j].dot(b), e[j].dot(a)));
+      std::sort(angle.begin(), angle.end());
+      gap = angle.size() < 2 ? 2 * analytic::pi : angle.front() + 2 * analytic::pi - angle.back();
+      for (std::size_t j = 1; j < angle.size(); ++j) gap = (std::max)(gap, angle[j] - angle[j - 1]);
+      closed = gap <= prm.max_angle_gap;
+      if (closed && reliable) break;
+    }
+    at_first_step += count == prm.min_neighbors;
+    grown += count > prm.min_neighbors && closed && reliable;
+    unclosed += !closed;
+    unreliable += closed && !reliable;
+    const auto got = nb.neighbors(i);
+    BOOST_TEST_CONTEXT("point " << i << ", " << count << " neighbours by brute force")
+    {
+      BOOST_TEST(got.size() == count);
+      for (std::size_t j = 0; j < (std::min)(count, std::size_t(got.size())); ++j)
+        BOOST_TEST(got[j] == others[j].second);
+      BOOST_TEST(nb.is_border(i) == !closed);
+      BOOST_TEST(nb.has_reliable_normal(i) == reliable);
+      BOOST_TEST(std::abs(nb.radius(i) - others[count - 1].first) <= 1e-6 * others[count - 1].first); // a float
+      BOOST_TEST(std::abs(nb.max_angle_gap(i) - gap) < 1e-5);
+    }
+  }
+  BOOST_TEST_MESSAGE(at_first_step << " close at " << prm.min_neighbors << " neighbours, " << grown
+                                   << " grow and close, " << unclosed << " reach " << prm.max_neighbors
+                                   << " unclosed, " << unreliable << " close with an unreliable normal");
+  BOOST_TEST(at_first_step > 0u);
+  BOOST_TEST(grown > 0u);
+  BOOST_TEST(unclosed > 0u);
+  BOOST_TEST(unreliable > 0u);
 }
 
 // A disc, uniformly random: the points on its rim are border points, the interior ones are not.

@@ -74,8 +74,9 @@ centroid. The neighbourhoods grow in steps (`min_neighbors`, 1.5 times, 2 times,
 `max_neighbors`), so a neighbourhood is the smallest step that closes, not the smallest count.
 
 Costs: a kd-tree over the distinct positions (`internal::Implicit_kd_tree_3`), then per point one
-query of 1.5 `min_neighbors` neighbours, doubled while the neighbourhood does not close, and a
-3x3 eigen-decomposition per step. On CGAL's armadillo sampled to 1M points: 1.9 s on 2 cores
+query of 1.5 `min_neighbors` neighbours and, when the neighbourhood does not close within it, one
+of `max_neighbors`; a 3x3 eigen-decomposition per step, and the angles only for the steps whose
+normal is reliable (and the last). On CGAL's armadillo sampled to 1M points: 1.9 s on 2 cores
 with `CGAL::Parallel_tag`; 54 % of the points close at 8 neighbours, 86 % within 12 (11 on
 average). Memory: 40 bytes per distinct position (normal, radii, spacing, gap and variation as floats), 4 per
 input point and 4 per neighbour: about 90 bytes per point on that sampling; 60 more per position
@@ -230,13 +231,15 @@ private:
     const std::vector<Point>& position = distinct.position;
     const std::vector<std::uint32_t>& representative = distinct.first_point; // position -> its first input point
 
-    // The growth steps: min, then 1.5 times per step, up to max; the queries grow from 1.5 times
-    // the minimum (most points close within it), doubling until they reach the maximum.
+    // The growth steps: min, then 1.5 times per step, up to max. One query of 1.5 times the
+    // minimum (most points close within it), then one of the maximum for the others: on CGAL's
+    // building scan, where 41 % of the points grow and 15 % reach the maximum, the neighbourhoods
+    // take 0.80 times as long as with queries doubling from the first (the same neighbourhoods).
     std::vector<std::size_t> steps{prm.min_neighbors};
     while (steps.back() < prm.max_neighbors)
       steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
     std::vector<std::size_t> queries{(std::min)(prm.max_neighbors, prm.min_neighbors * 3 / 2)};
-    while (queries.back() < prm.max_neighbors) queries.push_back((std::min)(prm.max_neighbors, 2 * queries.back()));
+    if (queries.back() < prm.max_neighbors) queries.push_back(prm.max_neighbors);
 
     summary_.resize(m);
     blocks_.resize((m + block_size - 1) / block_size);
@@ -311,10 +314,12 @@ private:
     offset.clear();
     const Point& p = position[i];
     const Eigen::Vector3d origin(p[0], p[1], p[2]);
-    for (std::size_t k : steps) {
+    for (std::size_t step = 0; step < steps.size(); ++step) {
+      const std::size_t k = steps[step];
       if (k <= after) continue;
       if (k > upto) break;
       const std::size_t count = (std::min)(k, c.size());
+      const bool last_step = count < k || step + 1 == steps.size() || steps[step + 1] > upto;
       if (count < 3) {
         last.count = count;
         last.radius = count > 0 ? c[count - 1].distance : 0;
@@ -355,6 +360,7 @@ private:
       v.reliable = lambda[1] > 0 && lambda[0] <= prm.max_normal_eigenvalue_ratio * lambda[1];
       const double trace = lambda.sum();
       v.variation = trace > 0 ? (std::max)(0.0, lambda[0]) / trace : 0;
+      if (!v.reliable && !last_step) continue; // the next step decides: its angles would not count
       // Directions of the neighbours on the tangent plane, sorted by a pseudo-angle (monotone in
       // the polar angle, no atan2), and the largest angle between successive ones.
       const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), w = n.cross(u);
@@ -387,8 +393,10 @@ private:
     float radius, standard_radius, spacing, gap, off_sheet, variation;
     std::uint8_t border, reliable;
   };
-  // The neighbour lists of `block_size` consecutive positions in one array (no allocation per point).
-  static constexpr std::size_t block_size = 4096;
+  // The neighbour lists of `block_size` consecutive positions in one array (no allocation per
+  // point); blocks are the unit of parallel work, small enough to share a scan of 5,000 points
+  // evenly between the threads.
+  static constexpr std::size_t block_size = 256;
   struct Block
   {
     std::vector<std::uint32_t> first; // per position of the block, where its list starts; one more at the end
