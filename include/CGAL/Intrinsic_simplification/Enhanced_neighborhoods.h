@@ -248,6 +248,7 @@ private:
       std::vector<std::uint32_t> index;
       std::vector<double> d2;
       std::vector<Candidate> candidates;
+      std::vector<std::uint32_t> neighbors; // the block's lists, copied out once at its end
       Growth_scratch growth;
     };
     internal::Per_thread<Scratch> scratch;
@@ -258,6 +259,7 @@ private:
       const std::size_t begin = block * block_size, end = (std::min)(m, begin + block_size);
       out.first.reserve(end - begin + 1);
       out.first.push_back(0);
+      sc.neighbors.clear();
       for (std::size_t i = begin; i < end; ++i) {
         Verdict v;
         double standard_radius = 0, spacing = 0;
@@ -284,8 +286,8 @@ private:
           // Closed, or no more candidates (all points, or the radius reached).
           if ((v.closed && v.reliable) || c.size() < k || k < query) break;
         }
-        for (std::size_t k = 0; k < v.count; ++k) out.neighbors.push_back(representative[c[k].position]);
-        out.first.push_back(std::uint32_t(out.neighbors.size()));
+        for (std::size_t k = 0; k < v.count; ++k) sc.neighbors.push_back(representative[c[k].position]);
+        out.first.push_back(std::uint32_t(sc.neighbors.size()));
         Summary& sum = summary_[i];
         for (int a = 0; a < 3; ++a) sum.normal[a] = float(v.normal[std::size_t(a)]);
         sum.radius = float(v.radius);
@@ -297,7 +299,7 @@ private:
         sum.border = !v.closed;
         sum.reliable = v.reliable;
       }
-      out.neighbors.shrink_to_fit();
+      out.neighbors.assign(sc.neighbors.begin(), sc.neighbors.end()); // no growth slack kept
     });
   }
 
