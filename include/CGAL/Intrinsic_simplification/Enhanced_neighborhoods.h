@@ -76,9 +76,9 @@ centroid. The neighbourhoods grow in steps (`min_neighbors`, 1.5 times, 2 times,
 Costs: a kd-tree over the distinct positions (`internal::Implicit_kd_tree_3`), then per point one
 query of 1.5 `min_neighbors` neighbours and, when the neighbourhood does not close within it, one
 of `max_neighbors`; a 3x3 eigen-decomposition per step, and the angles only for the steps whose
-normal is reliable (and the last). On CGAL's armadillo sampled to 1M points: 1.9 s on 2 cores
-with `CGAL::Parallel_tag`; 54 % of the points close at 8 neighbours, 86 % within 12 (11 on
-average). Memory: 40 bytes per distinct position (normal, radii, spacing, gap and variation as floats), 4 per
+normal is reliable (and the last). On CGAL's armadillo sampled to 1M points: 1.6 s on 2 cores
+with `CGAL::Parallel_tag` (`benchmark_neighborhoods`, benchmarks.md section 5); 54 % of the
+points close at 8 neighbours, 86 % within 12 (11 on average). Memory: 40 bytes per distinct position (normal, radii, spacing, gap and variation as floats), 4 per
 input point and 4 per neighbour: about 90 bytes per point on that sampling; 60 more per position
 while they are computed (the positions and the kd-tree).
 
