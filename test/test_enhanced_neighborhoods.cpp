@@ -113,43 +113,48 @@ BOOST_AUTO_TEST_CASE(anisotropic_rows_are_surrounded)
   BOOST_TEST(interior > 500u);
 }
 
-// Every neighbourhood against a brute-force evaluation of every growth step (min, 1.5 times, ...,
-// max) over all the other points sorted by distance: the first step whose normal is reliable and
-// whose largest angle gap (atan2 on the plane of the two largest eigenvectors) is within the
-// limit, else the last step. Scan-like rows (random along the row, 15 times sparser across, the
-// outer rows a border), half of them noisy across the plane, so that points close at every step,
-// reach the maximum unclosed, or close with an unreliable normal.
-BOOST_AUTO_TEST_CASE(every_neighborhood_is_the_first_step_that_closes_by_brute_force)
+namespace {
+// What brute_force_check() saw: how the brute-force neighbourhoods ended.
+struct Growth_tally
 {
-  std::mt19937 gen(8);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Point> pts;
-  for (int row = 0; row < 15; ++row)
-    for (int i = 0; i < 150; ++i)
-      pts.emplace_back(3 * u(gen), 0.3 * row + 0.02 * u(gen), row % 2 == 0 ? 0.0 : 0.05 * (u(gen) - 0.5));
-  const IS::Enhanced_neighborhood_parameters prm;
+  std::size_t at_first_step = 0, grown = 0, unclosed = 0, unreliable = 0, truncated = 0;
+};
+
+// Every neighbourhood of `pts` against a brute-force evaluation of every growth step (min, then
+// 1.5 times per step, up to max) over the other points within max_radius, sorted by distance: the
+// first step whose normal is reliable and whose largest angle gap (atan2 on the plane of the two
+// largest eigenvectors) is within the limit, else the last step tried; a step beyond the N
+// candidates takes all N and is the last. Neighbours, normal (up to sign), radii, spacing, gap,
+// variation, off-sheet distance, border and reliability flags.
+Growth_tally brute_force_check(const std::vector<Point>& pts, const IS::Enhanced_neighborhood_parameters& prm)
+{
   const auto nb = neighborhoods(pts, prm);
   std::vector<std::size_t> steps{prm.min_neighbors};
   while (steps.back() < prm.max_neighbors)
     steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
-  std::size_t at_first_step = 0, grown = 0, unclosed = 0, unreliable = 0;
+  Growth_tally tally;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     std::vector<std::pair<double, std::size_t> > others;
-    for (std::size_t j = 0; j < pts.size(); ++j)
-      if (j != i) others.emplace_back(std::sqrt(CGAL::squared_distance(pts[i], pts[j])), j);
+    for (std::size_t j = 0; j < pts.size(); ++j) {
+      const double d = std::sqrt(CGAL::squared_distance(pts[i], pts[j]));
+      if (j != i && d <= prm.max_radius) others.emplace_back(d, j);
+    }
     std::sort(others.begin(), others.end());
+    const std::size_t available = (std::min)(others.size(), prm.max_neighbors);
     std::size_t count = 0;
     bool closed = false, reliable = false;
-    double gap = 0;
+    double gap = 2 * analytic::pi, variation = 0, off_sheet = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d normal(0, 0, 1);
     for (std::size_t k : steps) {
-      count = k;
-      const double support = others[k - 1].first * (1 + 1e-9);
+      count = (std::min)(k, available);
+      if (count < 3) break; // no plane: unclosed, unreliable
+      const double support = others[count - 1].first * (1 + 1e-9);
       const double own = IS::internal::quadratic_b_spline(0);
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
       double total = own;
-      std::vector<Eigen::Vector3d> e(k);
-      std::vector<double> w(k);
-      for (std::size_t j = 0; j < k; ++j) {
+      std::vector<Eigen::Vector3d> e(count);
+      std::vector<double> w(count);
+      for (std::size_t j = 0; j < count; ++j) {
         const Point& q = pts[others[j].second];
         e[j] = Eigen::Vector3d(q.x() - pts[i].x(), q.y() - pts[i].y(), q.z() - pts[i].z());
         w[j] = IS::internal::quadratic_b_spline(1.5 * others[j].first / support);
@@ -158,25 +163,32 @@ BOOST_AUTO_TEST_CASE(every_neighborhood_is_the_first_step_that_closes_by_brute_f
       }
       centroid /= total;
       Eigen::Matrix3d cov = own * centroid * centroid.transpose();
-      for (std::size_t j = 0; j < k; ++j) cov += w[j] * (e[j] - centroid) * (e[j] - centroid).transpose();
+      for (std::size_t j = 0; j < count; ++j) cov += w[j] * (e[j] - centroid) * (e[j] - centroid).transpose();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
       eigen.computeDirect(cov);
       const Eigen::Vector3d lambda = eigen.eigenvalues();
       reliable = lambda[1] > 0 && lambda[0] <= prm.max_normal_eigenvalue_ratio * lambda[1];
-      const Eigen::Vector3d n = eigen.eigenvectors().col(0), a = eigen.eigenvectors().col(1), b = eigen.eigenvectors().col(2);
+      variation = lambda.sum() > 0 ? (std::max)(0.0, lambda[0]) / lambda.sum() : 0;
+      normal = eigen.eigenvectors().col(0).normalized();
+      const Eigen::Vector3d a = eigen.eigenvectors().col(1), b = eigen.eigenvectors().col(2);
       std::vector<double> angle;
-      for (std::size_t j = 0; j < k; ++j)
-        if (std::abs(e[j].dot(n)) <= 0.8660254037844386 * others[j].first) angle.push_back(std::atan2(e[j].dot(b), e[j].dot(a)));
+      off_sheet = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < count; ++j)
+        if (std::abs(e[j].dot(normal)) <= 0.8660254037844386 * others[j].first)
+          angle.push_back(std::atan2(e[j].dot(b), e[j].dot(a)));
+        else
+          off_sheet = (std::min)(off_sheet, others[j].first);
       std::sort(angle.begin(), angle.end());
       gap = angle.size() < 2 ? 2 * analytic::pi : angle.front() + 2 * analytic::pi - angle.back();
       for (std::size_t j = 1; j < angle.size(); ++j) gap = (std::max)(gap, angle[j] - angle[j - 1]);
       closed = gap <= prm.max_angle_gap;
-      if (closed && reliable) break;
+      if ((closed && reliable) || count < k) break;
     }
-    at_first_step += count == prm.min_neighbors;
-    grown += count > prm.min_neighbors && closed && reliable;
-    unclosed += !closed;
-    unreliable += closed && !reliable;
+    tally.at_first_step += count == prm.min_neighbors;
+    tally.grown += count > prm.min_neighbors && closed && reliable;
+    tally.unclosed += !closed;
+    tally.unreliable += closed && !reliable;
+    tally.truncated += available < prm.max_neighbors && !(closed && reliable);
     const auto got = nb.neighbors(i);
     BOOST_TEST_CONTEXT("point " << i << ", " << count << " neighbours by brute force")
     {
@@ -185,17 +197,74 @@ BOOST_AUTO_TEST_CASE(every_neighborhood_is_the_first_step_that_closes_by_brute_f
         BOOST_TEST(got[j] == others[j].second);
       BOOST_TEST(nb.is_border(i) == !closed);
       BOOST_TEST(nb.has_reliable_normal(i) == reliable);
-      BOOST_TEST(std::abs(nb.radius(i) - others[count - 1].first) <= 1e-6 * others[count - 1].first); // a float
+      if (count == 0) continue;
+      const double standard = others[(std::min)(prm.min_neighbors, others.size()) - 1].first;
+      double spacing = 0;
+      for (std::size_t j = 0; j < (std::min)(std::size_t(6), others.size()); ++j) spacing += others[j].first / 7;
+      // Floats: radii, gap, variation and off-sheet distance are stored in single precision.
+      BOOST_TEST(std::abs(nb.radius(i) - others[count - 1].first) <= 1e-6 * others[count - 1].first);
+      BOOST_TEST(std::abs(nb.standard_radius(i) - standard) <= 1e-6 * standard);
+      BOOST_TEST(std::abs(nb.position_spacing(nb.position(i)) - spacing) <= 1e-6 * spacing);
       BOOST_TEST(std::abs(nb.max_angle_gap(i) - gap) < 1e-5);
+      BOOST_TEST(std::abs(nb.surface_variation(i) - variation) < 1e-6);
+      const auto n = nb.normal(i);
+      BOOST_TEST(std::abs(n.x() * normal[0] + n.y() * normal[1] + n.z() * normal[2]) > 1 - 1e-6);
+      const double got_off = CGAL::to_double(nb.off_sheet_distance(i));
+      BOOST_TEST((std::isinf(off_sheet) ? std::isinf(got_off) : std::abs(got_off - off_sheet) <= 1e-6 * off_sheet));
     }
   }
-  BOOST_TEST_MESSAGE(at_first_step << " close at " << prm.min_neighbors << " neighbours, " << grown
-                                   << " grow and close, " << unclosed << " reach " << prm.max_neighbors
-                                   << " unclosed, " << unreliable << " close with an unreliable normal");
-  BOOST_TEST(at_first_step > 0u);
-  BOOST_TEST(grown > 0u);
-  BOOST_TEST(unclosed > 0u);
-  BOOST_TEST(unreliable > 0u);
+  return tally;
+}
+
+// Scan-like rows (random along the row, 15 times sparser across, the outer rows a border), 7 of
+// the 15 noisy across the plane (fixed seed).
+std::vector<Point> noisy_rows()
+{
+  std::mt19937 gen(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point> pts;
+  for (int row = 0; row < 15; ++row)
+    for (int i = 0; i < 150; ++i)
+      pts.emplace_back(3 * u(gen), 0.3 * row + 0.02 * u(gen), row % 2 == 0 ? 0.0 : 0.05 * (u(gen) - 0.5));
+  return pts;
+}
+} // namespace
+
+// The rows at the default parameters: points close at the first step, grow and close, reach the
+// maximum unclosed, or close with an unreliable normal; the brute force agrees on every one.
+BOOST_AUTO_TEST_CASE(every_neighborhood_is_the_first_step_that_closes_by_brute_force)
+{
+  const IS::Enhanced_neighborhood_parameters prm;
+  const Growth_tally t = brute_force_check(noisy_rows(), prm);
+  BOOST_TEST_MESSAGE(t.at_first_step << " close at " << prm.min_neighbors << " neighbours, " << t.grown
+                                     << " grow and close, " << t.unclosed << " reach " << prm.max_neighbors
+                                     << " unclosed, " << t.unreliable << " close with an unreliable normal");
+  BOOST_TEST(t.at_first_step > 0u);
+  BOOST_TEST(t.grown > 0u);
+  BOOST_TEST(t.unclosed > 0u);
+  BOOST_TEST(t.unreliable > 0u);
+}
+
+// Fewer candidates than the steps: a finite max_radius (0.1, a third of the rows' spacing across),
+// inputs of 21, 40 and 50 points (between steps), and a ladder of two steps (min 6, max 8: one
+// query); the brute force agrees.
+BOOST_AUTO_TEST_CASE(truncated_neighborhoods_match_the_brute_force)
+{
+  IS::Enhanced_neighborhood_parameters near;
+  near.max_radius = 0.1;
+  const Growth_tally t = brute_force_check(noisy_rows(), near);
+  BOOST_TEST_MESSAGE(t.truncated << " of the rows' points end short of " << near.max_neighbors
+                                 << " candidates within " << near.max_radius);
+  BOOST_TEST(t.truncated > 100u);
+  for (std::size_t n : {21u, 40u, 50u}) {
+    std::vector<Point> few = noisy_rows();
+    few.resize(n);
+    brute_force_check(few, IS::Enhanced_neighborhood_parameters());
+  }
+  IS::Enhanced_neighborhood_parameters short_ladder;
+  short_ladder.min_neighbors = 6;
+  short_ladder.max_neighbors = 8;
+  brute_force_check(noisy_rows(), short_ladder);
 }
 
 // A disc, uniformly random: the points on its rim are border points, the interior ones are not.

@@ -70,8 +70,10 @@ rim of a legitimate boundary, or of a hole larger than the neighbourhood can bri
 
 The weights are the paper's quadratic B-spline (its equation 6), `B(3 d / (2 r))` with `d` the
 distance to the point and `r` the distance of the farthest neighbour, around the weighted
-centroid. The neighbourhoods grow in steps (`min_neighbors`, 1.5 times, 2 times, ... up to
-`max_neighbors`), so a neighbourhood is the smallest step that closes, not the smallest count.
+centroid. The neighbourhoods grow in steps (`min_neighbors`, then 1.5 times per step, up to
+`max_neighbors`), so a neighbourhood is the smallest step that closes, not the smallest count. A
+point with fewer candidates than a step (fewer positions within `max_radius`, or in all) takes
+that step with all of them, and grows no further.
 
 Costs: a kd-tree over the distinct positions (`internal::Implicit_kd_tree_3`), then per point one
 query of 1.5 `min_neighbors` neighbours and, when the neighbourhood does not close within it, one
@@ -234,7 +236,9 @@ private:
     // The growth steps: min, then 1.5 times per step, up to max. One query of 1.5 times the
     // minimum (most points close within it), then one of the maximum for the others: on CGAL's
     // building scan, where 41 % of the points grow and 15 % reach the maximum, the neighbourhoods
-    // take 0.80 times as long as with queries doubling from the first (the same neighbourhoods).
+    // take 0.80 times as long as with queries doubling from the first (the same neighbourhoods
+    // wherever every point has max_neighbors candidates: the smaller queries' results are
+    // prefixes of the larger one's).
     std::vector<std::size_t> steps{prm.min_neighbors};
     while (steps.back() < prm.max_neighbors)
       steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
@@ -362,7 +366,7 @@ private:
       v.reliable = lambda[1] > 0 && lambda[0] <= prm.max_normal_eigenvalue_ratio * lambda[1];
       const double trace = lambda.sum();
       v.variation = trace > 0 ? (std::max)(0.0, lambda[0]) / trace : 0;
-      if (!v.reliable && !last_step) continue; // the next step decides: its angles would not count
+      if (!v.reliable && !last_step) continue; // not the answer, and a later step of this call replaces it
       // Directions of the neighbours on the tangent plane, sorted by a pseudo-angle (monotone in
       // the polar angle, no atan2), and the largest angle between successive ones.
       const Eigen::Vector3d u = eigen.eigenvectors().col(2).normalized(), w = n.cross(u);
