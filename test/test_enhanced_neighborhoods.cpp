@@ -59,15 +59,23 @@ std::vector<Point> density_step()
   return pts;
 }
 
+// The largest angle between successive ones of `a` (radians, any order) around the circle; 2 pi
+// for fewer than two.
+double largest_gap(std::vector<double> a)
+{
+  if (a.size() < 2) return 2 * analytic::pi;
+  std::sort(a.begin(), a.end());
+  double gap = a.front() + 2 * analytic::pi - a.back();
+  for (std::size_t j = 1; j < a.size(); ++j) gap = (std::max)(gap, a[j] - a[j - 1]);
+  return gap;
+}
+
 // The largest angle between successive directions from p to qs, projected on the plane z = 0.
 double planar_gap(const Point& p, const std::vector<Point>& qs)
 {
   std::vector<double> a;
   for (const Point& q : qs) a.push_back(std::atan2(q.y() - p.y(), q.x() - p.x()));
-  std::sort(a.begin(), a.end());
-  double gap = a.front() + 2 * analytic::pi - a.back();
-  for (std::size_t j = 1; j < a.size(); ++j) gap = (std::max)(gap, a[j] - a[j - 1]);
-  return gap;
+  return largest_gap(std::move(a));
 }
 } // namespace
 
@@ -178,9 +186,7 @@ Growth_tally brute_force_check(const std::vector<Point>& pts, const IS::Enhanced
           angle.push_back(std::atan2(e[j].dot(b), e[j].dot(a)));
         else
           off_sheet = (std::min)(off_sheet, others[j].first);
-      std::sort(angle.begin(), angle.end());
-      gap = angle.size() < 2 ? 2 * analytic::pi : angle.front() + 2 * analytic::pi - angle.back();
-      for (std::size_t j = 1; j < angle.size(); ++j) gap = (std::max)(gap, angle[j] - angle[j - 1]);
+      gap = largest_gap(std::move(angle));
       closed = gap <= prm.max_angle_gap;
       if ((closed && reliable) || count < k) break;
     }

@@ -239,11 +239,12 @@ private:
     // take 0.80 times as long as with queries doubling from the first (the same neighbourhoods
     // wherever every point has max_neighbors candidates: the smaller queries' results are
     // prefixes of the larger one's).
-    std::vector<std::size_t> steps{prm.min_neighbors};
-    while (steps.back() < prm.max_neighbors)
-      steps.push_back((std::min)(prm.max_neighbors, (std::max)(steps.back() + 1, steps.back() * 3 / 2)));
-    std::vector<std::size_t> queries{(std::min)(prm.max_neighbors, prm.min_neighbors * 3 / 2)};
-    if (queries.back() < prm.max_neighbors) queries.push_back(prm.max_neighbors);
+    const std::size_t first_query = (std::min)(prm.max_neighbors, prm.min_neighbors * 3 / 2);
+    std::vector<std::size_t> first_steps{prm.min_neighbors}, later_steps; // within the first query, after it
+    for (std::size_t k = prm.min_neighbors; k < prm.max_neighbors;) {
+      k = (std::min)(prm.max_neighbors, (std::max)(k + 1, k * 3 / 2));
+      (k <= first_query ? first_steps : later_steps).push_back(k);
+    }
 
     summary_.resize(m);
     blocks_.resize((m + block_size - 1) / block_size);
@@ -265,11 +266,9 @@ private:
       out.first.push_back(0);
       sc.neighbors.clear();
       for (std::size_t i = begin; i < end; ++i) {
-        Verdict v;
-        double standard_radius = 0, spacing = 0;
-        std::size_t done = 0;
-        for (std::size_t query : queries) {
-          const std::size_t k = (std::min)(query, m - 1);
+        // The point's k nearest within max_radius (fewer when there are fewer positions).
+        const auto nearest = [&](std::size_t k) {
+          k = (std::min)(k, m - 1);
           sc.index.resize(k);
           sc.d2.resize(k);
           const int found = tree.nearest_to_slot(position, i, int(k), sc.index.data(), sc.d2.data());
@@ -279,16 +278,19 @@ private:
             if (d > prm.max_radius) break;
             c.push_back(Candidate{sc.index[std::size_t(j)], d});
           }
-          if (done == 0 && !c.empty()) {
-            standard_radius = c[(std::min)(prm.min_neighbors, c.size()) - 1].distance;
-            for (std::size_t j = 0; j < (std::min)(std::size_t(6), c.size()); ++j) spacing += c[j].distance;
-            spacing /= 7; // with the point itself, as compute_average_spacing()
-          }
-          const Verdict more = grow(position, i, c, steps, done, query, prm, sc.growth);
-          if (more.count > 0) v = more;
-          done = query;
-          // Closed, or no more candidates (all points, or the radius reached).
-          if ((v.closed && v.reliable) || c.size() < k || k < query) break;
+        };
+        nearest(first_query);
+        double standard_radius = 0, spacing = 0;
+        if (!c.empty()) {
+          standard_radius = c[(std::min)(prm.min_neighbors, c.size()) - 1].distance;
+          for (std::size_t j = 0; j < (std::min)(std::size_t(6), c.size()); ++j) spacing += c[j].distance;
+          spacing /= 7; // with the point itself, as compute_average_spacing()
+        }
+        Verdict v = grow(position, i, c, first_steps, prm, sc.growth);
+        // Not closed, and more candidates than the first query holds: the later steps.
+        if (!(v.closed && v.reliable) && !later_steps.empty() && c.size() == first_query) {
+          nearest(prm.max_neighbors);
+          v = grow(position, i, c, later_steps, prm, sc.growth);
         }
         for (std::size_t k = 0; k < v.count; ++k) sc.neighbors.push_back(representative[c[k].position]);
         out.first.push_back(std::uint32_t(sc.neighbors.size()));
@@ -307,11 +309,12 @@ private:
     });
   }
 
-  // The first step in (`after`, `upto`] whose neighbours `c` give a reliable normal and no angular
-  // gap above the limit; else the verdict of the last step tried (count 0 if none).
+  // The first of `steps` whose neighbours `c` give a reliable normal and no angular gap above the
+  // limit; else the verdict of the last step tried (count 0 if none). A step beyond the
+  // candidates takes all of them, and is the last.
   static Verdict grow(const std::vector<Point>& position, std::size_t i, const std::vector<Candidate>& c,
-                      const std::vector<std::size_t>& steps, std::size_t after, std::size_t upto,
-                      const Enhanced_neighborhood_parameters& prm, Growth_scratch& scratch)
+                      const std::vector<std::size_t>& steps, const Enhanced_neighborhood_parameters& prm,
+                      Growth_scratch& scratch)
   {
     Verdict last;
     std::vector<Eigen::Vector3d>& offset = scratch.offset; // of the first offset.size() candidates
@@ -321,11 +324,8 @@ private:
     const Point& p = position[i];
     const Eigen::Vector3d origin(p[0], p[1], p[2]);
     for (std::size_t step = 0; step < steps.size(); ++step) {
-      const std::size_t k = steps[step];
-      if (k <= after) continue;
-      if (k > upto) break;
-      const std::size_t count = (std::min)(k, c.size());
-      const bool last_step = count < k || step + 1 == steps.size() || steps[step + 1] > upto;
+      const std::size_t count = (std::min)(steps[step], c.size());
+      const bool last_step = count == c.size() || step + 1 == steps.size();
       if (count < 3) {
         last.count = count;
         last.radius = count > 0 ? c[count - 1].distance : 0;
@@ -385,7 +385,7 @@ private:
       v.closed = v.gap <= prm.max_angle_gap;
       if (v.closed && v.reliable) return v;
       last = v;
-      if (count < k) break; // no more candidates
+      if (count == c.size()) break; // no more candidates
     }
     // No step both closed and reliable: closed by the angles alone (a crease, a corner) counts as
     // closed; otherwise a border point, with its largest neighbourhood.
