@@ -154,7 +154,7 @@ sample. By default the fit is CGAL's `Monge_via_jet_fitting` of degree 2, unweig
 neighbourhood's radius, `Jet_weighting::gaussian` its Gaussian of one global scale (half the robust
 mean of the samples' neighbourhood radii). Unweighted is the default: the weights lower the fit's effective number of
 points, and on noisy scans it removes the most noise at equal neighbourhood size; neither weighting
-beats the other clearly, where the density varies too (benchmarks.md, "Resampling").
+beats the other clearly, also where the density varies (benchmarks.md, "Resampling").
 
 Holes (paper section 3.3.3): the adaptive band bridges a hole whose rim points' enhanced
 neighbourhoods close across it, with balls up to `max_offset_radius`. Its nodes there, which no

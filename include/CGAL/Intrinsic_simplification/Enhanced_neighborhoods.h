@@ -235,10 +235,8 @@ private:
 
     // The growth steps: min, then 1.5 times per step, up to max. One query of 1.5 times the
     // minimum (most points close within it), then one of the maximum for the others: on CGAL's
-    // building scan, where 41 % of the points grow and 15 % reach the maximum, the neighbourhoods
-    // take 0.80 times as long as with queries doubling from the first (the same neighbourhoods
-    // wherever every point has max_neighbors candidates: the smaller queries' results are
-    // prefixes of the larger one's).
+    // building scan, where 41 % of the points grow and 15 % reach the maximum, that takes 0.80
+    // times as long as queries doubling from the first.
     const std::size_t first_query = (std::min)(prm.max_neighbors, prm.min_neighbors * 3 / 2);
     std::vector<std::size_t> first_steps{prm.min_neighbors}, later_steps; // within the first query, after it
     for (std::size_t k = prm.min_neighbors; k < prm.max_neighbors;) {
